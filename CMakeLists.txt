@@ -1,0 +1,34 @@
+# sdg — reference implementation of Mencl & Müller's graph-based surface reconstruction.
+cmake_minimum_required(VERSION 3.25)
+project(sdg VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_program(SDG_CCACHE ccache)
+if(SDG_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SDG_CCACHE})
+endif()
+
+# All dependencies are Debian packages (see tools/setup).
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Catch2 2 REQUIRED)
+find_package(rapidcheck REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+
+include(CTest)
+include(Catch)
+
+add_subdirectory(src)
+add_subdirectory(verify)
+add_subdirectory(proptests)
+add_subdirectory(fixtures)

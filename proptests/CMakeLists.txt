@@ -1,0 +1,1 @@
+# Property-based tests (issue 7).

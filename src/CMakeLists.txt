@@ -1,0 +1,30 @@
+# sdg_core: every Step, Rule and Definition of the paper; one source file each.
+# Sources are collected per directory so that a new rule file needs no CMake edit.
+file(GLOB SDG_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/sdg/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sdg/*/*.cpp)
+list(FILTER SDG_CORE_SOURCES EXCLUDE REGEX "\\.test\\.cpp$")
+
+add_library(sdg_core STATIC ${SDG_CORE_SOURCES})
+target_include_directories(sdg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(sdg_core PRIVATE -Wall -Wextra)
+target_link_libraries(sdg_core
+  PUBLIC ${GMPXX_LIBRARY} CGAL::CGAL Boost::graph
+  PRIVATE ${MPFR_LIBRARY} nlohmann_json::nlohmann_json)
+
+# The command line tool, built as build/sdg.
+file(GLOB SDG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(sdg ${SDG_CLI_SOURCES})
+target_compile_options(sdg PRIVATE -Wall -Wextra)
+target_include_directories(sdg PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sdg PRIVATE sdg_core sdg_verify CLI11::CLI11 nlohmann_json::nlohmann_json)
+set_target_properties(sdg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(sdg PRIVATE SDG_VERSION="${PROJECT_VERSION}")
+
+# Unit tests sit beside their sources (name.test.cpp); one binary for all of them.
+file(GLOB SDG_UNIT_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/sdg/*.test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sdg/*/*.test.cpp)
+add_executable(sdg_unit_tests ${SDG_UNIT_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp)
+target_link_libraries(sdg_unit_tests PRIVATE sdg_core Catch2::Catch2 ${MPFR_LIBRARY})
+catch_discover_tests(sdg_unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)

@@ -1,0 +1,161 @@
+// Certified angle predicates; see angle_predicates.hpp for the mathematics.
+#include "sdg/exact/angle_predicates.hpp"
+
+#include <mpfr.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace sdg {
+namespace {
+
+constexpr mpfr_prec_t kFirstPrecision = 128;
+constexpr mpfr_prec_t kMaxPrecision = mpfr_prec_t(1) << 24;
+
+Comparison from_sign(int s) { return s < 0 ? CGAL::SMALLER : (s > 0 ? CGAL::LARGER : CGAL::EQUAL); }
+Comparison reversed(Comparison c) { return from_sign(-int(c)); }
+
+// 2θ mod 360 for θ = p/q degrees, as the rational in [0, 360).
+Rational twice_mod_360(const Rational& degrees) {
+  Rational t = 2 * degrees;
+  mpz_class k = t.get_num() / (360 * t.get_den());  // floor for t >= 0
+  Rational r = t - Rational(k * 360);
+  r.canonicalize();
+  return r;
+}
+
+// cos²θ when it is rational: cos 2θ ∈ {0, ±1/2, ±1} (Niven), else nothing.
+bool rational_cos_squared_of(const Rational& degrees, Rational& out) {
+  const Rational r = twice_mod_360(degrees);
+  if (r.get_den() != 1) return false;
+  const long a = r.get_num().get_si();
+  switch (a) {
+    case 0: out = 1; return true;
+    case 60: case 300: out = Rational(3, 4); return true;
+    case 90: case 270: out = Rational(1, 2); return true;
+    case 120: case 240: out = Rational(1, 4); return true;
+    case 180: out = 0; return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+// An enclosure lo <= cos²θ <= hi with rational end points.
+struct AngleThreshold::Bounds {
+  Rational lo, hi;
+};
+
+namespace {
+
+// Encloses cos²θ = (1 + cos 2θ)/2 using MPFR's correctly rounded cos(2πx/u)
+// with directed rounding, at the given precision.
+AngleThreshold::Bounds* enclose_cos_squared(const Rational& degrees, mpfr_prec_t prec) {
+  // cos 2θ = cos(2π · x / u) with x = 2p, u = 360q for θ = p/q.
+  const mpz_class x = 2 * degrees.get_num();
+  const mpz_class u = 360 * degrees.get_den();
+  if (!u.fits_ulong_p())
+    throw std::invalid_argument("angle threshold has too large a denominator: " + degrees.get_str());
+  mpfr_t xf, lo, hi;
+  mpfr_init2(xf, std::max<mpfr_prec_t>(prec, mpz_sizeinbase(x.get_mpz_t(), 2) + 2));
+  mpfr_init2(lo, prec);
+  mpfr_init2(hi, prec);
+  mpfr_set_z(xf, x.get_mpz_t(), MPFR_RNDN);  // exact: precision suffices
+  mpfr_cosu(lo, xf, u.get_ui(), MPFR_RNDD);
+  mpfr_cosu(hi, xf, u.get_ui(), MPFR_RNDU);
+  auto* b = new AngleThreshold::Bounds;
+  mpfr_get_q(b->lo.get_mpq_t(), lo);
+  mpfr_get_q(b->hi.get_mpq_t(), hi);
+  b->lo = (1 + b->lo) / 2;
+  b->hi = (1 + b->hi) / 2;
+  mpfr_clears(xf, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  return b;
+}
+
+}  // namespace
+
+AngleThreshold::AngleThreshold(const Rational& degrees) : degrees_(degrees) {
+  degrees_.canonicalize();
+  if (degrees_ < 0 || degrees_ > 180)
+    throw std::invalid_argument("angle threshold must lie in [0, 180] degrees, got " + degrees_.get_str());
+  cos_sign_ = degrees_ < 90 ? 1 : (degrees_ == 90 ? 0 : -1);
+  rational_cos_squared_ = rational_cos_squared_of(degrees_, cos_squared_);
+  if (!rational_cos_squared_) first_bounds_.reset(enclose_cos_squared(degrees_, kFirstPrecision));
+}
+
+AngleThreshold::~AngleThreshold() = default;
+
+AngleThreshold::AngleThreshold(const AngleThreshold& other)
+    : degrees_(other.degrees_),
+      cos_sign_(other.cos_sign_),
+      rational_cos_squared_(other.rational_cos_squared_),
+      cos_squared_(other.cos_squared_),
+      first_bounds_(other.first_bounds_ ? new Bounds(*other.first_bounds_) : nullptr) {}
+
+AngleThreshold& AngleThreshold::operator=(const AngleThreshold& other) {
+  if (this != &other) {
+    AngleThreshold copy(other);
+    std::swap(degrees_, copy.degrees_);
+    std::swap(cos_sign_, copy.cos_sign_);
+    std::swap(rational_cos_squared_, copy.rational_cos_squared_);
+    std::swap(cos_squared_, copy.cos_squared_);
+    std::swap(first_bounds_, copy.first_bounds_);
+  }
+  return *this;
+}
+
+Comparison AngleThreshold::compare_with_cos_squared(const Rational& r) const {
+  if (rational_cos_squared_) return from_sign(cmp(r, cos_squared_));
+  // cos²θ is irrational, so r != cos²θ: refine until the enclosure excludes r.
+  if (r < first_bounds_->lo) return CGAL::SMALLER;
+  if (r > first_bounds_->hi) return CGAL::LARGER;
+  for (mpfr_prec_t prec = 2 * kFirstPrecision; prec <= kMaxPrecision; prec *= 2) {
+    std::unique_ptr<Bounds> b(enclose_cos_squared(degrees_, prec));
+    if (r < b->lo) return CGAL::SMALLER;
+    if (r > b->hi) return CGAL::LARGER;
+  }
+  throw std::logic_error("angle comparison undecided at 2^24 bits (threshold " + degrees_.get_str() + ")");
+}
+
+// cos(angle(u, v)) = d / sqrt(n) compared with cos θ; the angle compares the other way.
+Comparison compare_angle(const Vector3& u, const Vector3& v, const AngleThreshold& theta) {
+  const Rational d = dot(u, v);
+  const int sd = sgn(d);
+  const int sc = theta.cos_sign();
+  Comparison cos_cmp;  // cos(angle) vs cos θ
+  if (sd != sc) {
+    cos_cmp = from_sign(sd - sc);
+  } else if (sd == 0) {
+    cos_cmp = CGAL::EQUAL;
+  } else {
+    const Rational r = d * d / (squared_length(u) * squared_length(v));
+    const Comparison squares = theta.compare_with_cos_squared(r);
+    cos_cmp = sd > 0 ? squares : reversed(squares);
+  }
+  return reversed(cos_cmp);
+}
+
+Comparison compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u2, const Vector3& v2) {
+  const Rational d1 = dot(u1, v1), d2 = dot(u2, v2);
+  const int s1 = sgn(d1), s2 = sgn(d2);
+  Comparison cos_cmp;  // cos(angle1) vs cos(angle2)
+  if (s1 != s2) {
+    cos_cmp = from_sign(s1 - s2);
+  } else if (s1 == 0) {
+    cos_cmp = CGAL::EQUAL;
+  } else {
+    const Rational lhs = d1 * d1 * squared_length(u2) * squared_length(v2);
+    const Rational rhs = d2 * d2 * squared_length(u1) * squared_length(v1);
+    const Comparison squares = from_sign(cmp(lhs, rhs));
+    cos_cmp = s1 > 0 ? squares : reversed(squares);
+  }
+  return reversed(cos_cmp);
+}
+
+Comparison compare_dihedral_angle(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                                  const AngleThreshold& theta) {
+  const Vector3 ab = b - a;
+  return compare_angle(cross(ab, c - a), cross(ab, d - a), theta);
+}
+
+}  // namespace sdg

@@ -1,0 +1,56 @@
+// The surface description graph SDG(k): a Boost.Graph adjacency_list over the
+// canonical point indices. Each edge remembers the step that added it, its
+// feature classes (Step 3: ring, path) and a stable id in order of insertion.
+// Out-edges are kept in a std::set, so iteration is in vertex order (the
+// result never depends on insertion history) and parallel edges are impossible.
+#pragma once
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace sdg {
+
+enum Feature : unsigned { kNoFeature = 0, kRing = 1u << 0, kPath = 1u << 1 };
+
+struct EdgeInfo {
+  int step = 0;              // the step (1..7) that added the edge
+  unsigned features = 0;     // bit set of Feature
+  std::size_t id = 0;        // stable insertion id
+};
+
+using SdgGraph = boost::adjacency_list<boost::setS, boost::vecS, boost::undirectedS, boost::no_property, EdgeInfo>;
+using Vertex = SdgGraph::vertex_descriptor;
+using EdgeKey = std::pair<std::size_t, std::size_t>;  // (smaller, larger) canonical index
+
+inline EdgeKey edge_key(std::size_t a, std::size_t b) { return a < b ? EdgeKey{a, b} : EdgeKey{b, a}; }
+
+class Sdg {
+ public:
+  explicit Sdg(std::size_t vertex_count = 0) : graph_(vertex_count) {}
+
+  // Adds ab (a != b); false when it is already there.
+  bool add_edge(std::size_t a, std::size_t b, int step);
+  bool has_edge(std::size_t a, std::size_t b) const;
+  void remove_edge(std::size_t a, std::size_t b);
+
+  std::size_t vertex_count() const { return boost::num_vertices(graph_); }
+  std::size_t edge_count() const { return boost::num_edges(graph_); }
+  std::size_t degree(std::size_t v) const { return boost::out_degree(v, graph_); }
+  // Neighbours of v in increasing index order.
+  std::vector<std::size_t> neighbours(std::size_t v) const;
+  // Every edge as (smaller, larger), sorted.
+  std::vector<EdgeKey> edges() const;
+  const EdgeInfo& info(std::size_t a, std::size_t b) const;
+  EdgeInfo& info(std::size_t a, std::size_t b);
+
+  const SdgGraph& graph() const { return graph_; }
+
+ private:
+  SdgGraph graph_;
+  std::size_t next_id_ = 0;
+};
+
+}  // namespace sdg

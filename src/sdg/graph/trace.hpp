@@ -1,0 +1,44 @@
+// The Trace: every decision of every step, so that any result can be
+// explained ("which rule rejected this edge?"). A decision names its step,
+// the rule (or operation) that decided, the candidate (an edge or a face as
+// canonical point indices), the verdict, and the witness that rejected it
+// (a point, an edge or a face), with an optional note of numbers.
+// Written as JSON Lines with input-file point indices (docs/spec/trace.md).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace sdg {
+
+struct PointSet;
+
+struct Decision {
+  int step = 0;
+  std::string rule;
+  std::vector<std::size_t> candidate;
+  bool accepted = false;
+  std::string witness_kind;              // "", "point", "edge", "face", "cycle"
+  std::vector<std::size_t> witness;
+  std::string note;
+};
+
+class Trace {
+ public:
+  explicit Trace(bool enabled = false) : enabled_(enabled) {}
+  bool enabled() const { return enabled_; }
+  void record(Decision d) {
+    if (enabled_) decisions_.push_back(std::move(d));
+  }
+  const std::vector<Decision>& decisions() const { return decisions_; }
+
+  // One JSON object per line; candidate and witness indices are input indices.
+  void write_json_lines(const std::string& path, const PointSet& points) const;
+
+ private:
+  bool enabled_;
+  std::vector<Decision> decisions_;
+};
+
+}  // namespace sdg

@@ -1,0 +1,83 @@
+#include "sdg/io/decimal.hpp"
+
+#include <cctype>
+
+namespace sdg {
+namespace {
+
+bool all_digits(std::string_view s) {
+  for (char c : s)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  return true;
+}
+
+mpz_class power_of_ten(unsigned long e) {
+  mpz_class p;
+  mpz_ui_pow_ui(p.get_mpz_t(), 10, e);
+  return p;
+}
+
+}  // namespace
+
+std::optional<Rational> parse_decimal(std::string_view s) {
+  bool negative = false;
+  if (!s.empty() && (s[0] == '+' || s[0] == '-')) {
+    negative = s[0] == '-';
+    s.remove_prefix(1);
+  }
+  long exponent = 0;
+  const auto e_pos = s.find_first_of("eE");
+  if (e_pos != std::string_view::npos) {
+    std::string_view e = s.substr(e_pos + 1);
+    s = s.substr(0, e_pos);
+    bool e_negative = false;
+    if (!e.empty() && (e[0] == '+' || e[0] == '-')) {
+      e_negative = e[0] == '-';
+      e.remove_prefix(1);
+    }
+    if (e.empty() || !all_digits(e)) return std::nullopt;
+    while (e.size() > 1 && e[0] == '0') e.remove_prefix(1);
+    if (e.size() > 6) return std::nullopt;
+    exponent = std::stol(std::string(e));
+    if (exponent > kMaxDecimalExponent) return std::nullopt;
+    if (e_negative) exponent = -exponent;
+  }
+  const auto dot = s.find('.');
+  std::string_view int_part = s.substr(0, dot);
+  std::string_view frac_part = dot == std::string_view::npos ? std::string_view{} : s.substr(dot + 1);
+  if (int_part.empty() && frac_part.empty()) return std::nullopt;
+  if (!all_digits(int_part) || !all_digits(frac_part)) return std::nullopt;
+
+  std::string digits(int_part);
+  digits += frac_part;
+  while (digits.size() > 1 && digits[0] == '0') digits.erase(0, 1);
+  mpz_class mantissa(digits, 10);
+  if (negative) mantissa = -mantissa;
+  exponent -= static_cast<long>(frac_part.size());
+
+  Rational value;
+  if (exponent >= 0) {
+    value = Rational(mantissa * power_of_ten(static_cast<unsigned long>(exponent)));
+  } else {
+    value = Rational(mantissa, power_of_ten(static_cast<unsigned long>(-exponent)));
+    value.canonicalize();
+  }
+  return value;
+}
+
+std::string to_decimal(const Rational& value) {
+  mpz_class den = value.get_den();
+  unsigned long twos = mpz_remove(den.get_mpz_t(), den.get_mpz_t(), mpz_class(2).get_mpz_t());
+  unsigned long fives = mpz_remove(den.get_mpz_t(), den.get_mpz_t(), mpz_class(5).get_mpz_t());
+  if (den != 1) return value.get_str();
+  const unsigned long places = std::max(twos, fives);
+  const mpz_class scaled = value.get_num() * power_of_ten(places) / value.get_den();  // exact
+  std::string digits = mpz_class(abs(scaled)).get_str();
+  if (places > 0) {
+    if (digits.size() <= places) digits.insert(0, places - digits.size() + 1, '0');
+    digits.insert(digits.size() - places, ".");
+  }
+  return (sgn(scaled) < 0 ? "-" : "") + digits;
+}
+
+}  // namespace sdg

@@ -1,0 +1,33 @@
+// What a reader returns: vertices in file order (exact), and faces as vertex
+// index lists (empty for point formats). Readers check syntax and index
+// ranges; what the faces mean is for the checker (verify/) to judge.
+#pragma once
+
+#include "sdg/exact/rational.hpp"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace sdg {
+
+struct RawMesh {
+  std::vector<Point3> vertices;
+  std::vector<std::vector<std::size_t>> faces;
+};
+
+// Reads .xyz, .ply (ascii, binary little/big endian), .off or .obj, chosen by
+// the file name's extension (case-insensitive). Throws InputError.
+RawMesh read_mesh_file(const std::string& path);
+
+// The per-format readers, for callers that know the format. `name` is used in
+// error messages only; `bytes` is the whole file.
+RawMesh read_xyz(const std::string& name, const std::string& bytes);
+RawMesh read_ply(const std::string& name, const std::string& bytes);
+RawMesh read_off(const std::string& name, const std::string& bytes);
+RawMesh read_obj(const std::string& name, const std::string& bytes);
+
+// The whole file as bytes; throws InputError when it cannot be read.
+std::string read_file_bytes(const std::string& path);
+
+}  // namespace sdg

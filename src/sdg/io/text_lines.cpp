@@ -1,0 +1,50 @@
+#include "sdg/io/text_lines.hpp"
+
+#include "sdg/io/decimal.hpp"
+
+#include <cctype>
+
+namespace sdg {
+
+bool TextLines::next() {
+  while (pos_ < bytes_.size()) {
+    std::size_t end = bytes_.find('\n', pos_);
+    if (end == std::string::npos) end = bytes_.size();
+    std::string_view line(bytes_.data() + pos_, end - pos_);
+    pos_ = end + 1;
+    ++line_;
+    if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    tokens_.clear();
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+      std::size_t j = i;
+      while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
+      if (j > i) tokens_.push_back(line.substr(i, j - i));
+      i = j;
+    }
+    if (!tokens_.empty()) return true;
+  }
+  tokens_.clear();
+  return false;
+}
+
+Rational TextLines::number(std::size_t k) const {
+  const auto value = parse_decimal(tokens_.at(k));
+  if (!value) throw error("not a finite decimal number: '" + std::string(tokens_.at(k)) + "'");
+  return *value;
+}
+
+std::size_t TextLines::count(std::size_t k) const {
+  const std::string_view t = tokens_.at(k);
+  if (t.empty() || t.size() > 18) throw error("not a valid count or index: '" + std::string(t) + "'");
+  std::size_t n = 0;
+  for (char c : t) {
+    if (!std::isdigit(static_cast<unsigned char>(c)))
+      throw error("not a valid count or index: '" + std::string(t) + "'");
+    n = n * 10 + static_cast<std::size_t>(c - '0');
+  }
+  return n;
+}
+
+}  // namespace sdg

@@ -1,0 +1,130 @@
+#include "sdg/params.hpp"
+
+#include "sdg/io/decimal.hpp"
+#include "sdg/io/raw_mesh.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace sdg {
+
+const std::vector<ParamDescriptor>& param_descriptors() {
+  static const std::vector<ParamDescriptor> table = {
+      {"leaf_srch_len_factmax", "factor", "provisional", "Step 2", 0, 1000, true, &Params::leaf_srch_len_factmax},
+      {"leaf_search_cone_angle", "deg", "paper", "Step 2", 0, 180, true, &Params::leaf_search_cone_angle},
+      {"edge_overlay_anglemin", "deg", "paper", "Rule 1", 0, 90, false, &Params::edge_overlay_anglemin},
+      {"thin_triangle_anglemin", "deg", "paper", "Rule 2", 0, 90, false, &Params::thin_triangle_anglemin},
+      {"ring_classifier_anglemin", "deg", "paper", "Definition 1", 0, 180, false, &Params::ring_classifier_anglemin},
+      {"ring_classifier_percentagemax", "percent", "provisional", "Definition 1", 0, 100, false,
+       &Params::ring_classifier_percentagemax},
+      {"path_classifier_anglemin", "deg", "paper", "Definition 2", 0, 180, false, &Params::path_classifier_anglemin},
+      {"clustering_factormax", "factor", "provisional", "Rule 3", 0, 1000, true, &Params::clustering_factormax},
+      {"almost_perpendicular_classifier_anglemin", "deg", "paper", "Definition 3", 0, 90, false,
+       &Params::almost_perpendicular_classifier_anglemin},
+      {"path_conn_factormax", "factor", "provisional", "Rule 5", 0, 1000, true, &Params::path_conn_factormax},
+      {"almost_parallel_classifier_anglemax", "deg", "paper", "Definition 4", 0, 90, false,
+       &Params::almost_parallel_classifier_anglemax},
+      {"quadri_edge_anglemin", "deg", "provisional", "Rule 6", 0, 180, false, &Params::quadri_edge_anglemin},
+      {"search_space_anglemin", "deg", "paper", "Rule 7", 0, 90, false, &Params::search_space_anglemin},
+      {"overlay_anglemin", "deg", "paper", "Rule 11", 0, 90, false, &Params::overlay_anglemin},
+      {"facepair_anglemin", "deg", "paper", "Rule 12", 0, 180, false, &Params::facepair_anglemin},
+      {"edgepair_anglemax", "deg", "paper", "Rule 13", 0, 180, false, &Params::edgepair_anglemax},
+  };
+  return table;
+}
+
+void set_param(Params& params, const std::string& name, const std::string& value_text) {
+  for (const ParamDescriptor& d : param_descriptors()) {
+    if (name != d.name) continue;
+    const auto value = parse_decimal(value_text);
+    if (!value) throw std::invalid_argument("parameter " + name + ": not a finite decimal number: '" + value_text + "'");
+    const bool below = d.minimum_exclusive ? *value <= d.minimum : *value < d.minimum;
+    if (below || *value > d.maximum)
+      throw std::invalid_argument("parameter " + name + " = " + value_text + " is out of range " +
+                                  (d.minimum_exclusive ? "(" : "[") + to_decimal(d.minimum) + ", " +
+                                  to_decimal(d.maximum) + "] " + d.unit);
+    params.*d.member = *value;
+    return;
+  }
+  throw std::invalid_argument("unknown parameter '" + name + "' (see `sdg params`)");
+}
+
+void set_param_assignment(Params& params, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos) throw std::invalid_argument("expected name=value, got '" + assignment + "'");
+  set_param(params, assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+namespace {
+
+// A SAX handler that keeps the source text of numbers, so that 0.1 stays 1/10.
+class FlatObjectReader : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  std::vector<std::pair<std::string, std::string>> entries;
+  std::string error;
+
+  bool start_object(std::size_t) override { return ++depth_ == 1 || fail("nested objects are not allowed"); }
+  bool end_object() override { --depth_; return true; }
+  bool key(string_t& k) override { key_ = k; return true; }
+  bool number_integer(number_integer_t v) override { return value(std::to_string(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return value(std::to_string(v)); }
+  bool number_float(number_float_t, const string_t& s) override { return value(s); }
+  bool string(string_t& s) override { return value(s); }
+  bool null() override { return fail("null value"); }
+  bool boolean(bool) override { return fail("boolean value"); }
+  bool binary(binary_t&) override { return fail("binary value"); }
+  bool start_array(std::size_t) override { return fail("arrays are not allowed"); }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) override {
+    return fail("JSON syntax error at byte " + std::to_string(position) + ": " + e.what());
+  }
+
+ private:
+  bool value(const std::string& text) {
+    if (depth_ != 1) return fail("expected one JSON object of name: value pairs");
+    entries.emplace_back(key_, text);
+    return true;
+  }
+  bool fail(const std::string& why) {
+    if (error.empty()) error = why;
+    return false;
+  }
+  int depth_ = 0;
+  std::string key_;
+};
+
+}  // namespace
+
+void set_params_from_json_file(Params& params, const std::string& path) {
+  std::string bytes;
+  try {
+    bytes = read_file_bytes(path);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(e.what());
+  }
+  FlatObjectReader reader;
+  if (!nlohmann::json::sax_parse(bytes, &reader) || !reader.error.empty())
+    throw std::invalid_argument(path + ": " + (reader.error.empty() ? "invalid JSON" : reader.error));
+  for (const auto& [name, text] : reader.entries) {
+    try {
+      set_param(params, name, text);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(path + ": " + e.what());
+    }
+  }
+}
+
+std::string params_table(const Params& params) {
+  std::ostringstream out;
+  out << std::left << std::setw(42) << "name" << std::setw(10) << "value" << std::setw(9) << "unit"
+      << std::setw(13) << "source" << "used by\n";
+  for (const ParamDescriptor& d : param_descriptors())
+    out << std::setw(42) << d.name << std::setw(10) << to_decimal(params.*d.member) << std::setw(9) << d.unit
+        << std::setw(13) << d.source << d.used_by << '\n';
+  return out.str();
+}
+
+}  // namespace sdg

@@ -1,0 +1,64 @@
+// Every parameter of the paper, under the paper's name, with its unit and
+// default. Angles are exact rational degrees, factors exact rationals.
+// Values the paper gives are marked "paper"; the others are provisional
+// choices (docs/spec/parameters.md) until the calibration of issue 9.
+#pragma once
+
+#include "sdg/exact/rational.hpp"
+
+#include <string>
+#include <vector>
+
+namespace sdg {
+
+struct Params {
+  // Step 2
+  Rational leaf_srch_len_factmax{2};              // provisional
+  Rational leaf_search_cone_angle{90};            // paper: "search angle of 90 degrees" (full opening)
+  // Rules 1, 2
+  Rational edge_overlay_anglemin{25};             // paper
+  Rational thin_triangle_anglemin{10};            // paper
+  // Step 3: Definitions 1, 2
+  Rational ring_classifier_anglemin{135};         // paper
+  Rational ring_classifier_percentagemax{20};     // provisional
+  Rational path_classifier_anglemin{170};         // paper
+  // Step 4: Rules 3, 4, Definition 3
+  Rational clustering_factormax{3};               // provisional
+  Rational almost_perpendicular_classifier_anglemin{60};  // paper
+  // Step 5: Rule 5
+  Rational path_conn_factormax{2};                // provisional
+  // Step 6: Definition 4, Rules 6, 7
+  Rational almost_parallel_classifier_anglemax{30};       // paper
+  Rational quadri_edge_anglemin{20};              // provisional
+  Rational search_space_anglemin{45};             // paper
+  // Step 7: Rules 11, 12, 13
+  Rational overlay_anglemin{45};                  // paper
+  Rational facepair_anglemin{60};                 // paper
+  Rational edgepair_anglemax{120};                // paper
+};
+
+struct ParamDescriptor {
+  const char* name;
+  const char* unit;          // "deg", "factor" or "percent"
+  const char* source;        // "paper" or "provisional"
+  const char* used_by;       // the Step/Rule/Definition that reads it
+  Rational minimum, maximum; // inclusive range of valid values
+  bool minimum_exclusive;    // true: value must be > minimum
+  Rational Params::*member;
+};
+
+const std::vector<ParamDescriptor>& param_descriptors();
+
+// Sets one parameter from its decimal text. Throws std::invalid_argument with
+// a clear message for an unknown name, a non-number or an out-of-range value.
+void set_param(Params& params, const std::string& name, const std::string& value_text);
+// "name=value".
+void set_param_assignment(Params& params, const std::string& assignment);
+// A JSON object {"name": value, ...}; values may be numbers or strings and are
+// read from their text exactly. Throws std::invalid_argument naming the file.
+void set_params_from_json_file(Params& params, const std::string& path);
+
+// The table printed by `sdg params`.
+std::string params_table(const Params& params);
+
+}  // namespace sdg

@@ -1,0 +1,88 @@
+#include "sdg/steps/step1_emst.hpp"
+
+#include "sdg/spatial/delaunay_edges.hpp"
+#include "sdg/spatial/edge_length_order.hpp"
+
+#include <numeric>
+
+namespace sdg {
+namespace {
+
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), std::size_t{0}); }
+  std::size_t find(std::size_t v) {
+    while (parent_[v] != v) v = parent_[v] = parent_[parent_[v]];
+    return v;
+  }
+  bool unite(std::size_t a, std::size_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return false;
+    parent_[std::max(a, b)] = std::min(a, b);
+    return true;
+  }
+
+ private:
+  std::vector<std::size_t> parent_;
+};
+
+void record(Trace& trace, const EdgeKey& e, bool accepted) {
+  Decision d;
+  d.step = 1;
+  d.rule = "emst";
+  d.candidate = {e.first, e.second};
+  d.accepted = accepted;
+  if (!accepted) d.witness_kind = "cycle";
+  trace.record(std::move(d));
+}
+
+}  // namespace
+
+Sdg step1_emst(const Context& context, Trace& trace) {
+  if (context.brute) return step1_emst_brute(context, trace);
+  const auto& points = context.points.points;
+  std::vector<EdgeKey> candidates = delaunay_edges(points);
+  sort_by_length(points, candidates);
+  Sdg tree(points.size());
+  DisjointSets components(points.size());
+  for (const EdgeKey& e : candidates) {
+    const bool joins = components.unite(e.first, e.second);
+    if (joins) tree.add_edge(e.first, e.second, 1);
+    record(trace, e, joins);
+    if (tree.edge_count() + 1 == points.size()) break;
+  }
+  return tree;
+}
+
+Sdg step1_emst_brute(const Context& context, Trace& trace) {
+  const auto& points = context.points.points;
+  const std::size_t n = points.size();
+  Sdg tree(n);
+  if (n == 0) return tree;
+  std::vector<bool> in_tree(n, false);
+  std::vector<EdgeKey> best(n);          // cheapest known edge from the tree to v
+  std::vector<bool> has_best(n, false);
+  std::size_t current = 0;
+  in_tree[0] = true;
+  for (std::size_t added = 1; added < n; ++added) {
+    for (std::size_t v = 0; v < n; ++v) {
+      if (in_tree[v]) continue;
+      const EdgeKey e = edge_key(current, v);
+      if (!has_best[v] || shorter_edge(points, e, best[v])) {
+        best[v] = e;
+        has_best[v] = true;
+      }
+    }
+    std::size_t next = n;
+    for (std::size_t v = 0; v < n; ++v)
+      if (!in_tree[v] && (next == n || shorter_edge(points, best[v], best[next]))) next = v;
+    tree.add_edge(best[next].first, best[next].second, 1);
+    record(trace, best[next], true);
+    in_tree[next] = true;
+    current = next;
+  }
+  return tree;
+}
+
+}  // namespace sdg
