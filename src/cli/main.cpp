@@ -21,8 +21,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int status = app.exit(e);
-    return status == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "sdg: error: " << e.what() << " (see sdg --help)\n";
+    return 2;
   }
   try {
     for (const auto& [sub, run] : runners)

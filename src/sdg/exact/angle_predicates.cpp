@@ -48,27 +48,34 @@ struct AngleThreshold::Bounds {
 
 namespace {
 
-// Encloses cos²θ = (1 + cos 2θ)/2 using MPFR's correctly rounded cos(2πx/u)
-// with directed rounding, at the given precision.
+// Encloses cos²θ for θ = p/q degrees at the given precision: θ in radians is
+// enclosed with directed rounding (p/q and π bounded below and above), cos is
+// decreasing on [0, π] so its bounds come from the opposite ends, and the
+// square of the enclosure is taken exactly in rationals.
 AngleThreshold::Bounds* enclose_cos_squared(const Rational& degrees, mpfr_prec_t prec) {
-  // cos 2θ = cos(2π · x / u) with x = 2p, u = 360q for θ = p/q.
-  const mpz_class x = 2 * degrees.get_num();
-  const mpz_class u = 360 * degrees.get_den();
-  if (!u.fits_ulong_p())
-    throw std::invalid_argument("angle threshold has too large a denominator: " + degrees.get_str());
-  mpfr_t xf, lo, hi;
-  mpfr_init2(xf, std::max<mpfr_prec_t>(prec, mpz_sizeinbase(x.get_mpz_t(), 2) + 2));
-  mpfr_init2(lo, prec);
-  mpfr_init2(hi, prec);
-  mpfr_set_z(xf, x.get_mpz_t(), MPFR_RNDN);  // exact: precision suffices
-  mpfr_cosu(lo, xf, u.get_ui(), MPFR_RNDD);
-  mpfr_cosu(hi, xf, u.get_ui(), MPFR_RNDU);
+  mpfr_t lo, hi, pi;
+  mpfr_inits2(prec + 16, lo, hi, pi, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_q(lo, degrees.get_mpq_t(), MPFR_RNDD);
+  mpfr_set_q(hi, degrees.get_mpq_t(), MPFR_RNDU);
+  mpfr_const_pi(pi, MPFR_RNDD);
+  mpfr_mul(lo, lo, pi, MPFR_RNDD);
+  mpfr_const_pi(pi, MPFR_RNDU);
+  mpfr_mul(hi, hi, pi, MPFR_RNDU);
+  mpfr_div_ui(lo, lo, 180, MPFR_RNDD);  // θ_lo <= θ in radians
+  mpfr_div_ui(hi, hi, 180, MPFR_RNDU);  // θ_hi >= θ
+  mpfr_const_pi(pi, MPFR_RNDU);
+  if (mpfr_cmp(hi, pi) > 0) mpfr_set(hi, pi, MPFR_RNDU);
+  if (mpfr_sgn(lo) < 0) mpfr_set_zero(lo, 1);
+  mpfr_cos(pi, lo, MPFR_RNDU);  // cos θ <= cos θ_lo
+  mpfr_cos(lo, hi, MPFR_RNDD);  // cos θ >= cos θ_hi
+  Rational cos_lo, cos_hi;
+  mpfr_get_q(cos_lo.get_mpq_t(), lo);
+  mpfr_get_q(cos_hi.get_mpq_t(), pi);
+  mpfr_clears(lo, hi, pi, static_cast<mpfr_ptr>(nullptr));
   auto* b = new AngleThreshold::Bounds;
-  mpfr_get_q(b->lo.get_mpq_t(), lo);
-  mpfr_get_q(b->hi.get_mpq_t(), hi);
-  b->lo = (1 + b->lo) / 2;
-  b->hi = (1 + b->hi) / 2;
-  mpfr_clears(xf, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  const Rational sq_lo = cos_lo * cos_lo, sq_hi = cos_hi * cos_hi;
+  b->hi = std::max(sq_lo, sq_hi);
+  b->lo = sgn(cos_lo) == sgn(cos_hi) ? std::min(sq_lo, sq_hi) : Rational(0);
   return b;
 }
 

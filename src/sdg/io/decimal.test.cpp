@@ -1,0 +1,37 @@
+#include "sdg/io/decimal.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace sdg;
+
+TEST_CASE("decimal text is parsed exactly", "[io]") {
+  CHECK(*parse_decimal("0.1") == Rational(1, 10));
+  CHECK(*parse_decimal("-.5") == Rational(-1, 2));
+  CHECK(*parse_decimal("+5.") == Rational(5));
+  CHECK(*parse_decimal("1e-3") == Rational(1, 1000));
+  CHECK(*parse_decimal("1E+2") == Rational(100));
+  CHECK(*parse_decimal("007.2500") == Rational(29, 4));
+  CHECK(*parse_decimal("-0") == Rational(0));
+  mpz_class big;
+  mpz_ui_pow_ui(big.get_mpz_t(), 10, 300);
+  CHECK(*parse_decimal("1e300") == Rational(big));
+  CHECK(*parse_decimal("1e-300") == Rational(mpz_class(1), big));
+}
+
+TEST_CASE("anything that is not a finite decimal is rejected", "[io]") {
+  for (const char* bad : {"", ".", "+", "e5", "1e", "1e+", "nan", "NaN", "inf", "-Infinity", "0x1p3", "1.2.3", "--1",
+                          "1,5", "1e100001", "1e9999999", " 1", "1 "})
+    CHECK_FALSE(parse_decimal(bad).has_value());
+  CHECK(parse_decimal("1e100000").has_value());
+}
+
+TEST_CASE("rationals with denominators 2^a 5^b print as exact decimals", "[io]") {
+  CHECK(to_decimal(Rational(1, 10)) == "0.1");
+  CHECK(to_decimal(Rational(-1, 2000)) == "-0.0005");
+  CHECK(to_decimal(Rational(123)) == "123");
+  CHECK(to_decimal(Rational(0)) == "0");
+  CHECK(to_decimal(Rational(1, 3)) == "1/3");
+  CHECK(to_decimal(Rational(0.1)) == "0.1000000000000000055511151231257827021181583404541015625");
+  for (const char* text : {"3.14159", "-2.5e-7", "6.0e5", "0.000123"})
+    CHECK(*parse_decimal(to_decimal(*parse_decimal(text))) == *parse_decimal(text));
+}

@@ -1,0 +1,50 @@
+#include "sdg/params.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+
+using namespace sdg;
+
+TEST_CASE("parameters carry the paper's names and defaults", "[params]") {
+  const Params p;
+  CHECK(p.edge_overlay_anglemin == 25);
+  CHECK(p.thin_triangle_anglemin == 10);
+  CHECK(p.ring_classifier_anglemin == 135);
+  CHECK(p.path_classifier_anglemin == 170);
+  CHECK(p.almost_perpendicular_classifier_anglemin == 60);
+  CHECK(p.almost_parallel_classifier_anglemax == 30);
+  CHECK(p.search_space_anglemin == 45);
+  CHECK(p.overlay_anglemin == 45);
+  CHECK(p.facepair_anglemin == 60);
+  CHECK(p.edgepair_anglemax == 120);
+  CHECK(param_descriptors().size() == 16);
+  CHECK(params_table(p).find("edge_overlay_anglemin") != std::string::npos);
+}
+
+TEST_CASE("set_param is exact and validates", "[params]") {
+  Params p;
+  set_param_assignment(p, "clustering_factormax=2.1");
+  CHECK(p.clustering_factormax == Rational(21, 10));
+  CHECK_THROWS_WITH(set_param(p, "nope", "1"), Catch::Contains("unknown parameter 'nope'"));
+  CHECK_THROWS_WITH(set_param(p, "edgepair_anglemax", "181"), Catch::Contains("out of range"));
+  CHECK_THROWS_WITH(set_param(p, "clustering_factormax", "0"), Catch::Contains("out of range"));
+  CHECK_THROWS_WITH(set_param(p, "clustering_factormax", "abc"), Catch::Contains("not a finite decimal"));
+  CHECK_THROWS_WITH(set_param_assignment(p, "clustering_factormax"), Catch::Contains("expected name=value"));
+}
+
+TEST_CASE("a JSON parameter file keeps the exact text of numbers", "[params]") {
+  const std::string path = "params_test_tmp.json";
+  std::ofstream(path) << R"({"facepair_anglemin": 59.1, "path_conn_factormax": "1.25", "edgepair_anglemax": 180})";
+  Params p;
+  set_params_from_json_file(p, path);
+  CHECK(p.facepair_anglemin == Rational(591, 10));
+  CHECK(p.path_conn_factormax == Rational(5, 4));
+  CHECK(p.edgepair_anglemax == 180);
+  std::ofstream(path) << R"({"facepair_anglemin": {"x": 1}})";
+  CHECK_THROWS_WITH(set_params_from_json_file(p, path), Catch::Contains("nested objects"));
+  std::ofstream(path) << R"({"facepair_anglemin": 1)";
+  CHECK_THROWS_AS(set_params_from_json_file(p, path), std::invalid_argument);
+  std::remove(path.c_str());
+}

@@ -1,0 +1,14 @@
+# Tools built with the project: the point sampler (demo, tests, benchmarks)
+# and the Step 1 benchmark driver.
+add_executable(sdg_sample examples/sample_points.cpp)
+target_link_libraries(sdg_sample PRIVATE CLI11::CLI11)
+set_target_properties(sdg_sample PROPERTIES OUTPUT_NAME sdg-sample RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_executable(sdg_bench_step1 bench/step1_bench.cpp)
+target_link_libraries(sdg_bench_step1 PRIVATE sdg_core)
+set_target_properties(sdg_bench_step1 PROPERTIES OUTPUT_NAME sdg-bench-step1 RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# End-to-end tests of the command line: bad input, atomic output, order invariance.
+add_test(NAME "cli: bad input and invariance" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
+         $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
+set_tests_properties("cli: bad input and invariance" PROPERTIES LABELS cli)
