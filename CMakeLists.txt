@@ -25,7 +25,8 @@ find_package(rapidcheck REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 
-include(CTest)
+# CGAL declares BUILD_TESTING OFF by default; our tests are always built.
+enable_testing()
 include(Catch)
 
 add_subdirectory(src)
