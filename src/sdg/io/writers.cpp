@@ -3,6 +3,7 @@
 #include "sdg/io/atomic_file.hpp"
 #include "sdg/io/decimal.hpp"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -33,6 +34,7 @@ void write_ply_vertex_header(std::ostream& out, const PointSet& points) {
 }  // namespace
 
 std::string edge_group(const EdgeInfo& info) {
+  if ((info.features & kRing) && (info.features & kPath)) return "ring_path";
   if (info.features & kRing) return "ring";
   if (info.features & kPath) return "path";
   return "step" + std::to_string(info.step);
@@ -56,12 +58,15 @@ void write_graph(const std::string& path, const PointSet& points, const Sdg& gra
       out << "v ";
       write_vertex_coordinates(out, input_point(points, i));
     }
+    // Each group lists its edges by input indices, smaller first, in increasing order.
     std::map<std::string, std::vector<EdgeKey>> groups;
-    for (const auto& e : edges) groups[edge_group(graph.info(e.first, e.second))].push_back(e);
-    for (const auto& [name, group] : groups) {
+    for (const auto& e : edges)
+      groups[edge_group(graph.info(e.first, e.second))].push_back(
+          edge_key(points.input_index[e.first], points.input_index[e.second]));
+    for (auto& [name, group] : groups) {
+      std::sort(group.begin(), group.end());
       out << "g " << name << '\n';
-      for (const auto& [a, b] : group)
-        out << "l " << points.input_index[a] + 1 << ' ' << points.input_index[b] + 1 << '\n';
+      for (const auto& [a, b] : group) out << "l " << a + 1 << ' ' << b + 1 << '\n';
     }
   });
 }
