@@ -1,8 +1,25 @@
 # sdg_verify: the independent mesh checker (issue 6). Shares only the readers with sdg_core.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+
 file(GLOB SDG_VERIFY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER SDG_VERIFY_SOURCES EXCLUDE REGEX "\\.test\\.cpp$")
-if(SDG_VERIFY_SOURCES)
-  add_library(sdg_verify STATIC ${SDG_VERIFY_SOURCES})
-else()
-  add_library(sdg_verify INTERFACE)
-endif()
+add_library(sdg_verify STATIC ${SDG_VERIFY_SOURCES})
+target_include_directories(sdg_verify PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(sdg_verify PRIVATE -Wall -Wextra)
+target_link_libraries(sdg_verify
+  PUBLIC sdg_core nlohmann_json::nlohmann_json
+  PRIVATE CGAL::CGAL ${MPFR_LIBRARY} OpenSSL::Crypto)
+
+# Tests: hand-made bad and good meshes, exact predicates, a RapidCheck property.
+file(GLOB SDG_VERIFY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp)
+add_executable(sdg_verify_tests ${SDG_VERIFY_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp)
+target_compile_options(sdg_verify_tests PRIVATE -Wall -Wextra)
+target_link_libraries(sdg_verify_tests PRIVATE sdg_verify Catch2::Catch2 rapidcheck)
+target_compile_definitions(sdg_verify_tests PRIVATE SDG_VERIFY_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
+catch_discover_tests(sdg_verify_tests TEST_PREFIX "verify: " PROPERTIES LABELS verify)
+
+# tools/afsr: CGAL Advancing Front reconstruction of a point set, to certify another tool's output.
+add_executable(sdg_afsr ${PROJECT_SOURCE_DIR}/tools/afsr/afsr_main.cpp)
+target_compile_options(sdg_afsr PRIVATE -Wall -Wextra)
+target_link_libraries(sdg_afsr PRIVATE sdg_core CGAL::CGAL)
+set_target_properties(sdg_afsr PROPERTIES OUTPUT_NAME sdg-afsr RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   auto remember = [&](sdg::cli::Runner r) { runners[app.get_subcommands({}).back()] = std::move(r); };
   remember(sdg::cli::add_reconstruct_command(app));
   remember(sdg::cli::add_params_command(app));
+  remember(sdg::cli::add_verify_command(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

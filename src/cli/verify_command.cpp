@@ -1,0 +1,56 @@
+// `sdg verify MESH [--points IN] [--json OUT] [--bounds k=v]... [--brute]
+//  [--max-witnesses N]`: certify a triangle mesh (issue 6, verify/).
+// Exit status: 0 valid, 1 invalid, 2 unreadable input or bad usage.
+#include "cli/commands.hpp"
+
+#include "sdg/io/atomic_file.hpp"
+#include "verify/certify.hpp"
+
+#include <iostream>
+#include <optional>
+
+namespace sdg::cli {
+namespace {
+
+struct VerifyOptions {
+  std::string mesh, points, json;
+  std::vector<std::string> bounds;
+  bool brute = false;
+  std::size_t max_witnesses = 20;
+};
+
+int run_verify(const VerifyOptions& o) {
+  verify::CheckOptions options;
+  for (const std::string& b : o.bounds) verify::set_bound(options.bounds, b);
+  options.brute_force = o.brute;
+  options.max_witnesses = o.max_witnesses;
+  const std::optional<std::string> points = o.points.empty() ? std::nullopt : std::optional<std::string>(o.points);
+  const verify::Certificate certificate = verify::certify_files(o.mesh, points, options);
+  const nlohmann::json json = verify::to_json(certificate);
+  if (o.json == "-") {
+    std::cout << json.dump(2) << '\n';
+  } else if (!o.json.empty()) {
+    write_file_atomically(o.json, [&](std::ostream& out) { out << json.dump(2) << '\n'; });
+  } else {
+    std::cout << verify::summary(certificate);
+  }
+  return certificate.valid ? 0 : 1;
+}
+
+}  // namespace
+
+Runner add_verify_command(CLI::App& app) {
+  auto* sub = app.add_subcommand("verify", "Certify a triangle mesh exactly (exit 0 valid, 1 invalid)");
+  auto o = std::make_shared<VerifyOptions>();
+  sub->add_option("mesh", o->mesh, "Mesh: .off, .ply or .obj")->required();
+  sub->add_option("--points", o->points, "Input points: check interpolation and Rule 11");
+  sub->add_option("--json", o->json, "Write the certificate as JSON to OUT ('-': stdout)");
+  sub->add_option("--bounds", o->bounds,
+                  "name=value in degrees: facepair_anglemin (60), thin_triangle_anglemin (10), "
+                  "overlay_anglemin (45)");
+  sub->add_flag("--brute", o->brute, "All-pairs search for Rules 10 and 11 (slow; for tests)");
+  sub->add_option("--max-witnesses", o->max_witnesses, "Witnesses kept per check (default 20)");
+  return [o] { return run_verify(*o); };
+}
+
+}  // namespace sdg::cli

@@ -1,0 +1,51 @@
+// Exact comparison of the angle between two vectors with a threshold given in
+// degrees (the checker's own predicate, independent of src/sdg/exact).
+//
+// Used by Rule 12 (dihedral angle below facepair_anglemin), the thin-triangle
+// bound (Rule 2's angle thin_triangle_anglemin) and Rule 11 (overlay_anglemin).
+// For u, v non-zero with d = u·v, N = |u|²|v|², cos(angle) = d/√N, and
+//   angle < θ  ⇔  cos(angle) > cos θ,
+// decided by the signs of d and cos θ and, when they agree, by d²/N ⋚ cos²θ.
+// cos²θ = (1 + cos 2θ)/2 is rational exactly when 2θ ≡ 0, 60, 90, 120, 180,
+// 240, 270, 300 (mod 360) (Niven); otherwise it is irrational and is bounded by
+// an MPFR interval (mpfr_cosu with directed rounding, converted to rationals
+// exactly) whose precision doubles until the rational d²/N falls outside it,
+// which always happens since a rational never equals an irrational number.
+#pragma once
+
+#include "sdg/exact/rational.hpp"
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace sdg::verify {
+
+class AngleThreshold {
+ public:
+  // degrees in [0, 180]; throws std::invalid_argument otherwise.
+  explicit AngleThreshold(const Rational& degrees);
+
+  // sign(angle(u, v) − θ): −1 below, 0 equal, +1 above. u, v non-zero.
+  int compare(const Vector3& u, const Vector3& v) const;
+
+  const Rational& degrees() const { return degrees_; }
+  bool has_rational_squared_cosine() const { return exact_squared_cosine_.has_value(); }
+
+  // sign(x − cos²θ) for a rational x, exact.
+  int compare_with_squared_cosine(const Rational& x) const;
+
+ private:
+  Rational degrees_;
+  int cosine_sign_;                                  // sign of cos θ
+  std::optional<Rational> exact_squared_cosine_;     // when cos²θ is rational
+  mutable std::vector<std::pair<Rational, Rational>> enclosures_;  // [lo, hi] of cos²θ, tightening
+};
+
+// sign(angle(u1, v1) − angle(u2, v2)), exact; all vectors non-zero.
+int compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u2, const Vector3& v2);
+
+// The angle in degrees as a double, for reports only (never for a decision).
+double approximate_degrees(const Vector3& u, const Vector3& v);
+
+}  // namespace sdg::verify

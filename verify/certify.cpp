@@ -1,0 +1,46 @@
+// Runs the checks in the certificate's fixed order (docs/spec/certificate.md).
+#include "certify.hpp"
+
+#include "checks.hpp"
+#include "triangle_mesh.hpp"
+
+namespace sdg::verify {
+
+Certificate certify(const RawMesh& mesh, const std::vector<Point3>* points, const CheckOptions& options) {
+  Certificate c;
+  c.bounds = options.bounds;
+  c.brute_force = options.brute_force;
+  c.mesh_vertices = mesh.vertices.size();
+  c.mesh_faces = mesh.faces.size();
+  const TriangleMesh m = build_triangle_mesh(mesh, options, c.violations);
+  check_coincident_vertices(m, options, c.violations);
+  check_manifold(m, options, c.violations);
+  check_intersections(m, options, c.violations);
+  c.smallest_dihedral = check_dihedral_angles(m, options, c.violations);
+  check_thin_triangles(m, options, c.violations);
+  if (points) {
+    check_overlaying_faces(m, *points, options, c.violations);
+    c.interpolation = check_interpolation(m, *points, options, c.violations);
+  }
+  c.topology = compute_topology(m);
+  c.valid = c.violations.empty();
+  return c;
+}
+
+Certificate certify_files(const std::string& mesh_path, const std::optional<std::string>& points_path,
+                          const CheckOptions& options) {
+  const std::string mesh_bytes = read_file_bytes(mesh_path);
+  const RawMesh mesh = read_mesh_file(mesh_path);
+  std::optional<RawMesh> points;
+  std::string points_sha;
+  if (points_path) {
+    points_sha = sha256_hex(read_file_bytes(*points_path));
+    points = read_mesh_file(*points_path);
+  }
+  Certificate c = certify(mesh, points ? &points->vertices : nullptr, options);
+  c.mesh_sha256 = sha256_hex(mesh_bytes);
+  c.input_sha256 = points_sha;
+  return c;
+}
+
+}  // namespace sdg::verify
