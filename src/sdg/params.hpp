@@ -14,7 +14,7 @@ namespace sdg {
 struct Params {
   // Step 2
   Rational leaf_srch_len_factmax{2};              // provisional
-  Rational leaf_search_cone_angle{90};            // paper: "search angle of 90 degrees" (full opening)
+  Rational leaf_search_cone_angle{90};            // paper: "search angle of 90 degrees"; the FULL opening (half-angle 45°), docs/spec/step2.md
   // Rules 1, 2
   Rational edge_overlay_anglemin{25};             // paper
   Rational thin_triangle_anglemin{10};            // paper

@@ -1,6 +1,8 @@
 #include "sdg/pipeline.hpp"
 
 #include "sdg/steps/step1_emst.hpp"
+#include "sdg/steps/step2_leaf_extension.hpp"
+#include "sdg/steps/step3_features.hpp"
 
 #include <chrono>
 #include <string>
@@ -15,10 +17,15 @@ PipelineResult run_pipeline(const Context& context, int upto, Trace& trace) {
                               "version computes is " + std::to_string(kHighestImplementedStage) + " (use --upto " +
                               std::to_string(kHighestImplementedStage) + ")");
   PipelineResult result;
-  const auto start = std::chrono::steady_clock::now();
-  result.stages.push_back(step1_emst(context, trace));
-  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-  result.timings.push_back({1, elapsed.count()});
+  auto timed = [&](int step, auto compute) {
+    const auto start = std::chrono::steady_clock::now();
+    result.stages.push_back(compute());
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    result.timings.push_back({step, elapsed.count()});
+  };
+  timed(1, [&] { return step1_emst(context, trace); });
+  if (upto >= 2) timed(2, [&] { return step2_leaf_extension(context, result.stages.back(), trace); });
+  if (upto >= 3) timed(3, [&] { return step3_features(context, result.stages.back(), result.features, trace); });
   return result;
 }
 

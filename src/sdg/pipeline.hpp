@@ -4,6 +4,7 @@
 #pragma once
 
 #include "sdg/context.hpp"
+#include "sdg/graph/features.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
 
@@ -13,7 +14,7 @@
 namespace sdg {
 
 constexpr int kFinalStage = 7;            // Step 7 produces the mesh
-constexpr int kHighestImplementedStage = 1;
+constexpr int kHighestImplementedStage = 3;
 
 struct StageTiming {
   int step;
@@ -23,6 +24,7 @@ struct StageTiming {
 struct PipelineResult {
   std::vector<Sdg> stages;                // stages[k-1] = SDG(k)
   std::vector<StageTiming> timings;
+  Features features;                      // rings and paths of Step 3 (when upto >= 3)
 };
 
 class NotImplementedStage : public std::runtime_error {

@@ -15,7 +15,8 @@ namespace sdg {
 using Face = std::array<std::size_t, 3>;  // canonical indices
 
 // A stage graph: .obj with 'l' elements grouped by the step that added the
-// edge and its feature ("g step2", "g ring", "g path"), or .ply with an edge
+// edge and its feature ("g step2", "g ring", "g path", "g ring_path" for an
+// edge that is both), or .ply with an edge
 // element. Other extensions are an error.
 void write_graph(const std::string& path, const PointSet& points, const Sdg& graph);
 

@@ -1,0 +1,78 @@
+#include "sdg/rules/rule01_overlaying_edges.hpp"
+
+namespace sdg {
+
+Rule01::Rule01(const Params& params)
+    : flat(180 - params.edge_overlay_anglemin),
+      bounded(params.edge_overlay_anglemin < 90),
+      reach(bounded ? Rational(tan_upper_bound(params.edge_overlay_anglemin) / 2) : Rational(0)) {}
+
+bool edges_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d, const Rule01& rule) {
+  const Vector3 u = b - a, v = d - c, w = a - c;
+  const Vector3 n = cross(u, v);
+  if (is_zero(n)) {
+    // Parallel. Only collinear edges sharing a stretch of positive length overlay.
+    if (!is_zero(cross(w, u))) return false;
+    const Rational tc = dot(c - a, u), td = dot(d - a, u), uu = dot(u, u);
+    const Rational lo = std::max(Rational(0), std::min(tc, td));
+    const Rational hi = std::min(uu, std::max(tc, td));
+    return lo < hi;
+  }
+  // Closest points a + s·u and c + t·v of the two lines: s = s_num/denom, t = t_num/denom.
+  const Rational denom = dot(n, n);
+  const Rational uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);
+  const Rational s_num = uv * vw - vv * uw;
+  if (sgn(s_num) <= 0 || s_num >= denom) return false;
+  const Rational t_num = uu * vw - uv * uw;
+  if (sgn(t_num) <= 0 || t_num >= denom) return false;
+  // They overlay; no face of abcd is degenerate (the lines meet no end point).
+  return compare_dihedral_angle(a, b, c, d, rule.flat) == CGAL::LARGER ||
+         compare_dihedral_angle(c, d, a, b, rule.flat) == CGAL::LARGER;
+}
+
+Box rule01_reach_box(const std::vector<Point3>& points, const EdgeKey& e, const Rule01& rule) {
+  return segment_reach_box(points[e.first], points[e.second], rule.reach);
+}
+
+SegmentGrid rule01_index(const std::vector<Point3>& points, const Sdg& graph, const Rule01& rule) {
+  SegmentGrid index;
+  for (const EdgeKey& e : graph.edges()) index.insert(e, rule01_reach_box(points, e, rule));
+  return index;
+}
+
+namespace {
+
+bool violates(const std::vector<Point3>& points, const EdgeKey& ab, const EdgeKey& cd, const Rule01& rule) {
+  if (cd.first == ab.first || cd.first == ab.second || cd.second == ab.first || cd.second == ab.second)
+    return false;  // the rule quantifies over a, b, c, d pairwise distinct
+  return edges_overlay(points[ab.first], points[ab.second], points[cd.first], points[cd.second], rule);
+}
+
+}  // namespace
+
+Verdict rule01_overlaying_edges_brute(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
+                                      const Rule01& rule) {
+  for (const EdgeKey& cd : graph.edges())
+    if (violates(points, candidate, cd, rule)) return Verdict::rejected_by_edge(cd.first, cd.second);
+  return Verdict::accept();
+}
+
+Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const Sdg& graph,
+                                        const EdgeKey& candidate, const Rule01& rule, const SegmentGrid& index) {
+  if (!rule.bounded) return rule01_overlaying_edges_brute(points, graph, candidate, rule);
+  std::vector<EdgeKey> near;
+  index.query(rule01_reach_box(points, candidate, rule), near);
+  for (const EdgeKey& cd : near)
+    if (graph.has_edge(cd.first, cd.second) && violates(points, candidate, cd, rule))
+      return Verdict::rejected_by_edge(cd.first, cd.second);
+  return Verdict::accept();
+}
+
+Verdict rule01_overlaying_edges(const Context& context, const Sdg& graph, const EdgeKey& candidate,
+                                const Rule01& rule, const SegmentGrid* index) {
+  const auto& points = context.points.points;
+  return context.brute || index == nullptr ? rule01_overlaying_edges_brute(points, graph, candidate, rule)
+                                           : rule01_overlaying_edges_indexed(points, graph, candidate, rule, *index);
+}
+
+}  // namespace sdg

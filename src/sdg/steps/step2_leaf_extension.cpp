@@ -1,0 +1,103 @@
+#include "sdg/steps/step2_leaf_extension.hpp"
+
+#include "sdg/rules/rule01_overlaying_edges.hpp"
+#include "sdg/rules/rule02_thin_triangle.hpp"
+#include "sdg/spatial/box.hpp"
+
+namespace sdg {
+
+LeafSearch::LeafSearch(const Params& params)
+    : half_angle(params.leaf_search_cone_angle / 2), length_factor(params.leaf_srch_len_factmax) {}
+
+std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& points, std::size_t leaf,
+                                                  std::size_t neighbour, const LeafSearch& search,
+                                                  const PointKdTree* index) {
+  const Point3& l = points[leaf];
+  const Vector3 axis = l - points[neighbour];
+  const Rational max_squared = search.length_factor * search.length_factor * squared_length(axis);
+  std::optional<std::size_t> best;
+  Rational best_squared;
+  auto consider = [&](std::size_t p) {
+    if (p == leaf) return;
+    const Vector3 lp = points[p] - l;
+    const Rational d = squared_length(lp);
+    if (d > max_squared || (best && d >= best_squared)) return;  // ties: the smaller index, seen first
+    if (compare_angle(axis, lp, search.half_angle) == CGAL::LARGER) return;
+    best = p;
+    best_squared = d;
+  };
+  if (index == nullptr) {
+    for (std::size_t p = 0; p < points.size(); ++p) consider(p);
+  } else {
+    std::vector<std::size_t> near;
+    index->points_in_box(ball_box(l, points[neighbour], l, search.length_factor), near);
+    for (std::size_t p : near) consider(p);
+  }
+  return best;
+}
+
+namespace {
+
+Decision leaf_decision(std::size_t leaf) {
+  Decision d;
+  d.step = 2;
+  d.candidate = {leaf};
+  return d;
+}
+
+}  // namespace
+
+Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
+  const auto& points = context.points.points;
+  const LeafSearch search(context.params);
+  const Rule01 rule01(context.params);
+  const Rule02 rule02(context.params);
+  std::optional<PointKdTree> kd_tree;
+  if (!context.brute) kd_tree.emplace(points);
+  std::optional<SegmentGrid> overlay_index;
+  if (!context.brute) overlay_index = rule01_index(points, graph, rule01);
+  const PointKdTree* points_index = kd_tree ? &*kd_tree : nullptr;
+
+  std::vector<std::size_t> leaves;
+  for (std::size_t v = 0; v < graph.vertex_count(); ++v)
+    if (graph.degree(v) == 1) leaves.push_back(v);
+
+  for (std::size_t leaf : leaves) {
+    Decision d = leaf_decision(leaf);
+    if (graph.degree(leaf) != 1) {
+      d.rule = "leaf";
+      d.note = "no longer a leaf: an earlier leaf was connected to it";
+      trace.record(std::move(d));
+      continue;
+    }
+    const std::size_t neighbour = graph.neighbours(leaf).front();
+    const auto add = closest_in_search_cone(points, leaf, neighbour, search, points_index);
+    if (!add) {
+      d.rule = "search_cone";
+      d.note = "no point in the search cone within leaf_srch_len_factmax * |e_leaf|";
+      trace.record(std::move(d));
+      continue;
+    }
+    const EdgeKey candidate = edge_key(leaf, *add);
+    d.candidate = {leaf, *add};
+    Verdict verdict = rule01_overlaying_edges(context, graph, candidate, rule01, overlay_index ? &*overlay_index : nullptr);
+    d.rule = "rule01_overlaying_edges";
+    if (verdict.accepted) {
+      verdict = rule02_thin_triangle(context, candidate, rule02, points_index);
+      d.rule = "rule02_thin_triangle";
+    }
+    d.accepted = verdict.accepted;
+    d.witness_kind = verdict.witness_kind;
+    d.witness = verdict.witness;
+    if (verdict.accepted) {
+      d.rule = "step2_leaf_extension";
+      d.note = "closest cone point; length, Rule 1 and Rule 2 hold";
+      graph.add_edge(leaf, *add, 2);
+      if (overlay_index) overlay_index->insert(candidate, rule01_reach_box(points, candidate, rule01));
+    }
+    trace.record(std::move(d));
+  }
+  return graph;
+}
+
+}  // namespace sdg

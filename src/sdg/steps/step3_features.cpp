@@ -1,0 +1,250 @@
+#include "sdg/steps/step3_features.hpp"
+
+#include "sdg/defs/def1_ring.hpp"
+#include "sdg/defs/def2_path.hpp"
+
+#include <algorithm>
+#include <set>
+#include <string>
+
+namespace sdg {
+namespace {
+
+// For every vertex v and every neighbour u = nb[v][k]: the neighbours w of v
+// that may follow the directed edge u → v (an angle test at v).
+struct Continuations {
+  std::vector<std::vector<std::size_t>> nb;
+  std::vector<std::vector<std::vector<std::size_t>>> next;
+
+  template <class Allowed>
+  Continuations(const Sdg& graph, Allowed allowed) : nb(graph.vertex_count()), next(graph.vertex_count()) {
+    for (std::size_t v = 0; v < nb.size(); ++v) nb[v] = graph.neighbours(v);
+    for (std::size_t v = 0; v < nb.size(); ++v) {
+      next[v].resize(nb[v].size());
+      for (std::size_t k = 0; k < nb[v].size(); ++k)
+        for (std::size_t w : nb[v])
+          if (w != nb[v][k] && allowed(nb[v][k], v, w)) next[v][k].push_back(w);
+    }
+  }
+  // The continuations after u → v.
+  const std::vector<std::size_t>& after(std::size_t u, std::size_t v) const {
+    const auto k = std::size_t(std::lower_bound(nb[v].begin(), nb[v].end(), u) - nb[v].begin());
+    return next[v][k];
+  }
+  bool allows(std::size_t u, std::size_t v, std::size_t w) const {
+    const auto& a = after(u, v);
+    return std::binary_search(a.begin(), a.end(), w);
+  }
+};
+
+Decision feature_decision(const char* rule, std::vector<std::size_t> candidate, bool accepted, std::string note) {
+  Decision d;
+  d.step = 3;
+  d.rule = rule;
+  d.candidate = std::move(candidate);
+  d.accepted = accepted;
+  d.note = std::move(note);
+  return d;
+}
+
+// Rotates a cycle to start at its smallest vertex, then orients it so that the
+// second vertex is smaller than the last.
+std::vector<std::size_t> canonical_cycle(std::vector<std::size_t> c) {
+  std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+  if (c.size() > 2 && c[1] > c.back()) std::reverse(c.begin() + 1, c.end());
+  return c;
+}
+
+// Every maximal extension of `path` at its back end by straight continuations
+// not on the path; done(path) for each. Returns false when the budget ran out.
+template <class Done>
+bool extend_back(const Continuations& straight, std::vector<std::size_t>& path, std::vector<char>& on_path,
+                 std::size_t& budget, Done&& done) {
+  struct Frame {
+    std::vector<std::size_t> ext;
+    std::size_t next = 0;
+  };
+  const std::size_t base = path.size();
+  auto frame_at_back = [&] {
+    Frame f;
+    for (std::size_t w : straight.after(path[path.size() - 2], path.back()))
+      if (!on_path[w]) f.ext.push_back(w);
+    return f;
+  };
+  std::vector<Frame> frames{frame_at_back()};
+  bool complete = true;
+  auto pop = [&] {
+    frames.pop_back();
+    if (path.size() > base) {
+      on_path[path.back()] = 0;
+      path.pop_back();
+    }
+  };
+  while (!frames.empty() && complete) {
+    Frame& f = frames.back();
+    if (f.ext.empty()) {  // a maximal end
+      complete = done(path);
+      pop();
+    } else if (f.next == f.ext.size()) {
+      pop();
+    } else if (budget == 0) {
+      complete = false;
+    } else {
+      --budget;
+      const std::size_t w = f.ext[f.next++];
+      path.push_back(w);
+      on_path[w] = 1;
+      frames.push_back(frame_at_back());
+    }
+  }
+  while (path.size() > base) {
+    on_path[path.back()] = 0;
+    path.pop_back();
+  }
+  return complete;
+}
+
+}  // namespace
+
+std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size_t& truncated, Trace& trace) {
+  const auto& points = context.points.points;
+  const Def1 def(context.params);
+  const Continuations turn(graph, [&](std::size_t u, std::size_t v, std::size_t w) {
+    return ring_angle_holds(points[u], points[v], points[w], def);
+  });
+  const std::size_t n = graph.vertex_count();
+  std::vector<char> on_path(n, 0);
+  std::vector<Ring> rings;
+  truncated = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    std::size_t expansions = 0;
+    bool cut = false;
+    for (std::size_t v1 : turn.nb[s]) {
+      if (v1 < s || cut) continue;
+      std::vector<std::size_t> path{s, v1};
+      on_path[s] = on_path[v1] = 1;
+      std::vector<std::size_t> cursor{0};
+      while (!cursor.empty()) {
+        const std::size_t cur = path.back(), prev = path[path.size() - 2];
+        const auto& candidates = turn.after(prev, cur);
+        if (cursor.back() == candidates.size()) {
+          on_path[cur] = 0;
+          path.pop_back();
+          cursor.pop_back();
+          continue;
+        }
+        const std::size_t w = candidates[cursor.back()++];
+        if (++expansions > kRingSearchExpansionsMax) {
+          cut = true;
+          break;
+        }
+        if (w == s) {
+          if (path.size() >= 3 && path[1] < path.back() && turn.allows(cur, s, v1)) {
+            const RingCheck check = check_ring(points, path, def);
+            if (check.failed_condition == 0) rings.push_back(check.ring);
+            trace.record(feature_decision("def1_ring", path, check.failed_condition == 0,
+                                          check.failed_condition == 0
+                                              ? "a ring"
+                                              : "condition " + std::to_string(check.failed_condition) + " fails"));
+          }
+          continue;
+        }
+        if (w < s || on_path[w]) continue;
+        if (path.size() >= 3 && !ring_turn_holds(points[path[path.size() - 3]], points[prev], points[cur], points[w]))
+          continue;
+        if (path.size() >= kRingLengthMax) {
+          cut = true;
+          continue;
+        }
+        path.push_back(w);
+        on_path[w] = 1;
+        cursor.push_back(0);
+      }
+      for (std::size_t v : path) on_path[v] = 0;
+    }
+    if (cut) {
+      ++truncated;
+      trace.record(feature_decision("ring_search_bound", {s}, false,
+                                    "ring search from this vertex hit kRingSearchExpansionsMax or kRingLengthMax; "
+                                    "rings through it may be missed"));
+    }
+  }
+  std::sort(rings.begin(), rings.end(), [](const Ring& a, const Ring& b) { return a.vertices < b.vertices; });
+  return rings;
+}
+
+std::vector<Path> find_paths(const Context& context, const Sdg& graph, std::size_t& truncated, Trace& trace) {
+  const auto& points = context.points.points;
+  const Def2 def(context.params);
+  const Continuations straight(graph, [&](std::size_t u, std::size_t v, std::size_t w) {
+    return path_angle_holds(points[u], points[v], points[w], def);
+  });
+  const std::size_t n = graph.vertex_count();
+  std::set<std::vector<std::size_t>> open, closed;
+  std::set<EdgeKey> covered;
+  std::vector<char> on_path(n, 0);
+  truncated = 0;
+
+  auto record = [&](const std::vector<std::size_t>& p) {
+    const std::size_t k = p.size() - 1;  // edges
+    if (k < 2) return true;
+    if (straight.allows(p[k - 1], p[k], p[0]) && straight.allows(p[k], p[0], p[1])) {
+      closed.insert(canonical_cycle(p));
+      covered.insert(edge_key(p[k], p[0]));
+    } else {
+      open.insert(p.front() < p.back() ? p : std::vector<std::size_t>(p.rbegin(), p.rend()));
+    }
+    for (std::size_t i = 0; i < k; ++i) covered.insert(edge_key(p[i], p[i + 1]));
+    return true;
+  };
+  // Every maximal path through the seed edge a → b (both ends grown).
+  auto grow = [&](std::size_t a, std::size_t b) {
+    std::size_t budget = kPathSearchExpansionsMax;
+    std::vector<std::size_t> path{a, b};
+    on_path[a] = on_path[b] = 1;
+    const bool complete = extend_back(straight, path, on_path, budget, [&](std::vector<std::size_t>& p) {
+      std::vector<std::size_t> reversed(p.rbegin(), p.rend());
+      return extend_back(straight, reversed, on_path, budget, record);
+    });
+    on_path[a] = on_path[b] = 0;
+    if (!complete) {
+      ++truncated;
+      trace.record(feature_decision("path_search_bound", {a, b}, false,
+                                    "path growth from this edge hit kPathSearchExpansionsMax; paths may be missed"));
+    }
+  };
+  auto is_path_edge = [&](std::size_t a, std::size_t b) {
+    return !straight.after(a, b).empty() || !straight.after(b, a).empty();
+  };
+  // Seeds: free ends first (no straight continuation behind a), then uncovered path edges.
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b : straight.nb[a])
+      if (straight.after(b, a).empty() && !straight.after(a, b).empty()) grow(a, b);
+  for (const EdgeKey& e : graph.edges())
+    if (is_path_edge(e.first, e.second) && !covered.count(e)) grow(e.first, e.second);
+
+  std::vector<Path> paths;
+  for (const auto& p : open) paths.push_back({p, false});
+  for (const auto& p : closed) paths.push_back({p, true});
+  std::sort(paths.begin(), paths.end(), [](const Path& x, const Path& y) { return x.vertices < y.vertices; });
+  for (const Path& p : paths)
+    trace.record(feature_decision("def2_path", p.vertices, true, p.closed ? "a closed path" : "a maximal path"));
+  return paths;
+}
+
+Sdg step3_features(const Context& context, Sdg graph, Features& features, Trace& trace) {
+  features = Features{};
+  features.rings = find_rings(context, graph, features.ring_searches_truncated, trace);
+  features.paths = find_paths(context, graph, features.path_searches_truncated, trace);
+  for (const Ring& r : features.rings)
+    for (std::size_t i = 0; i < r.vertices.size(); ++i)
+      graph.info(r.vertices[i], r.vertices[(i + 1) % r.vertices.size()]).features |= kRing;
+  for (const Path& p : features.paths) {
+    const std::size_t m = p.vertices.size();
+    for (std::size_t i = 0; i + 1 < m; ++i) graph.info(p.vertices[i], p.vertices[i + 1]).features |= kPath;
+    if (p.closed) graph.info(p.vertices[m - 1], p.vertices[0]).features |= kPath;
+  }
+  return graph;
+}
+
+}  // namespace sdg
