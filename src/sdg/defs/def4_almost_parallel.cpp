@@ -1,0 +1,14 @@
+#include "sdg/defs/def4_almost_parallel.hpp"
+
+namespace sdg {
+
+Def4::Def4(const Params& params)
+    : angle_max(params.almost_parallel_classifier_anglemax),
+      angle_max_supp(180 - params.almost_parallel_classifier_anglemax) {}
+
+bool almost_parallel(const Vector3& u, const Vector3& v, const Def4& def) {
+  if (is_zero(u) || is_zero(v)) return false;
+  return compare_angle(u, v, def.angle_max) == CGAL::SMALLER || compare_angle(u, v, def.angle_max_supp) == CGAL::LARGER;
+}
+
+}  // namespace sdg

@@ -1,0 +1,30 @@
+#include "sdg/defs/def4_almost_parallel.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace sdg;
+
+namespace {
+const Rational kHair(1, 1000000000);
+}  // namespace
+
+TEST_CASE("Definition 4: the smaller angle must be below 30 degrees, strictly", "[def4]") {
+  const Params params;
+  const Def4 def(params);
+  // No rational pair encloses 30° exactly (tan 30° is irrational): atan 0.57 and atan 0.58
+  // bracket it; the exact boundary is tested at 60° with the threshold changed.
+  CHECK(almost_parallel({1, 0, 0}, {1, 0, 0}, def));
+  CHECK(almost_parallel({1, 0, 0}, {-1, 0, 0}, def));            // undirected: 180° is parallel
+  CHECK(almost_parallel({1, 0, 0}, {1, Rational(57, 100), 0}, def));   // atan 0.57 ≈ 29.7°
+  CHECK_FALSE(almost_parallel({1, 0, 0}, {1, Rational(58, 100), 0}, def));  // ≈ 30.1°
+  CHECK(almost_parallel({1, 0, 0}, {-1, Rational(57, 100), 0}, def));  // ≈ 150.3°
+  CHECK_FALSE(almost_parallel({1, 0, 0}, {-1, Rational(58, 100), 0}, def));
+  CHECK_FALSE(almost_parallel({1, 0, 0}, {0, 1, 0}, def));
+  CHECK_FALSE(almost_parallel({0, 0, 0}, {1, 0, 0}, def));
+  Params sixty;
+  sixty.almost_parallel_classifier_anglemax = 60;
+  const Def4 def60(sixty);
+  CHECK_FALSE(almost_parallel({1, 1, 0}, {1, 0, 1}, def60));     // exactly 60°: not "below"
+  CHECK_FALSE(almost_parallel({1, 1, 0}, {-1, 0, -1}, def60));   // exactly 120°
+  CHECK(almost_parallel({1, 1, 0}, {1, kHair, 1}, def60));       // a hair below 60°
+}

@@ -1,0 +1,81 @@
+#include "sdg/rules/rule03_graph_clustering.hpp"
+
+#include "sdg/spatial/box.hpp"
+
+#include <CGAL/CORE_Expr.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/mpq_class.h>
+
+#include <algorithm>
+
+namespace sdg {
+namespace {
+
+using Interval = CGAL::Interval_nt<true>;
+
+CORE::Expr exact(const Rational& r) { return CORE::Expr(CORE::BigRat(r.get_mpq_t())); }
+
+}  // namespace
+
+Rule03::Rule03(const Params& params) : factor(params.clustering_factormax) {}
+
+std::vector<EdgeKey> clustering_neighbourhood(const std::vector<Point3>& points, const Sdg& graph, std::size_t p,
+                                              const EdgeKey& ab, const PointKdTree* index) {
+  const Point3& centre = points[p];
+  const Rational radius_squared = squared_distance(points[ab.first], points[ab.second]);
+  auto inside = [&](std::size_t q) { return squared_distance(points[q], centre) <= radius_squared; };
+  std::vector<EdgeKey> out;
+  if (index == nullptr) {
+    for (const EdgeKey& e : graph.edges())
+      if (inside(e.first) || inside(e.second)) out.push_back(e);
+    return out;  // edges() is sorted
+  }
+  std::vector<std::size_t> near;
+  index->points_in_box(ball_box(centre, points[ab.first], points[ab.second], 1), near);
+  for (std::size_t q : near)
+    if (inside(q))
+      for (std::size_t w : graph.neighbours(q)) out.push_back(edge_key(q, w));
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+Comparison compare_with_average_length(const std::vector<Point3>& points, const EdgeKey& ab,
+                                       const std::vector<EdgeKey>& nbhd, const Rational& factor) {
+  auto squared = [&](const EdgeKey& e) { return squared_distance(points[e.first], points[e.second]); };
+  const Rational k(static_cast<unsigned long>(nbhd.size()));
+  {
+    const Interval lhs = Interval(CGAL::to_interval(k)) * CGAL::sqrt(Interval(CGAL::to_interval(squared(ab))));
+    Interval sum(0);
+    for (const EdgeKey& e : nbhd) sum += CGAL::sqrt(Interval(CGAL::to_interval(squared(e))));
+    const Interval rhs = Interval(CGAL::to_interval(factor)) * sum;
+    if (lhs.sup() < rhs.inf()) return CGAL::SMALLER;
+    if (lhs.inf() > rhs.sup()) return CGAL::LARGER;
+  }
+  const CORE::Expr lhs = exact(k) * CORE::sqrt(exact(squared(ab)));
+  CORE::Expr sum(0);
+  for (const EdgeKey& e : nbhd) sum += CORE::sqrt(exact(squared(e)));
+  const int c = lhs.cmp(exact(factor) * sum);
+  return c < 0 ? CGAL::SMALLER : c > 0 ? CGAL::LARGER : CGAL::EQUAL;
+}
+
+bool rule03_length_holds_at(const std::vector<Point3>& points, const Sdg& graph, std::size_t p, const EdgeKey& ab,
+                            const Rule03& rule, const PointKdTree* index) {
+  const std::vector<EdgeKey> nbhd = clustering_neighbourhood(points, graph, p, ab, index);
+  return compare_with_average_length(points, ab, nbhd, rule.factor) != CGAL::LARGER;
+}
+
+Verdict rule03_graph_clustering(const Context& context, const Sdg& graph, const FeatureIndex& features,
+                                const EdgeKey& ab, const Rule03& rule, const PointKdTree* index) {
+  const auto& points = context.points.points;
+  const PointKdTree* used = context.brute ? nullptr : index;
+  for (std::size_t p : {ab.first, ab.second}) {
+    if (rule03_length_holds_at(points, graph, p, ab, rule, used)) continue;
+    if (!features.connected_rings(ab.first, ab.second).empty() || features.connects_ring_and_path(ab.first, ab.second))
+      return Verdict::accept();  // condition 2
+    return Verdict::rejected_by_point(p);
+  }
+  return Verdict::accept();
+}
+
+}  // namespace sdg

@@ -1,0 +1,59 @@
+// Rule 3 (Graph Clustering Rule), Mencl & Müller: each edge ab has to fulfil
+//  1. |ab| <= clustering_factormax · average{|e| : e ∈ Nbhd(a)} and the same
+//     at b, where Nbhd(p) = {e = a_e b_e : dist(a_e, p) <= |ab| or
+//     dist(b_e, p) <= |ab|}, the graph edges with an end point inside the
+//     sphere of radius |ab| around p; or
+//  2. ab connects two rings or a ring with a path (feature_connection.hpp).
+//
+// Readings (docs/spec/rule03.md):
+//  - The sphere is closed (<=, the paper's formula) and ab itself belongs to
+//    Nbhd(a) and Nbhd(b) (its end point a lies at distance 0 from a): the
+//    literal set. Each edge counts once, even when both end points are inside.
+//  - "does not exceed ... by more than a factor": passes when k·|ab| <= f·Σ|e|
+//    (k = |Nbhd(p)|), decided exactly: an interval filter on the square
+//    roots, then CORE::Expr, which decides sums of square roots exactly
+//    (equality included) when the filter cannot.
+//  - The graph is the one Step 4 received (SDG(3)); see step4_clustering.hpp.
+//
+// Brute form: every edge of the graph is tested for Nbhd(p). Indexed form: a
+// kd-tree returns every point in a box containing the closed ball; the exact
+// distance test keeps those inside; Nbhd(p) is the union of their incident
+// edges — the same set, since an edge is in Nbhd(p) exactly when one of its
+// end points is in the ball.
+#pragma once
+
+#include "sdg/context.hpp"
+#include "sdg/exact/angle_predicates.hpp"
+#include "sdg/graph/sdg.hpp"
+#include "sdg/rules/feature_connection.hpp"
+#include "sdg/rules/verdict.hpp"
+#include "sdg/spatial/point_kd_tree.hpp"
+
+#include <vector>
+
+namespace sdg {
+
+struct Rule03 {
+  explicit Rule03(const Params& params);
+  Rational factor;  // clustering_factormax
+};
+
+// Nbhd(p) for radius |ab|, sorted. index == nullptr: the brute form.
+std::vector<EdgeKey> clustering_neighbourhood(const std::vector<Point3>& points, const Sdg& graph, std::size_t p,
+                                              const EdgeKey& ab, const PointKdTree* index);
+
+// k·|ab| compared with factor·Σ_{e ∈ nbhd} |e|, k = nbhd.size() (exact).
+Comparison compare_with_average_length(const std::vector<Point3>& points, const EdgeKey& ab,
+                                       const std::vector<EdgeKey>& nbhd, const Rational& factor);
+
+// Condition 1 at the end point p of ab.
+bool rule03_length_holds_at(const std::vector<Point3>& points, const Sdg& graph, std::size_t p, const EdgeKey& ab,
+                            const Rule03& rule, const PointKdTree* index);
+
+// Rule 3 for the edge ab of `graph`: accepted, or rejected with the end point
+// (a first, then b) where condition 1 fails (and condition 2 does not hold).
+// Brute when context.brute or index == nullptr.
+Verdict rule03_graph_clustering(const Context& context, const Sdg& graph, const FeatureIndex& features,
+                                const EdgeKey& ab, const Rule03& rule, const PointKdTree* index);
+
+}  // namespace sdg

@@ -1,0 +1,48 @@
+#include "sdg/rules/rule04_ring_clustering.hpp"
+
+#include "sdg/spatial/segment_distance.hpp"
+
+namespace sdg {
+
+Rule04::Rule04(const Params& params) : def3(params) {}
+
+Rational smallest_squared_ring_distance(const std::vector<Point3>& points, const Ring& r1, const Ring& r2) {
+  const auto& u = r1.vertices;
+  const auto& w = r2.vertices;
+  Rational best = -1;
+  for (std::size_t i = 0; i < u.size(); ++i)
+    for (std::size_t j = 0; j < w.size(); ++j) {
+      const Rational d = segment_squared_distance(points[u[i]], points[u[(i + 1) % u.size()]], points[w[j]],
+                                                  points[w[(j + 1) % w.size()]]);
+      if (sgn(best) < 0 || d < best) best = d;
+    }
+  return best;
+}
+
+bool rings_belong_apart(const std::vector<Point3>& points, const Ring& r1, const Ring& r2, const Rule04& rule) {
+  const Vector3 v = r2.centroid - r1.centroid;
+  if (!almost_perpendicular(v, r1.normal, rule.def3) || !almost_perpendicular(v, r2.normal, rule.def3)) return false;
+  return squared_length(v) > smallest_squared_ring_distance(points, r1, r2);
+}
+
+std::optional<std::pair<std::size_t, std::size_t>> rule04_violating_rings(const std::vector<Point3>& points,
+                                                                          const FeatureIndex& features,
+                                                                          const EdgeKey& ab, const Rule04& rule) {
+  const auto& rings = features.features().rings;
+  for (const auto& pair : features.connected_rings(ab.first, ab.second))
+    if (rings_belong_apart(points, rings[pair.first], rings[pair.second], rule)) return pair;
+  return std::nullopt;
+}
+
+Verdict rule04_ring_clustering(const std::vector<Point3>& points, const FeatureIndex& features, const EdgeKey& ab,
+                               const Rule04& rule) {
+  const auto pair = rule04_violating_rings(points, features, ab, rule);
+  if (!pair) return Verdict::accept();
+  const auto& rings = features.features().rings;
+  Verdict v{false, "rings", rings[pair->first].vertices};
+  const auto& second = rings[pair->second].vertices;
+  v.witness.insert(v.witness.end(), second.begin(), second.end());
+  return v;
+}
+
+}  // namespace sdg

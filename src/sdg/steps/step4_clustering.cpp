@@ -1,0 +1,103 @@
+#include "sdg/steps/step4_clustering.hpp"
+
+#include "sdg/rules/rule03_graph_clustering.hpp"
+#include "sdg/rules/rule04_ring_clustering.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <string>
+
+namespace sdg {
+
+std::vector<std::size_t> component_labels(const Sdg& graph) {
+  const std::size_t n = graph.vertex_count();
+  std::vector<std::size_t> label(n, n);
+  std::vector<std::size_t> stack;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (label[s] != n) continue;
+    label[s] = s;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const std::size_t v = stack.back();
+      stack.pop_back();
+      for (std::size_t w : graph.neighbours(v))
+        if (label[w] == n) {
+          label[w] = s;
+          stack.push_back(w);
+        }
+    }
+  }
+  return label;
+}
+
+ObjectCount count_objects(const Sdg& graph) {
+  const std::vector<std::size_t> label = component_labels(graph);
+  ObjectCount count;
+  for (std::size_t v = 0; v < label.size(); ++v) {
+    if (label[v] != v) continue;  // count each component at its smallest vertex
+    if (graph.degree(v) == 0)
+      ++count.isolated_points;
+    else
+      ++count.with_edges;
+  }
+  return count;
+}
+
+Sdg step4_clustering(const Context& context, Sdg graph, const Features& features, Clustering& clustering,
+                     Trace& trace) {
+  const auto& points = context.points.points;
+  const FeatureIndex feature_index(features, graph.vertex_count());
+  const Rule03 rule03(context.params);
+  const Rule04 rule04(context.params);
+  std::optional<PointKdTree> kd_tree;
+  if (!context.brute) kd_tree.emplace(points);
+
+  clustering.separated_rings.clear();
+  std::vector<EdgeKey> deleted;
+  for (const EdgeKey& e : graph.edges()) {
+    Decision d;
+    d.step = 4;
+    d.candidate = {e.first, e.second};
+    Verdict verdict = rule03_graph_clustering(context, graph, feature_index, e, rule03, kd_tree ? &*kd_tree : nullptr);
+    d.rule = "rule03_graph_clustering";
+    if (!verdict.accepted) {
+      d.note = "|ab| > clustering_factormax * average length of Nbhd(witness), and ab connects no ring with a ring or path";
+    } else {
+      const auto rings = rule04_violating_rings(points, feature_index, e, rule04);
+      if (rings) {
+        verdict = rule04_ring_clustering(points, feature_index, e, rule04);
+        d.rule = "rule04_ring_clustering";
+        d.note = "rings " + std::to_string(rings->first) + " (" +
+                 std::to_string(features.rings[rings->first].vertices.size()) + " points) and " +
+                 std::to_string(rings->second) + " (" +
+                 std::to_string(features.rings[rings->second].vertices.size()) +
+                 " points): centroid connection almost perpendicular to both normals and longer than their distance";
+        clustering.separated_rings.push_back(*rings);
+      }
+    }
+    if (verdict.accepted) continue;  // only deletions are recorded per edge
+    d.accepted = false;
+    d.witness_kind = verdict.witness_kind;
+    d.witness = verdict.witness;
+    trace.record(std::move(d));
+    deleted.push_back(e);
+  }
+  for (const EdgeKey& e : deleted) graph.remove_edge(e.first, e.second);
+  std::sort(clustering.separated_rings.begin(), clustering.separated_rings.end());
+  clustering.separated_rings.erase(std::unique(clustering.separated_rings.begin(), clustering.separated_rings.end()),
+                                   clustering.separated_rings.end());
+
+  clustering.objects = count_objects(graph);
+  Decision summary;
+  summary.step = 4;
+  summary.rule = "objects";
+  summary.accepted = true;
+  summary.note = std::to_string(clustering.objects.objects()) + " objects: " +
+                 std::to_string(clustering.objects.with_edges) + " components with edges, " +
+                 std::to_string(clustering.objects.isolated_points) + " isolated points; " +
+                 std::to_string(deleted.size()) + " edges deleted";
+  trace.record(std::move(summary));
+  return graph;
+}
+
+}  // namespace sdg
