@@ -23,3 +23,8 @@ add_executable(sdg_afsr ${PROJECT_SOURCE_DIR}/tools/afsr/afsr_main.cpp)
 target_compile_options(sdg_afsr PRIVATE -Wall -Wextra)
 target_link_libraries(sdg_afsr PRIVATE sdg_core CGAL::CGAL)
 set_target_properties(sdg_afsr PROPERTIES OUTPUT_NAME sdg-afsr RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# `sdg verify` end to end on the hand-made files of testdata/ (exit status and reported counts).
+add_test(NAME "verify: sdg verify on testdata" COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:sdg>
+         ${CMAKE_CURRENT_SOURCE_DIR}/testdata)
+set_tests_properties("verify: sdg verify on testdata" PROPERTIES LABELS verify)

@@ -70,7 +70,9 @@ TEST_CASE("a fin: three faces on one edge is a Rule 9 edge, not a vertex") {
 TEST_CASE("a bow-tie: two faces sharing only a vertex is a non-manifold vertex") {
   const auto c = check(off("OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n3 0 1 2\n3 0 3 4\n"));
   require_only(c, "non_manifold_vertex", {{{"vertex", 0}, {"fans", 2}}});
-  CHECK(c.topology.components.size() == 2);  // faces are joined by edges only
+  REQUIRE(c.topology.components.size() == 2);  // faces are joined by edges only
+  CHECK_FALSE(c.topology.components[0].manifold);
+  CHECK_FALSE(c.topology.components[1].manifold);
 }
 
 TEST_CASE("a fold-over at 10 degrees violates Rule 12; the bound is exact") {

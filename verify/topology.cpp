@@ -55,7 +55,7 @@ Topology compute_topology(const TriangleMesh& m) {
                                   boundary_vertex_component.end());
   for (auto [root, c] : boundary_vertex_component) ++topo.components[c].boundary_loops;
 
-  // Vertices per component; a vertex with more than one fan makes its component non-manifold.
+  // Vertices per component; a vertex with more than one fan makes every component it touches non-manifold.
   std::vector<std::pair<std::size_t, std::size_t>> vertex_component;
   for (std::size_t t = 0; t < n; ++t)
     for (std::size_t v : m.triangles[t].v) vertex_component.push_back({v, component[t]});
@@ -63,8 +63,11 @@ Topology compute_topology(const TriangleMesh& m) {
   vertex_component.erase(std::unique(vertex_component.begin(), vertex_component.end()), vertex_component.end());
   for (auto [v, c] : vertex_component) ++topo.components[c].vertices;
   const std::vector<std::pair<std::size_t, std::size_t>> fans = vertex_fans(m);
-  for (std::size_t i = 1; i < fans.size(); ++i)
-    if (fans[i].first == fans[i - 1].first) topo.components[component[fans[i].second / 3]].manifold = false;
+  for (std::size_t i = 0; i < fans.size(); ++i) {
+    const bool shared_vertex = (i > 0 && fans[i - 1].first == fans[i].first) ||
+                               (i + 1 < fans.size() && fans[i + 1].first == fans[i].first);
+    if (shared_vertex) topo.components[component[fans[i].second / 3]].manifold = false;
+  }
 
   // Orientation by breadth-first propagation across two-face edges.
   std::vector<int> sign(n, 0);
