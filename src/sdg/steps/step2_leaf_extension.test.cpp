@@ -1,0 +1,137 @@
+#include "sdg/steps/step2_leaf_extension.hpp"
+
+#include "sdg/pipeline.hpp"
+#include "sdg/steps/step1_emst.hpp"
+#include "sdg/testing/random_points.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+using namespace sdg;
+
+namespace {
+
+Rational q(long p, long d = 1) { return Rational(p, d); }
+
+// The point set in the given order; canonical index of input i.
+struct Scene {
+  PointSet set;
+  std::size_t operator[](std::size_t input) const { return set.canonical_of_input[input]; }
+};
+
+Scene scene(const std::vector<Point3>& points) { return {make_point_set(points, "test")}; }
+
+std::optional<std::size_t> closest(const Scene& s, std::size_t leaf, std::size_t neighbour, const Params& params = {}) {
+  const LeafSearch search(params);
+  const PointKdTree index(s.set.points);
+  const auto brute = closest_in_search_cone(s.set.points, s[leaf], s[neighbour], search, nullptr);
+  const auto indexed = closest_in_search_cone(s.set.points, s[leaf], s[neighbour], search, &index);
+  CHECK(brute == indexed);
+  return brute;
+}
+
+}  // namespace
+
+TEST_CASE("Step 2: the search cone has a 45° half-angle, boundary included", "[step2]") {
+  // leaf 1 at the origin, its EMST neighbour 0 behind it on the x-axis.
+  const Scene on_boundary = scene({{-1, 0, 0}, {0, 0, 0}, {1, 1, 0}});
+  CHECK(closest(on_boundary, 1, 0) == on_boundary[2]);
+  const Scene outside = scene({{-1, 0, 0}, {0, 0, 0}, {1, q(1001, 1000), 0}});
+  CHECK_FALSE(closest(outside, 1, 0));
+  Params wide;
+  wide.leaf_search_cone_angle = 180;  // the half-space in front of the leaf
+  const Scene sideways = scene({{-1, 0, 0}, {0, 0, 0}, {0, 1, 0}});
+  CHECK_FALSE(closest(sideways, 1, 0));
+  CHECK(closest(sideways, 1, 0, wide) == sideways[2]);
+}
+
+TEST_CASE("Step 2: the length bound leaf_srch_len_factmax * |e_leaf| is inclusive", "[step2]") {
+  const Scene at_bound = scene({{-1, 0, 0}, {0, 0, 0}, {2, 0, 0}});
+  CHECK(closest(at_bound, 1, 0) == at_bound[2]);
+  const Scene beyond = scene({{-1, 0, 0}, {0, 0, 0}, {q(2000001, 1000000), 0, 0}});
+  CHECK_FALSE(closest(beyond, 1, 0));
+}
+
+TEST_CASE("Step 2: the closest cone point wins, ties go to the smaller canonical index", "[step2]") {
+  const Scene s = scene({{-1, 0, 0}, {0, 0, 0}, {1, q(1, 2), 0}, {1, q(-1, 2), 0}, {q(1, 2), 0, 0}});
+  CHECK(closest(s, 1, 0) == s[4]);
+  const Scene tie = scene({{-1, 0, 0}, {0, 0, 0}, {1, q(1, 2), 0}, {1, q(-1, 2), 0}});
+  CHECK(closest(tie, 1, 0) == std::min(tie[2], tie[3]));
+}
+
+TEST_CASE("Step 2: the two leaves of an open circle arc are joined across the gap", "[step2]") {
+  // 23 of the 24 points of a circle: the EMST is the arc; the leaves see each other.
+  std::vector<Point3> arc;
+  for (int k = 0; k < 23; ++k) {
+    const double t = k * 3.14159265358979323846 / 12;
+    arc.push_back(testing::RandomPoints::point(std::cos(t), std::sin(t), 0));
+  }
+  const PointSet set = make_point_set(arc, "arc");
+  const Params params;
+  Trace trace(true);
+  const Context context{set, params, false};
+  const PipelineResult result = run_pipeline(context, 2, trace);
+  const Sdg& sdg2 = result.stages[1];
+  CHECK(sdg2.edge_count() == 23);
+  CHECK(sdg2.has_edge(set.canonical_of_input[0], set.canonical_of_input[22]));
+  CHECK(sdg2.info(set.canonical_of_input[0], set.canonical_of_input[22]).step == 2);
+  // The trace has one Step 2 decision per leaf: one accepted, one "no longer a leaf".
+  int accepted = 0, skipped = 0;
+  for (const Decision& d : trace.decisions()) {
+    if (d.step != 2) continue;
+    accepted += d.accepted ? 1 : 0;
+    skipped += d.rule == "leaf" ? 1 : 0;
+  }
+  CHECK(accepted == 1);
+  CHECK(skipped == 1);
+}
+
+TEST_CASE("Step 2: a cone point that fails Rule 2 is not replaced by the next one", "[step2]") {
+  // Leaf 1, neighbour 0. The closest cone point is 2, but point 4 (outside the
+  // cone) sees the edge 1-2 under 6.7° at 2 (Rule 2); 3 would pass but is not
+  // the closest, so the leaf stays a leaf.
+  const std::vector<Point3> pts = {{-1, 0, 0}, {0, 0, 0}, {q(18, 10), 0, 0}, {q(19, 10), q(5, 10), 0},
+                                   {q(1, 10), q(2, 10), 0}};
+  const Scene s = scene(pts);
+  Sdg sdg1(s.set.size());
+  sdg1.add_edge(s[0], s[1], 1);
+  sdg1.add_edge(s[2], s[3], 1);
+  sdg1.add_edge(s[2], s[4], 1);
+  for (bool brute : {false, true}) {
+    const Params params;
+    Trace trace(true);
+    const Sdg sdg2 = step2_leaf_extension({s.set, params, brute}, sdg1, trace);
+    CHECK_FALSE(sdg2.has_edge(s[1], s[2]));
+    CHECK_FALSE(sdg2.has_edge(s[1], s[3]));
+    bool rule2_rejected = false;
+    for (const Decision& d : trace.decisions())
+      if (d.rule == "rule02_thin_triangle" && !d.accepted && d.candidate == std::vector<std::size_t>{s[1], s[2]})
+        rule2_rejected = d.witness == std::vector<std::size_t>{s[4]} ? true : rule2_rejected;
+    CHECK(rule2_rejected);
+  }
+}
+
+TEST_CASE("Step 2 does not depend on the input order", "[step2]") {
+  testing::RandomPoints random(5);
+  std::vector<Point3> points = random.sphere(500);
+  auto edges_by_coordinates = [](const std::vector<Point3>& input) {
+    const PointSet set = make_point_set(input, "order");
+    const Params params;
+    Trace trace;
+    const Sdg sdg2 = run_pipeline({set, params, false}, 2, trace).stages[1];
+    std::set<std::pair<std::string, std::string>> out;
+    auto key = [&](std::size_t c) {
+      const Point3& p = set.points[c];
+      return p.x.get_str() + " " + p.y.get_str() + " " + p.z.get_str();
+    };
+    for (const auto& [a, b] : sdg2.edges()) out.insert(std::minmax(key(a), key(b)));
+    return out;
+  };
+  const auto forward = edges_by_coordinates(points);
+  std::reverse(points.begin(), points.end());
+  std::rotate(points.begin(), points.begin() + 137, points.end());
+  CHECK(edges_by_coordinates(points) == forward);
+}
