@@ -12,6 +12,15 @@ namespace sdg {
 
 using Rational = mpq_class;
 
+// n/d in canonical form. gmpxx's two-argument constructor does NOT
+// canonicalize, and GMP's arithmetic and comparisons assume canonical
+// operands: always build fractions with this.
+inline Rational ratio(const mpz_class& n, const mpz_class& d) {
+  Rational q(n, d);
+  q.canonicalize();
+  return q;
+}
+
 struct Vector3 {
   Rational x, y, z;
 };

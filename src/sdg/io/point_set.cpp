@@ -7,7 +7,12 @@
 
 namespace sdg {
 
-PointSet make_point_set(const std::vector<Point3>& input, const std::string& source, std::size_t minimum_distinct) {
+PointSet make_point_set(std::vector<Point3> input, const std::string& source, std::size_t minimum_distinct) {
+  for (Point3& p : input) {  // callers of the library may hand in non-canonical fractions
+    p.x.canonicalize();
+    p.y.canonicalize();
+    p.z.canonicalize();
+  }
   std::vector<std::size_t> order(input.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   // Stable, so that among equal points the first input occurrence comes first.

@@ -25,9 +25,9 @@ struct PointSet {
   std::size_t input_size() const { return canonical_of_input.size(); }
 };
 
-// Sorts and merges. Throws InputError (naming `source`) for fewer than
-// `minimum_distinct` distinct points.
-PointSet make_point_set(const std::vector<Point3>& input, const std::string& source,
+// Canonicalizes every fraction, sorts and merges. Throws InputError (naming
+// `source`) for fewer than `minimum_distinct` distinct points.
+PointSet make_point_set(std::vector<Point3> input, const std::string& source,
                         std::size_t minimum_distinct = 3);
 
 }  // namespace sdg

@@ -19,6 +19,8 @@ RawMesh read_off(const std::string& name, const std::string& bytes) {
   if (h.size() < header_offset + 2) throw lines.error("expected the counts 'vertices faces edges'");
   const std::size_t nv = lines.count(header_offset), nf = lines.count(header_offset + 1);
 
+  if (nv > bytes.size() || nf > bytes.size())  // every vertex and face needs at least one byte
+    throw lines.error("the header declares more vertices or faces than the file can hold");
   RawMesh mesh;
   mesh.vertices.reserve(nv);
   for (std::size_t i = 0; i < nv; ++i) {

@@ -113,6 +113,17 @@ Header read_header(const std::string& name, const std::string& bytes) {
     }
   }
   if (!have_format) throw InputError(name + ": PLY header has no format line");
+  // Every value needs at least one byte (binary) or two (a digit and a separator),
+  // so absurd counts are refused before any memory is reserved for them.
+  const std::size_t available = bytes.size() - body + 1;
+  for (const Element& e : h.elements) {
+    std::size_t row = 0;
+    for (const Property& p : e.properties)
+      row += h.format == Format::ascii ? 2 : scalar_size(p.list_count_type ? *p.list_count_type : p.type);
+    if (row > 0 && e.count > available / row + 1)
+      throw InputError(name + ": element " + e.name + " declares " + std::to_string(e.count) +
+                       " rows, more than the file can hold");
+  }
   return h;
 }
 

@@ -19,7 +19,7 @@ class RandomPoints {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   long integer(long lo, long hi) { return lo + long(engine_() % std::uint64_t(hi - lo + 1)); }
 
-  static Rational six_decimals(double v) { return Rational(long(std::llround(v * 1e6)), 1000000); }
+  static Rational six_decimals(double v) { return ratio(long(std::llround(v * 1e6)), 1000000); }
   static Point3 point(double x, double y, double z) { return {six_decimals(x), six_decimals(y), six_decimals(z)}; }
 
   std::vector<Point3> sphere(std::size_t n) {
@@ -56,7 +56,7 @@ class RandomPoints {
   std::vector<Point3> collinear(std::size_t n) {
     std::vector<Point3> out;
     for (std::size_t i = 0; i < n; ++i) {
-      const Rational t(integer(-1000, 1000), 7);
+      const Rational t = ratio(integer(-1000, 1000), 7);
       out.push_back({t, 2 * t + 1, -t});
     }
     return out;
