@@ -1,6 +1,8 @@
 #include "sdg/steps/step2_leaf_extension.hpp"
 
 #include "sdg/pipeline.hpp"
+#include "sdg/rules/rule01_overlaying_edges.hpp"
+#include "sdg/rules/rule02_thin_triangle.hpp"
 #include "sdg/steps/step1_emst.hpp"
 #include "sdg/testing/random_points.hpp"
 
@@ -134,4 +136,38 @@ TEST_CASE("Step 2 does not depend on the input order", "[step2]") {
   std::reverse(points.begin(), points.end());
   std::rotate(points.begin(), points.begin() + 137, points.end());
   CHECK(edges_by_coordinates(points) == forward);
+}
+
+TEST_CASE("Step 2: no leaf of SDG(2) on a 2,000-point torus has a valid cone candidate left", "[step2]") {
+  testing::RandomPoints random(2000);
+  std::vector<Point3> torus;
+  for (int i = 0; i < 2000; ++i) {
+    const double u = random.uniform(0, 6.283185307179586), v = random.uniform(0, 6.283185307179586);
+    const double r = 1 + 0.35 * std::cos(v);
+    torus.push_back(testing::RandomPoints::point(r * std::cos(u), r * std::sin(u), 0.35 * std::sin(v)));
+  }
+  const PointSet set = make_point_set(torus, "torus");
+  const Params params;
+  Trace trace;
+  const PipelineResult result = run_pipeline({set, params, false}, 3, trace);
+  const Sdg& sdg1 = result.stages[0];
+  const Sdg& sdg2 = result.stages[1];
+  const LeafSearch search(params);
+  const Rule01 rule01(params);
+  const Rule02 rule02(params);
+  const PointKdTree index(set.points);
+  std::size_t leaves = 0, extended = 0;
+  for (std::size_t v = 0; v < sdg2.vertex_count(); ++v) {
+    if (sdg1.degree(v) == 1 && sdg2.degree(v) > 1) ++extended;
+    if (sdg2.degree(v) != 1) continue;
+    ++leaves;
+    const auto p = closest_in_search_cone(set.points, v, sdg2.neighbours(v).front(), search, &index);
+    if (!p) continue;
+    const EdgeKey e = edge_key(v, *p);
+    const bool valid = rule01_overlaying_edges_brute(set.points, sdg2, e, rule01).accepted &&
+                       rule02_thin_triangle_brute(set.points, e, rule02).accepted;
+    CHECK_FALSE(valid);
+  }
+  CHECK(leaves > 0);
+  CHECK(extended > 50);
 }
