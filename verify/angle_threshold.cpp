@@ -52,6 +52,23 @@ AngleThreshold::AngleThreshold(const Rational& degrees) : degrees_(degrees) {
   if (degrees < 0 || degrees > 180) throw std::invalid_argument("angle threshold must lie in [0, 180] degrees");
   cosine_sign_ = degrees < 90 ? 1 : (degrees == 90 ? 0 : -1);
   if (auto c2 = rational_cosine_of_double_angle(degrees)) exact_squared_cosine_ = (1 + *c2) / 2;
+  if (exact_squared_cosine_) {
+    squared_cosine_interval_ = enclose(*exact_squared_cosine_);
+  } else {
+    enclosures_.push_back(squared_cosine_enclosure(degrees_, 64));
+    squared_cosine_interval_ = Interval(enclose(enclosures_[0].first).inf(), enclose(enclosures_[0].second).sup());
+  }
+}
+
+std::optional<int> AngleThreshold::compare(const IntervalVector3& u, const IntervalVector3& v) const {
+  const std::optional<int> d_sign = certain_sign(dot(u, v));
+  if (!d_sign) return std::nullopt;
+  if (*d_sign != cosine_sign_) return *d_sign > cosine_sign_ ? -1 : 1;
+  if (*d_sign == 0) return 0;
+  const Interval d = dot(u, v);
+  const std::optional<int> c = certain_sign(d * d - squared_cosine_interval_ * (dot(u, u) * dot(v, v)));
+  if (!c || *c == 0) return std::nullopt;
+  return *d_sign > 0 ? -*c : *c;
 }
 
 int AngleThreshold::compare_with_squared_cosine(const Rational& x) const {
@@ -101,6 +118,19 @@ int compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u2, cons
     s = s1 > 0 ? c : -c;
   }
   return -s;
+}
+
+std::optional<int> compare_angles(const IntervalVector3& u1, const IntervalVector3& v1, const IntervalVector3& u2,
+                                  const IntervalVector3& v2) {
+  const Interval d1 = dot(u1, v1), d2 = dot(u2, v2);
+  const std::optional<int> s1 = certain_sign(d1), s2 = certain_sign(d2);
+  if (!s1 || !s2) return std::nullopt;
+  if (*s1 != *s2) return *s1 > *s2 ? -1 : 1;
+  if (*s1 == 0) return 0;
+  const std::optional<int> c =
+      certain_sign(d1 * d1 * (dot(u2, u2) * dot(v2, v2)) - d2 * d2 * (dot(u1, u1) * dot(v1, v1)));
+  if (!c || *c == 0) return std::nullopt;
+  return *s1 > 0 ? -*c : *c;
 }
 
 double approximate_degrees(const Vector3& u, const Vector3& v) {

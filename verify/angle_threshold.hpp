@@ -11,8 +11,10 @@
 // an MPFR interval (mpfr_cosu with directed rounding, converted to rationals
 // exactly) whose precision doubles until the rational d²/N falls outside it,
 // which always happens since a rational never equals an irrational number.
+// Overloads on interval enclosures filter: they answer only when certain.
 #pragma once
 
+#include "interval_vector.hpp"
 #include "sdg/exact/rational.hpp"
 
 #include <optional>
@@ -29,6 +31,9 @@ class AngleThreshold {
   // sign(angle(u, v) − θ): −1 below, 0 equal, +1 above. u, v non-zero.
   int compare(const Vector3& u, const Vector3& v) const;
 
+  // The same from interval enclosures of u and v, when they decide it.
+  std::optional<int> compare(const IntervalVector3& u, const IntervalVector3& v) const;
+
   const Rational& degrees() const { return degrees_; }
   bool has_rational_squared_cosine() const { return exact_squared_cosine_.has_value(); }
 
@@ -40,10 +45,15 @@ class AngleThreshold {
   int cosine_sign_;                                  // sign of cos θ
   std::optional<Rational> exact_squared_cosine_;     // when cos²θ is rational
   mutable std::vector<std::pair<Rational, Rational>> enclosures_;  // [lo, hi] of cos²θ, tightening
+  Interval squared_cosine_interval_;                 // double enclosure of cos²θ, for the filter
 };
 
 // sign(angle(u1, v1) − angle(u2, v2)), exact; all vectors non-zero.
 int compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u2, const Vector3& v2);
+
+// The same from interval enclosures, when they decide it.
+std::optional<int> compare_angles(const IntervalVector3& u1, const IntervalVector3& v1, const IntervalVector3& u2,
+                                  const IntervalVector3& v2);
 
 // The angle in degrees as a double, for reports only (never for a decision).
 double approximate_degrees(const Vector3& u, const Vector3& v);

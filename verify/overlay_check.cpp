@@ -4,7 +4,7 @@
 // overlays input point p (p not at a corner) when p projects orthogonally into
 // the closed triangle and, at some edge xy, the interior dihedral angle between
 // abc and xyp is below overlay_anglemin (a point in the face itself: 0°).
-// Exact rationals; candidates by CGAL box_intersection_d: such a p lies within
+// Exact rationals behind an interval filter; candidates by CGAL box_intersection_d: such a p lies within
 // L·tan(overlay_anglemin) of the face (L its longest edge), so the face's box
 // is enlarged by a generous upper bound of that distance.
 #include "angle_threshold.hpp"
@@ -22,7 +22,21 @@
 namespace sdg::verify {
 namespace {
 
-bool face_overlays_point(const TriangleMesh& m, const Triangle& t, const Point3& p, const AngleThreshold& threshold) {
+// Interval filter: true when p certainly projects outside the triangle.
+bool certainly_beside(const TriangleMesh& m, const Triangle& t, const IntervalVector3& p) {
+  const IntervalVector3 &a = m.enclosure(t.v[0]), &b = m.enclosure(t.v[1]), &c = m.enclosure(t.v[2]);
+  const IntervalVector3 n = cross(b - a, c - a);
+  const IntervalVector3* corner[3] = {&a, &b, &c};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const IntervalVector3 &x = *corner[k], &y = *corner[(k + 1) % 3];
+    if (certain_sign(dot(n, cross(y - x, p - x))) == -1) return true;
+  }
+  return false;
+}
+
+bool face_overlays_point(const TriangleMesh& m, const Triangle& t, const Point3& p, const IntervalVector3& p_enclosure,
+                         const AngleThreshold& threshold) {
+  if (certainly_beside(m, t, p_enclosure)) return false;
   const Point3 *corner[3] = {&m.point(t.v[0]), &m.point(t.v[1]), &m.point(t.v[2])};
   for (const Point3* c : corner)
     if (*c == p) return false;
@@ -59,8 +73,11 @@ void check_overlaying_faces(const TriangleMesh& m, const std::vector<Point3>& po
   distinct.erase(std::unique(distinct.begin(), distinct.end(),
                              [&](std::size_t i, std::size_t j) { return points[i] == points[j]; }),
                  distinct.end());
+  std::vector<IntervalVector3> enclosures(points.size());
+  for (std::size_t p : distinct) enclosures[p] = enclose(points[p]);
   auto test = [&](std::uint32_t t, std::size_t p) {
-    if (face_overlays_point(m, m.triangles[t], points[p], threshold)) found.push_back({m.triangles[t].face, p});
+    if (face_overlays_point(m, m.triangles[t], points[p], enclosures[p], threshold))
+      found.push_back({m.triangles[t].face, p});
   };
   if (threshold.degrees() == 0) {
     // nothing is below 0°

@@ -103,6 +103,8 @@ TriangleMesh build_triangle_mesh(const RawMesh& mesh, const CheckOptions& option
   }
   for (auto* v : {&non_triangle, &out_of_range, &degenerate, &duplicate}) push_if_any(violations, std::move(*v));
   index_edges(m);
+  m.enclosures.reserve(mesh.vertices.size());
+  for (const Point3& p : mesh.vertices) m.enclosures.push_back(enclose(p));
   return m;
 }
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "certificate.hpp"
+#include "interval_vector.hpp"
 #include "sdg/io/raw_mesh.hpp"
 
 #include <array>
@@ -32,8 +33,10 @@ struct TriangleMesh {
   std::vector<Edge> edges;                     // sorted by (a, b)
   std::vector<std::uint32_t> edge_triangles;   // triangle indices, ascending per edge
   std::vector<std::uint32_t> triangle_edges;   // 3 per triangle: edge of corners (k, k+1)
+  std::vector<IntervalVector3> enclosures;     // per vertex, for interval filters
 
   const Point3& point(std::size_t vertex) const { return (*vertices)[vertex]; }
+  const IntervalVector3& enclosure(std::size_t vertex) const { return enclosures[vertex]; }
 };
 
 // Checks the structure of `mesh` (appending violations) and builds the mesh of
