@@ -1,0 +1,139 @@
+#include "sdg/defs/def5_angle_sum.hpp"
+
+#include <CGAL/CORE_Expr.h>
+#include <CGAL/Interval_nt.h>
+#include <mpfr.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace sdg {
+namespace {
+
+// The enclosure of one angle at `prec` bits: cos = sign(d)·sqrt(d²/N), acos decreasing.
+void enclose_angle(const ExactAngle& a, mpfr_prec_t prec, mpfr_t lo, mpfr_t hi) {
+  const Rational r = a.dot * a.dot / a.norms;
+  mpfr_t s_lo, s_hi;
+  mpfr_inits2(prec, s_lo, s_hi, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_q(s_lo, r.get_mpq_t(), MPFR_RNDD);
+  mpfr_sqrt(s_lo, s_lo, MPFR_RNDD);
+  mpfr_set_q(s_hi, r.get_mpq_t(), MPFR_RNDU);
+  mpfr_sqrt(s_hi, s_hi, MPFR_RNDU);
+  if (mpfr_cmp_ui(s_hi, 1) > 0) mpfr_set_ui(s_hi, 1, MPFR_RNDU);
+  if (sgn(a.dot) >= 0) {  // cos in [s_lo, s_hi]
+    mpfr_acos(lo, s_hi, MPFR_RNDD);
+    mpfr_acos(hi, s_lo, MPFR_RNDU);
+  } else {  // cos in [−s_hi, −s_lo]
+    mpfr_neg(s_lo, s_lo, MPFR_RNDN);  // exact
+    mpfr_neg(s_hi, s_hi, MPFR_RNDN);
+    mpfr_acos(lo, s_lo, MPFR_RNDD);
+    mpfr_acos(hi, s_hi, MPFR_RNDU);
+  }
+  mpfr_clears(s_lo, s_hi, static_cast<mpfr_ptr>(nullptr));
+}
+
+// Sign of ΣA − ΣB from MPFR enclosures at `prec` bits; 0 when undecided.
+// `width_ok` is set when the enclosure of the difference lies inside (−π/2, π/2).
+int mpfr_sign(const std::vector<const ExactAngle*>& a, const std::vector<const ExactAngle*>& b, mpfr_prec_t prec,
+              bool& width_ok) {
+  mpfr_t lo, hi, x_lo, x_hi;
+  mpfr_inits2(prec, lo, hi, x_lo, x_hi, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_zero(lo, 1);
+  mpfr_set_zero(hi, 1);
+  for (const ExactAngle* x : a) {
+    enclose_angle(*x, prec, x_lo, x_hi);
+    mpfr_add(lo, lo, x_lo, MPFR_RNDD);
+    mpfr_add(hi, hi, x_hi, MPFR_RNDU);
+  }
+  for (const ExactAngle* x : b) {
+    enclose_angle(*x, prec, x_lo, x_hi);
+    mpfr_sub(lo, lo, x_hi, MPFR_RNDD);
+    mpfr_sub(hi, hi, x_lo, MPFR_RNDU);
+  }
+  const int s = mpfr_sgn(lo) > 0 ? 1 : (mpfr_sgn(hi) < 0 ? -1 : 0);
+  width_ok = mpfr_cmp_d(lo, -1.5) > 0 && mpfr_cmp_d(hi, 1.5) < 0;  // π/2 > 1.5
+  mpfr_clears(lo, hi, x_lo, x_hi, static_cast<mpfr_ptr>(nullptr));
+  return s;
+}
+
+CORE::Expr expr(const Rational& q) { return CORE::Expr(CORE::BigRat(q.get_mpq_t())); }
+
+// Sign of Im(Π_A z · Π_B conj z), z = d + i·sqrt(N − d²).
+int exact_sign(const std::vector<const ExactAngle*>& a, const std::vector<const ExactAngle*>& b) {
+  CORE::Expr re(1), im(0);
+  auto multiply = [&](const ExactAngle& x, int conj) {
+    const CORE::Expr d = expr(x.dot);
+    const CORE::Expr s = CORE::sqrt(expr(x.norms - x.dot * x.dot)) * conj;
+    const CORE::Expr r2 = re * d - im * s;
+    im = re * s + im * d;
+    re = r2;
+  };
+  for (const ExactAngle* x : a) multiply(*x, 1);
+  for (const ExactAngle* x : b) multiply(*x, -1);
+  return im.sign();
+}
+
+Comparison from_sign(int s) { return s < 0 ? CGAL::SMALLER : (s > 0 ? CGAL::LARGER : CGAL::EQUAL); }
+
+}  // namespace
+
+ExactAngle make_exact_angle(const Vector3& u, const Vector3& v) {
+  ExactAngle a;
+  a.dot = dot(u, v);
+  a.norms = squared_length(u) * squared_length(v);
+  a.key = a.dot * a.dot / a.norms;
+  if (sgn(a.dot) < 0) a.key = -a.key;
+  mpfr_t lo, hi;
+  mpfr_inits2(64, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  enclose_angle(a, 64, lo, hi);
+  a.lo = mpfr_get_d(lo, MPFR_RNDD);
+  a.hi = mpfr_get_d(hi, MPFR_RNDU);
+  mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
+  return a;
+}
+
+void enclose_angle_sum(const std::vector<const ExactAngle*>& a, double& lo, double& hi) {
+  CGAL::Interval_nt<true> s(0);
+  for (const ExactAngle* x : a) s += CGAL::Interval_nt<true>(x->lo, x->hi);
+  lo = s.inf();
+  hi = s.sup();
+}
+
+Comparison compare_angle_sums(std::vector<const ExactAngle*> a, std::vector<const ExactAngle*> b,
+                              AngleSumStats* stats) {
+  AngleSumStats ignored;
+  AngleSumStats& count = stats ? *stats : ignored;
+  auto by_key = [](const ExactAngle* x, const ExactAngle* y) { return x->key < y->key; };
+  std::sort(a.begin(), a.end(), by_key);
+  std::sort(b.begin(), b.end(), by_key);
+  std::vector<const ExactAngle*> ra, rb;
+  std::size_t i = 0, j = 0;
+  while (i < a.size() || j < b.size()) {
+    if (j == b.size() || (i < a.size() && a[i]->key < b[j]->key)) {
+      ra.push_back(a[i++]);
+    } else if (i == a.size() || b[j]->key < a[i]->key) {
+      rb.push_back(b[j++]);
+    } else {
+      ++i, ++j;  // equal angles cancel
+    }
+  }
+  if (ra.empty() && rb.empty()) {
+    ++count.cancelled;
+    return CGAL::EQUAL;
+  }
+  double alo, ahi, blo, bhi;
+  enclose_angle_sum(ra, alo, ahi);
+  enclose_angle_sum(rb, blo, bhi);
+  if (alo > bhi) return ++count.doubles, CGAL::LARGER;
+  if (ahi < blo) return ++count.doubles, CGAL::SMALLER;
+  bool width_ok = false;
+  for (mpfr_prec_t prec = 128; prec <= 1024; prec *= 2) {
+    const int s = mpfr_sign(ra, rb, prec, width_ok);
+    if (s != 0) return ++count.mpfr, from_sign(s);
+  }
+  if (!width_ok) throw std::logic_error("compare_angle_sums: enclosure wider than pi/2 at 1024 bits");
+  ++count.exact;
+  return from_sign(exact_sign(ra, rb));
+}
+
+}  // namespace sdg

@@ -1,0 +1,103 @@
+// Definition 5 (Optimal triangulation around a point p), Mencl & Müller: "A
+// triangulation around a point p is optimal if there is no non-selfintersecting
+// triangulation where the sum of all angles between its incident triangles is
+// higher than Σ_j arc(f_left_j, e_j, f_right_j) over the edges e_j at p with
+// card{f : f is face at e_j} = 2", arc being the smaller dihedral angle;
+// "all triangles have to be non-degenerate"; when the triangulation is not yet
+// closed, "the optimal triangulation is computed by preserving the already
+// inserted triangles and by taking the remaining edges to complete [it] by
+// maximizing the above mentioned sum".
+//
+// Reading (docs/spec/def5.md):
+// - A triangulation around p is a set of triangles p x y, x ≠ y neighbours of p
+//   in the current graph (xy need not be an edge yet: it is the closing edge),
+//   non-degenerate, at most two at each edge px (Rule 9; f_left, f_right), no
+//   two intersecting (Rule 10's exact test: common vertices/edges allowed).
+//   Equivalently a subgraph of maximum degree 2 on the link N(p).
+// - Its value is Σ over neighbours x with exactly two triangles p x y, p x z of
+//   the interior dihedral angle at px between them (0° folded, 180° flat).
+// - Completions keep the inserted triangles (the faces of FT at p). Nothing
+//   else (Rules 11–13) restricts them: Definition 5 names only the above.
+// - Ties are real (a flat fan): the value is compared exactly
+//   (def5_angle_sum.hpp), and a triangle is "in an optimal triangulation" when
+//   SOME optimal completion contains it — no tie order is needed.
+//
+// Search: depth-first over the admissible triangles in lexicographic order of
+// (x, y), include before exclude, with branch and bound: the value so far plus,
+// per neighbour, the best it can still gain (a certified upper bound: the
+// largest remaining dihedral angle for one missing triangle, π for two).
+// Rule 14's question costs two searches: the optimum V* of the kept set (once
+// per kept set, cached), then a search among completions containing p x y
+// that stops at the first one reaching V* and prunes every subtree whose bound
+// is certainly below V*.
+// Correct for any degree d; the worst case visits every admissible completion
+// (exponential in d), the bound prunes most of them (docs/spec/def5.md gives
+// measured counts). The exhaustive form visits every admissible completion.
+#pragma once
+
+#include "sdg/defs/def5_angle_sum.hpp"
+#include "sdg/graph/sdg.hpp"
+#include "sdg/rules/rule10_triangle_intersection.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+namespace sdg {
+
+class TriangulationAroundPoint {
+ public:
+  // neighbours: N(p), sorted. `test` must outlive this object.
+  TriangulationAroundPoint(const std::vector<Point3>& points, std::size_t p, std::vector<std::size_t> neighbours,
+                           const TriangleIntersection& test);
+
+  std::size_t point() const { return p_; }
+  const std::vector<std::size_t>& neighbours() const { return neighbours_; }
+
+  // The inserted triangles at p, each as the pair of its other corners (point
+  // indices, both in N(p)). Precondition: they form a triangulation around p.
+  void set_kept(const std::vector<EdgeKey>& kept);
+
+  // Rule 14's question: does some optimal completion contain the triangle p x y?
+  // False when p x y is not admissible (degenerate, a third triangle at px or
+  // py, intersecting a kept triangle, or already kept).
+  bool in_optimal_triangulation(std::size_t x, std::size_t y) const;
+  bool in_optimal_triangulation_exhaustive(std::size_t x, std::size_t y) const;
+
+  // Every admissible triangle p x y (as x < y) that some optimal completion
+  // contains: one Rule 14 question per triangle, or two exhaustive passes.
+  std::vector<EdgeKey> optimal_triangles() const;
+  std::vector<EdgeKey> optimal_triangles_exhaustive() const;
+
+  // The angles of an optimal completion (its value), by each search.
+  std::vector<const ExactAngle*> optimum() const;
+  std::vector<const ExactAngle*> optimum_exhaustive() const;
+
+  // Search nodes visited by the last call (cost).
+  std::size_t nodes_visited() const { return nodes_; }
+
+ private:
+  friend struct Def5Search;
+  int local(std::size_t x) const;  // index in neighbours_, -1 if absent
+  bool compatible(int pair1, int pair2) const;  // indices into admissible_
+  const ExactAngle& weight(int v, int a, int b) const;  // dihedral at p x_v between p x_v x_a, p x_v x_b
+
+  const std::vector<Point3>& points_;
+  std::size_t p_;
+  std::vector<std::size_t> neighbours_;
+  const TriangleIntersection& test_;
+  std::vector<std::pair<int, int>> kept_;          // local pairs
+  std::vector<std::pair<int, int>> admissible_;    // local pairs (i < j), lexicographic
+  std::vector<std::vector<int>> admissible_at_;    // per local vertex: positions in admissible_
+  mutable std::unordered_map<std::uint64_t, bool> compatible_memo_;  // by point pairs
+  mutable std::unordered_map<std::uint64_t, ExactAngle> weights_;
+  mutable std::size_t nodes_ = 0;
+  // The optimum of the current kept set, computed on first use.
+  mutable bool optimum_known_ = false;
+  mutable std::vector<const ExactAngle*> optimum_;
+  mutable double optimum_lo_ = 0, optimum_hi_ = 0;
+  void ensure_optimum() const;
+};
+
+}  // namespace sdg

@@ -1,0 +1,14 @@
+// Rule 9 (Triangle Incidence Rule), Mencl & Müller: "At most two triangles may
+// be incident to an edge." A candidate face is refused when one of its three
+// edges already carries two faces of FT; the witness is that edge.
+// Precondition: the candidate is not yet in FT.
+#pragma once
+
+#include "sdg/rules/verdict.hpp"
+#include "sdg/steps/step7_face_set.hpp"
+
+namespace sdg {
+
+Verdict rule09_triangle_incidence(const FaceSet& faces, const Face& candidate);
+
+}  // namespace sdg

@@ -1,0 +1,63 @@
+#include "sdg/rules/rule10_triangle_intersection.hpp"
+
+#include "sdg/testing/random_points.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace sdg;
+
+TEST_CASE("Rule 10: intersections not counting common vertices and edges", "[rule10]") {
+  const std::vector<Point3> pts = {
+      {0, 0, 0},  {2, 0, 0},  {0, 2, 0},    // 0 1 2: a triangle in z = 0
+      {0, 0, 1},  {Rational(1, 2), Rational(1, 2), -1}, {Rational(1, 2), Rational(1, 2), 1},  // 3 4 5
+      {-2, 0, 0}, {0, -2, 0}, {1, 0, 0},    // 6 7 8
+      {-1, -1, -1}, {Rational(1, 2), Rational(1, 2), 0}, {5, 5, 5}};  // 9 10 11
+  const TriangleIntersection test(pts);
+  SECTION("disjoint / piercing, no common vertex") {
+    CHECK(test.intersect({0, 1, 2}, {3, 4, 5}));                 // 45 pierces the triangle
+    CHECK_FALSE(test.intersect({0, 1, 2}, {3, 5, 11}));          // above it
+  }
+  SECTION("one common vertex") {
+    CHECK_FALSE(test.intersect({0, 1, 2}, {0, 6, 7}));           // coplanar, opposite quadrant
+    CHECK_FALSE(test.intersect({0, 1, 2}, {0, 3, 9}));           // only the corner in common
+    CHECK(test.intersect({0, 1, 2}, {0, 4, 5}));                 // 45 passes through 012
+    CHECK(test.intersect({0, 1, 2}, {0, 8, 9}));                 // 08 lies on the edge 01
+  }
+  SECTION("one common edge") {
+    CHECK_FALSE(test.intersect({0, 1, 2}, {0, 1, 3}));           // a hinge at 90°
+    CHECK_FALSE(test.intersect({0, 1, 2}, {0, 1, 7}));           // flat, other side
+    CHECK(test.intersect({0, 1, 2}, {0, 1, 10}));                // flat, same side: folded
+  }
+  SECTION("brute and indexed agree and name the first face") {
+    FaceSet faces(pts.size());
+    FaceGrid grid;
+    for (const Face& f : {Face{0, 6, 7}, Face{3, 4, 5}, Face{0, 1, 3}}) grid.insert(faces.add(f), triangle_box(pts, f));
+    const Verdict brute = rule10_triangle_intersection_brute(faces, {0, 1, 2}, test);
+    const Verdict indexed = rule10_triangle_intersection_indexed(pts, faces, {0, 1, 2}, test, grid);
+    CHECK_FALSE(brute.accepted);
+    CHECK(brute.witness == std::vector<std::size_t>{3, 4, 5});
+    CHECK(indexed.witness == brute.witness);
+    CHECK(rule10_triangle_intersection_indexed(pts, faces, {2, 10, 11}, test, grid).accepted ==
+          rule10_triangle_intersection_brute(faces, {2, 10, 11}, test).accepted);
+  }
+}
+
+TEST_CASE("Rule 10: indexed equals brute on random triangles", "[rule10]") {
+  testing::RandomPoints random(7);
+  std::vector<Point3> pts;
+  for (int i = 0; i < 60; ++i) pts.push_back(random.point(random.uniform(0, 3), random.uniform(0, 3), random.uniform(0, 3)));
+  const TriangleIntersection test(pts);
+  FaceSet faces(pts.size());
+  FaceGrid grid;
+  for (std::size_t i = 0; i + 2 < 30; i += 3) grid.insert(faces.add(canonical_face(i, i + 1, i + 2)), triangle_box(pts, canonical_face(i, i + 1, i + 2)));
+  int refused = 0;
+  for (std::size_t i = 30; i + 2 < pts.size(); ++i) {
+    const Face f = canonical_face(i, i + 1, i + 2);
+    const Verdict b = rule10_triangle_intersection_brute(faces, f, test);
+    const Verdict x = rule10_triangle_intersection_indexed(pts, faces, f, test, grid);
+    CHECK(b.accepted == x.accepted);
+    CHECK(b.witness == x.witness);
+    refused += b.accepted ? 0 : 1;
+  }
+  CHECK(refused > 0);
+}

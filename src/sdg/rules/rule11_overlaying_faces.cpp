@@ -1,0 +1,63 @@
+#include "sdg/rules/rule11_overlaying_faces.hpp"
+
+#include "sdg/spatial/box.hpp"
+
+namespace sdg {
+
+Rule11::Rule11(const Params& params)
+    : overlay(params.overlay_anglemin),
+      bounded(params.overlay_anglemin < 90),
+      reach(bounded ? Rational(1 + tan_upper_bound(params.overlay_anglemin)) : Rational(0)) {}
+
+bool overlays_face(const Point3& a, const Point3& b, const Point3& c, const Point3& p, const Rule11& rule) {
+  if (p == a || p == b || p == c) return false;
+  const Vector3 n = cross(b - a, c - a);
+  const Point3* corner[3] = {&a, &b, &c};
+  // The projection of p lies in the closed triangle iff p is on the inner side
+  // (or on the plane through the edge orthogonal to abc) of each edge.
+  for (int k = 0; k < 3; ++k) {
+    const Point3& x = *corner[k];
+    const Point3& y = *corner[(k + 1) % 3];
+    if (sgn(dot(cross(y - x, p - x), n)) < 0) return false;
+  }
+  for (int k = 0; k < 3; ++k) {
+    const Point3& x = *corner[k];
+    const Point3& y = *corner[(k + 1) % 3];
+    const Point3& z = *corner[(k + 2) % 3];
+    if (is_zero(cross(y - x, p - x))) return true;  // p on the edge xy
+    if (compare_dihedral_angle(x, y, z, p, rule.overlay) != CGAL::LARGER) return true;
+  }
+  return false;
+}
+
+namespace {
+
+Verdict first_violator(const std::vector<Point3>& points, const Face& f, const Rule11& rule,
+                       const std::vector<std::size_t>& order) {
+  for (std::size_t i : order)
+    if (overlays_face(points[f[0]], points[f[1]], points[f[2]], points[i], rule)) return Verdict::rejected_by_point(i);
+  return Verdict::accept();
+}
+
+}  // namespace
+
+Verdict rule11_overlaying_faces_brute(const std::vector<Point3>& points, const Face& candidate, const Rule11& rule) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (overlays_face(points[candidate[0]], points[candidate[1]], points[candidate[2]], points[i], rule))
+      return Verdict::rejected_by_point(i);
+  return Verdict::accept();
+}
+
+Verdict rule11_overlaying_faces_indexed(const std::vector<Point3>& points, const Face& candidate,
+                                        const Rule11& rule, const PointKdTree& index) {
+  if (!rule.bounded) return rule11_overlaying_faces_brute(points, candidate, rule);
+  // The longest edge xy of the candidate (exact squared lengths).
+  std::size_t x = candidate[0], y = candidate[1];
+  for (const auto& [u, v] : {EdgeKey{candidate[0], candidate[2]}, EdgeKey{candidate[1], candidate[2]}})
+    if (squared_distance(points[u], points[v]) > squared_distance(points[x], points[y])) x = u, y = v;
+  std::vector<std::size_t> near;
+  index.points_in_box(ball_box(points[candidate[0]], points[x], points[y], rule.reach), near);
+  return first_violator(points, candidate, rule, near);
+}
+
+}  // namespace sdg

@@ -1,0 +1,29 @@
+#include "sdg/rules/rule12_face_pair_angle.hpp"
+
+namespace sdg {
+namespace {
+
+std::size_t third(const Face& f, std::size_t x, std::size_t y) {
+  for (std::size_t v : f)
+    if (v != x && v != y) return v;
+  return f[0];
+}
+
+}  // namespace
+
+Verdict rule12_face_pair_angle(const std::vector<Point3>& points, const FaceSet& faces, const Face& candidate,
+                               const AngleThreshold& facepair_anglemin) {
+  const EdgeKey edges[3] = {{candidate[0], candidate[1]}, {candidate[0], candidate[2]}, {candidate[1], candidate[2]}};
+  for (const auto& [x, y] : edges) {
+    const std::size_t z = third(candidate, x, y);
+    for (std::size_t id : faces.at_edge(x, y)) {
+      const Face& f = faces.faces()[id];
+      const std::size_t w = third(f, x, y);
+      if (compare_dihedral_angle(points[x], points[y], points[z], points[w], facepair_anglemin) == CGAL::SMALLER)
+        return {false, "face", {f[0], f[1], f[2]}};
+    }
+  }
+  return Verdict::accept();
+}
+
+}  // namespace sdg

@@ -1,0 +1,12 @@
+#include "sdg/rules/rule13_edge_pair_angle.hpp"
+
+namespace sdg {
+
+Verdict rule13_edge_pair_angle(const std::vector<Point3>& points, std::size_t p, std::size_t a, std::size_t b,
+                               const AngleThreshold& edgepair_anglemax) {
+  if (compare_angle(points[a] - points[p], points[b] - points[p], edgepair_anglemax) == CGAL::LARGER)
+    return {false, "", {}};
+  return Verdict::accept();
+}
+
+}  // namespace sdg

@@ -1,0 +1,57 @@
+// The set FT of reconstructed triangles of Step 7 (Mencl & Müller, Operation 3),
+// with the incidences the rules read: the faces at an edge (Rules 9, 12) and
+// the faces at a point (Definition 5). A face is stored as its canonical
+// (sorted) index triple; face ids are the order of insertion.
+#pragma once
+
+#include "sdg/graph/sdg.hpp"
+#include "sdg/io/writers.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace sdg {
+
+inline Face canonical_face(std::size_t a, std::size_t b, std::size_t c) {
+  Face f{a, b, c};
+  std::sort(f.begin(), f.end());
+  return f;
+}
+
+class FaceSet {
+ public:
+  explicit FaceSet(std::size_t vertex_count) : at_vertex_(vertex_count) {}
+
+  bool contains(const Face& f) const { return lookup_.count(f) != 0; }
+  // Adds a canonical face that is not yet there; returns its id.
+  std::size_t add(const Face& f) {
+    const std::size_t id = faces_.size();
+    faces_.push_back(f);
+    lookup_.insert(f);
+    for (int k = 0; k < 3; ++k) {
+      at_edge_[edge_key(f[k], f[(k + 1) % 3])].push_back(id);
+      at_vertex_[f[k]].push_back(id);
+    }
+    return id;
+  }
+  const std::vector<Face>& faces() const { return faces_; }
+  std::size_t size() const { return faces_.size(); }
+  // Face ids at the edge ab, in increasing id.
+  const std::vector<std::size_t>& at_edge(std::size_t a, std::size_t b) const {
+    static const std::vector<std::size_t> none;
+    const auto it = at_edge_.find(edge_key(a, b));
+    return it == at_edge_.end() ? none : it->second;
+  }
+  // Face ids at the point v, in increasing id.
+  const std::vector<std::size_t>& at_vertex(std::size_t v) const { return at_vertex_[v]; }
+
+ private:
+  std::vector<Face> faces_;
+  std::set<Face> lookup_;
+  std::map<EdgeKey, std::vector<std::size_t>> at_edge_;
+  std::vector<std::vector<std::size_t>> at_vertex_;
+};
+
+}  // namespace sdg

@@ -1,0 +1,204 @@
+#include "sdg/steps/step7_fill_triangles.hpp"
+
+#include "sdg/defs/def5_optimal_triangulation.hpp"
+#include "sdg/rules/rule01_overlaying_edges.hpp"
+#include "sdg/rules/rule02_thin_triangle.hpp"
+#include "sdg/rules/rule09_triangle_incidence.hpp"
+#include "sdg/rules/rule10_triangle_intersection.hpp"
+#include "sdg/rules/rule11_overlaying_faces.hpp"
+#include "sdg/rules/rule12_face_pair_angle.hpp"
+#include "sdg/rules/rule13_edge_pair_angle.hpp"
+#include "sdg/rules/rule14_smoothness.hpp"
+#include "sdg/spatial/face_grid.hpp"
+#include "sdg/spatial/point_kd_tree.hpp"
+#include "sdg/steps/step7_face_set.hpp"
+
+#include <memory>
+#include <optional>
+#include <queue>
+#include <set>
+#include <tuple>
+
+namespace sdg {
+namespace {
+
+struct EdgePair {
+  Rational key;  // sign(d)·d²/N of the angle at p: larger key = smaller angle
+  std::size_t p, a, b;
+};
+
+// The priority queue's "less": lower priority = larger angle, then larger (p, a, b).
+struct LaterPair {
+  bool operator()(const EdgePair& x, const EdgePair& y) const {
+    const int c = cmp(x.key, y.key);
+    if (c != 0) return c < 0;
+    return std::tie(x.p, x.a, x.b) > std::tie(y.p, y.a, y.b);
+  }
+};
+
+EdgePair make_pair_at(const std::vector<Point3>& points, std::size_t p, std::size_t a, std::size_t b) {
+  if (a > b) std::swap(a, b);
+  const Vector3 u = points[a] - points[p], v = points[b] - points[p];
+  const Rational d = dot(u, v);
+  Rational key = d * d / (squared_length(u) * squared_length(v));
+  if (sgn(d) < 0) key = -key;
+  return {key, p, a, b};
+}
+
+class Filler {
+ public:
+  Filler(const Context& context, const Sdg& graph, Trace& trace)
+      : context_(context),
+        points_(context.points.points),
+        trace_(trace),
+        graph_(graph),
+        faces_(points_.size()),
+        rule01_(context.params),
+        rule02_(context.params),
+        rule11_(context.params),
+        facepair_(context.params.facepair_anglemin),
+        edgepair_(context.params.edgepair_anglemax),
+        intersection_(points_),
+        fans_(points_.size()),
+        fan_faces_(points_.size(), std::size_t(-1)) {
+    if (!context.brute) {
+      segments_.emplace(rule01_index(points_, graph_, rule01_));
+      kd_.emplace(points_);
+    }
+  }
+
+  Step7Result run() {
+    for (std::size_t p = 0; p < points_.size(); ++p) {
+      const std::vector<std::size_t> n = graph_.neighbours(p);
+      for (std::size_t i = 0; i < n.size(); ++i)
+        for (std::size_t j = i + 1; j < n.size(); ++j) push(p, n[i], n[j]);
+    }
+    Step7Result result{graph_, {}, 0, {}};
+    while (!queue_.empty()) {
+      const EdgePair pair = queue_.top();
+      queue_.pop();
+      ++result.pairs_considered;
+      consider(pair, result.verdicts);
+    }
+    result.graph = graph_;
+    result.faces = faces_.faces();
+    return result;
+  }
+
+ private:
+  void push(std::size_t p, std::size_t a, std::size_t b) {
+    if (a > b) std::swap(a, b);
+    if (!pushed_.insert({p, a, b}).second) return;
+    queue_.push(make_pair_at(points_, p, a, b));
+  }
+
+  TriangulationAroundPoint& fan(std::size_t p) {
+    auto& f = fans_[p];
+    if (!f || f->neighbours().size() != graph_.degree(p)) {
+      f = std::make_unique<TriangulationAroundPoint>(points_, p, graph_.neighbours(p), intersection_);
+      fan_faces_[p] = std::size_t(-1);
+    }
+    if (fan_faces_[p] != faces_.at_vertex(p).size()) {
+      std::vector<EdgeKey> kept;
+      for (std::size_t id : faces_.at_vertex(p)) {
+        const Face& t = faces_.faces()[id];
+        std::size_t others[2], k = 0;
+        for (std::size_t v : t)
+          if (v != p) others[k++] = v;
+        kept.push_back({others[0], others[1]});
+      }
+      f->set_kept(kept);
+      fan_faces_[p] = faces_.at_vertex(p).size();
+    }
+    return *f;
+  }
+
+  // The first rule the pair fails, with its verdict; nullopt when all pass.
+  std::optional<std::pair<std::string, Verdict>> first_failure(const EdgePair& e, const Face& t) {
+    auto fail = [](const char* rule, Verdict v) { return std::optional<std::pair<std::string, Verdict>>({rule, v}); };
+    Verdict v = rule13_edge_pair_angle(points_, e.p, e.a, e.b, edgepair_);
+    if (!v.accepted) return fail("rule13", v);
+    if (is_zero(cross(points_[e.a] - points_[e.p], points_[e.b] - points_[e.p]))) return fail("degenerate", {false, "", {}});
+    if (!(v = rule09_triangle_incidence(faces_, t)).accepted) return fail("rule09", v);
+    if (!(v = rule12_face_pair_angle(points_, faces_, t, facepair_)).accepted) return fail("rule12", v);
+    const EdgeKey closing = edge_key(e.a, e.b);
+    if (!graph_.has_edge(e.a, e.b)) {
+      if (!(v = rule01_overlaying_edges(context_, graph_, closing, rule01_, segments_ ? &*segments_ : nullptr)).accepted)
+        return fail("rule01", v);
+      if (!(v = rule02_thin_triangle(context_, closing, rule02_, kd_ ? &*kd_ : nullptr)).accepted)
+        return fail("rule02", v);
+    }
+    v = kd_ ? rule11_overlaying_faces_indexed(points_, t, rule11_, *kd_) : rule11_overlaying_faces_brute(points_, t, rule11_);
+    if (!v.accepted) return fail("rule11", v);
+    v = kd_ ? rule10_triangle_intersection_indexed(points_, faces_, t, intersection_, face_grid_)
+            : rule10_triangle_intersection_brute(faces_, t, intersection_);
+    if (!v.accepted) return fail("rule10", v);
+    if (!(v = rule14_smoothness(fan(e.p), e.a, e.b, context_.brute)).accepted) return fail("rule14", v);
+    return std::nullopt;
+  }
+
+  void consider(const EdgePair& e, std::map<std::string, std::size_t>& verdicts) {
+    const Face t = canonical_face(e.p, e.a, e.b);
+    Decision d;
+    d.step = 7;
+    d.candidate = {e.p, e.a, e.b};
+    if (faces_.contains(t)) {
+      d.rule = "face_exists";
+      d.note = "the triangle was inserted through another edge pair";
+      ++verdicts[d.rule];
+      trace_.record(std::move(d));
+      return;
+    }
+    const auto failure = first_failure(e, t);
+    if (failure) {
+      d.rule = failure->first;
+      d.witness_kind = failure->second.witness_kind;
+      d.witness = failure->second.witness;
+      ++verdicts[d.rule];
+      trace_.record(std::move(d));
+      return;
+    }
+    d.rule = "operation4";
+    d.accepted = true;
+    ++verdicts["accepted"];
+    trace_.record(std::move(d));
+    insert(e, t);
+  }
+
+  void insert(const EdgePair& e, const Face& t) {
+    const std::size_t id = faces_.add(t);
+    face_grid_.insert(id, triangle_box(points_, t));
+    if (graph_.add_edge(e.a, e.b, 7)) {
+      if (segments_) segments_->insert(edge_key(e.a, e.b), rule01_reach_box(points_, edge_key(e.a, e.b), rule01_));
+      for (const auto& [x, y] : {std::pair{e.a, e.b}, std::pair{e.b, e.a}})
+        for (std::size_t z : graph_.neighbours(x))
+          if (z != y) push(x, y, z);
+    }
+  }
+
+  const Context& context_;
+  const std::vector<Point3>& points_;
+  Trace& trace_;
+  Sdg graph_;
+  FaceSet faces_;
+  Rule01 rule01_;
+  Rule02 rule02_;
+  Rule11 rule11_;
+  AngleThreshold facepair_, edgepair_;
+  TriangleIntersection intersection_;
+  std::optional<SegmentGrid> segments_;
+  std::optional<PointKdTree> kd_;
+  FaceGrid face_grid_;
+  std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair> queue_;
+  std::set<std::tuple<std::size_t, std::size_t, std::size_t>> pushed_;
+  std::vector<std::unique_ptr<TriangulationAroundPoint>> fans_;
+  std::vector<std::size_t> fan_faces_;  // faces at p when fans_[p] was last given its kept set
+};
+
+}  // namespace
+
+Step7Result step7_fill_triangles(const Context& context, const Sdg& graph, Trace& trace) {
+  return Filler(context, graph, trace).run();
+}
+
+}  // namespace sdg

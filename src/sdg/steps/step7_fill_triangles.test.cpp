@@ -1,0 +1,176 @@
+#include "sdg/steps/step7_fill_triangles.hpp"
+
+#include "sdg/steps/step1_emst.hpp"
+#include "sdg/steps/step2_leaf_extension.hpp"
+#include "sdg/steps/step7_mesh_topology.hpp"
+#include "sdg/steps/step7_face_set.hpp"
+#include "sdg/testing/random_points.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace sdg;
+
+namespace {
+
+// Step 7 on the graph with the given edges (input indices) over the given points.
+struct Run {
+  PointSet set;
+  Params params;
+  Step7Result result;
+  MeshTopology topology;
+  Trace trace{true};
+
+  Run(const std::vector<Point3>& pts, const std::vector<EdgeKey>& input_edges, const Params& p = Params(),
+      bool brute = false)
+      : set(make_point_set(pts, "test")), params(p), result{Sdg(0), {}, 0, {}} {
+    Sdg graph(set.size());
+    for (const auto& [a, b] : input_edges) graph.add_edge(idx(a), idx(b), 6);
+    result = step7_fill_triangles({set, params, brute}, graph, trace);
+    topology = mesh_topology(set.size(), result.faces);
+  }
+  std::size_t idx(std::size_t input) const { return set.canonical_of_input[input]; }
+  Face face(std::size_t a, std::size_t b, std::size_t c) const { return canonical_face(idx(a), idx(b), idx(c)); }
+  bool has_face(std::size_t a, std::size_t b, std::size_t c) const {
+    return std::find(result.faces.begin(), result.faces.end(), face(a, b, c)) != result.faces.end();
+  }
+  const Decision* decision_for(std::size_t p, std::size_t a, std::size_t b) const {
+    std::vector<std::size_t> c = {idx(p), std::min(idx(a), idx(b)), std::max(idx(a), idx(b))};
+    for (const Decision& d : trace.decisions())
+      if (d.candidate == c) return &d;
+    return nullptr;
+  }
+};
+
+std::vector<EdgeKey> grid_edges(int n, std::vector<Point3>& pts) {
+  std::vector<EdgeKey> edges;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      pts.push_back({i, j, 0});
+      const std::size_t v = std::size_t(i * n + j);
+      if (i + 1 < n) edges.push_back({v, v + std::size_t(n)});
+      if (j + 1 < n) edges.push_back({v, v + 1});
+    }
+  return edges;
+}
+
+}  // namespace
+
+TEST_CASE("Step 7: a regular tetrahedron's four points give the closed tetrahedron", "[step7]") {
+  const std::vector<Point3> pts = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  for (bool brute : {false, true}) {
+    const Run run(pts, {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}, Params(), brute);
+    CHECK(run.result.faces.size() == 4);
+    CHECK(run.topology.boundary_edges == 0);
+    CHECK(run.topology.components == 1);
+    CHECK(run.topology.non_orientable_components == 0);
+  }
+  // From the EMST alone (a path of three edges) the closing edges are found too.
+  const Run from_path(pts, {{0, 1}, {1, 2}, {2, 3}});
+  CHECK(from_path.result.faces.size() == 4);
+  CHECK(from_path.result.graph.edge_count() == 6);
+}
+
+TEST_CASE("Step 7: a planar square grid gives a flat patch with one border loop", "[step7]") {
+  std::vector<Point3> pts;
+  const std::vector<EdgeKey> edges = grid_edges(5, pts);
+  const Run run(pts, edges);
+  CHECK(run.result.faces.size() == 32);
+  CHECK(run.topology.boundary_loops == 1);
+  CHECK(run.topology.boundary_edges == 16);
+  CHECK(run.topology.vertices_without_face == 0);
+  CHECK(run.topology.components == 1);
+  CHECK(run.topology.non_orientable_components == 0);
+  const Run brute(pts, edges, Params(), true);
+  CHECK(brute.result.faces == run.result.faces);
+}
+
+TEST_CASE("Step 7: the paper's Fig. 12 gives the optimal triangulation at the sharp edge", "[step7]") {
+  // a = 0, b = 1, c = 2 collinear (the sharp edge), d = 3 in z = 0, e = 4 in y = 0.
+  const std::vector<Point3> pts = {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const Run run(pts, {{0, 1}, {0, 2}, {0, 3}, {0, 4}});
+  CHECK(run.result.faces.size() == 4);
+  CHECK(run.has_face(0, 1, 3));
+  CHECK(run.has_face(0, 2, 3));
+  CHECK(run.has_face(0, 1, 4));
+  CHECK(run.has_face(0, 2, 4));
+  const Decision* dae = run.decision_for(0, 3, 4);
+  REQUIRE(dae != nullptr);
+  CHECK_FALSE(dae->accepted);
+  CHECK(dae->rule == "rule14");
+}
+
+TEST_CASE("Step 7: a point just above a candidate face makes Rule 11 refuse it", "[step7]") {
+  const std::vector<Point3> pts = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {1, 1, Rational(1, 10)}};
+  const Run run(pts, {{0, 1}, {0, 2}});
+  CHECK(run.result.faces.empty());
+  const Decision* d = run.decision_for(0, 1, 2);
+  REQUIRE(d != nullptr);
+  CHECK(d->rule == "rule11");
+  CHECK(d->witness == std::vector<std::size_t>{run.idx(3)});
+  // Higher above (all angles > 45°) the face is inserted.
+  const Run high({{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {1, 1, 3}}, {{0, 1}, {0, 2}});
+  CHECK(high.result.faces.size() == 1);
+}
+
+TEST_CASE("Step 7: a fold-over is refused by Rule 12", "[step7]") {
+  // 0 1 3 (from the pair at 1, 61°) is inserted first; 0 1 2 (the pair at 0, 63°) would
+  // meet it at 01 with a dihedral angle of atan(3/2) ≈ 56° < 60°: a fold-over. Rule 11 does
+  // not see it (every angle there is > 45°).
+  const std::vector<Point3> pts = {{0, 0, 0}, {2, 0, 0}, {1, 2, 0}, {1, 1, Rational(3, 2)}};
+  const Run run(pts, {{0, 1}, {0, 2}, {1, 3}});
+  CHECK(run.has_face(0, 1, 3));
+  CHECK_FALSE(run.has_face(0, 1, 2));
+  const Decision* d = run.decision_for(0, 1, 2);
+  REQUIRE(d != nullptr);
+  CHECK(d->rule == "rule12");
+  CHECK(d->witness_kind == "face");
+  const Face f = run.face(0, 1, 3);
+  CHECK(d->witness == std::vector<std::size_t>(f.begin(), f.end()));
+  Params permissive;
+  permissive.facepair_anglemin = 45;
+  CHECK(Run(pts, {{0, 1}, {0, 2}, {1, 3}}, permissive).has_face(0, 1, 2));
+}
+
+TEST_CASE("Step 7: a hole in a plane is kept with 120°, closed with 180°", "[step7]") {
+  // Two concentric octagons (radius 1 and 2, approximately regular with rational corners),
+  // their rings and spokes; the inner octagon is the hole, its corners enclose ~135°.
+  const Rational c(7, 10);
+  const std::vector<std::pair<Rational, Rational>> dirs = {{1, 0}, {c, c}, {0, 1}, {-c, c},
+                                                           {-1, 0}, {-c, -c}, {0, -1}, {c, -c}};
+  std::vector<Point3> pts;
+  std::vector<EdgeKey> edges;
+  for (std::size_t i = 0; i < 8; ++i) pts.push_back({dirs[i].first, dirs[i].second, 0});
+  for (std::size_t i = 0; i < 8; ++i) pts.push_back({2 * dirs[i].first, 2 * dirs[i].second, 0});
+  for (std::size_t i = 0; i < 8; ++i) {
+    edges.push_back({i, (i + 1) % 8});
+    edges.push_back({8 + i, 8 + (i + 1) % 8});
+    edges.push_back({i, 8 + i});
+  }
+  const Run border(pts, edges);
+  CHECK(border.result.faces.size() == 16);
+  CHECK(border.topology.boundary_loops == 2);
+  Params closed;
+  closed.edgepair_anglemax = 180;
+  const Run filled(pts, edges, closed);
+  CHECK(filled.result.faces.size() == 16 + 6);
+  CHECK(filled.topology.boundary_loops == 1);
+  CHECK(filled.topology.boundary_edges == 8);
+}
+
+TEST_CASE("Step 7: brute and indexed forms give the same mesh on SDG(2) of sphere points", "[step7]") {
+  testing::RandomPoints random(5);
+  const PointSet set = make_point_set(random.sphere(150), "sphere");
+  const Params params;
+  Trace trace;
+  const Context indexed{set, params, false}, brute{set, params, true};
+  const Sdg sdg2 = step2_leaf_extension(indexed, step1_emst(indexed, trace), trace);
+  const Step7Result a = step7_fill_triangles(indexed, sdg2, trace);
+  const Step7Result b = step7_fill_triangles(brute, sdg2, trace);
+  CHECK(a.faces == b.faces);
+  CHECK(a.graph.edges() == b.graph.edges());
+  const MeshTopology t = mesh_topology(set.size(), a.faces);
+  CHECK(t.non_manifold_edges == 0);
+  CHECK(a.faces.size() > set.size());
+}

@@ -1,0 +1,96 @@
+#include "sdg/steps/step7_mesh_topology.hpp"
+
+#include "sdg/graph/sdg.hpp"
+
+#include <map>
+#include <numeric>
+#include <queue>
+
+namespace sdg {
+namespace {
+
+struct DisjointSets {
+  explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t{0}); }
+  std::size_t find(std::size_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  }
+  bool unite(std::size_t a, std::size_t b) {
+    a = find(a), b = find(b);
+    if (a == b) return false;
+    parent[a] = b;
+    return true;
+  }
+  std::vector<std::size_t> parent;
+};
+
+// True when f runs from u to v (u directly followed by v, cyclically).
+bool runs(const Face& f, std::size_t u, std::size_t v) {
+  for (int k = 0; k < 3; ++k)
+    if (f[k] == u && f[(k + 1) % 3] == v) return true;
+  return false;
+}
+
+}  // namespace
+
+MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& faces) {
+  MeshTopology t;
+  t.oriented = faces;
+  std::map<EdgeKey, std::vector<std::size_t>> at_edge;
+  std::vector<bool> used(vertex_count, false);
+  for (std::size_t id = 0; id < faces.size(); ++id)
+    for (int k = 0; k < 3; ++k) {
+      at_edge[edge_key(faces[id][k], faces[id][(k + 1) % 3])].push_back(id);
+      used[faces[id][k]] = true;
+    }
+  for (bool u : used) t.vertices_without_face += u ? 0 : 1;
+
+  DisjointSets boundary(vertex_count);
+  std::vector<bool> on_boundary(vertex_count, false);
+  for (const auto& [e, ids] : at_edge) {
+    if (ids.size() == 1) {
+      ++t.boundary_edges;
+      on_boundary[e.first] = on_boundary[e.second] = true;
+      boundary.unite(e.first, e.second);
+    }
+    if (ids.size() > 2) ++t.non_manifold_edges;
+  }
+  for (std::size_t v = 0; v < vertex_count; ++v)
+    if (on_boundary[v] && boundary.find(v) == v) ++t.boundary_loops;
+
+  std::vector<bool> seen(faces.size(), false);
+  for (std::size_t start = 0; start < faces.size(); ++start) {
+    if (seen[start]) continue;
+    ++t.components;
+    bool orientable = true;
+    std::queue<std::size_t> queue;
+    queue.push(start);
+    seen[start] = true;
+    while (!queue.empty()) {
+      const std::size_t f = queue.front();
+      queue.pop();
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t u = t.oriented[f][k], v = t.oriented[f][(k + 1) % 3];
+        const auto& ids = at_edge[edge_key(u, v)];
+        for (std::size_t g : ids) {
+          if (g == f) continue;
+          if (ids.size() != 2) {  // connected, but no orientation across a non-manifold edge
+            if (!seen[g]) seen[g] = true, queue.push(g);
+            continue;
+          }
+          if (!seen[g]) {
+            if (runs(t.oriented[g], u, v)) std::swap(t.oriented[g][0], t.oriented[g][1]);
+            seen[g] = true;
+            queue.push(g);
+          } else if (runs(t.oriented[g], u, v)) {
+            orientable = false;
+          }
+        }
+      }
+    }
+    if (!orientable) ++t.non_orientable_components;
+  }
+  return t;
+}
+
+}  // namespace sdg

@@ -1,0 +1,31 @@
+// What Step 7's triangle set FT is, as a surface: its objects (connected
+// components through shared edges), its boundary loops, and a consistent
+// orientation of the faces of every orientable component (docs/spec/step7.md).
+//
+// Orientation: breadth-first over the faces of a component, starting from its
+// smallest face id in canonical (sorted) corner order; across an edge with
+// exactly two faces the neighbour is turned so that it runs the edge the other
+// way. A conflict makes the component non-orientable (Möbius strip); its faces
+// keep the orientation the search gave them. Edges with more than two faces
+// (impossible under Rule 9) do not propagate orientation.
+#pragma once
+
+#include "sdg/io/writers.hpp"
+
+#include <vector>
+
+namespace sdg {
+
+struct MeshTopology {
+  std::vector<Face> oriented;             // the faces in input order, turned per component
+  std::size_t components = 0;             // connected through shared edges
+  std::size_t non_orientable_components = 0;
+  std::size_t boundary_edges = 0;         // edges with one face
+  std::size_t boundary_loops = 0;         // connected components of the boundary edges
+  std::size_t non_manifold_edges = 0;     // edges with more than two faces
+  std::size_t vertices_without_face = 0;  // among the vertex_count points
+};
+
+MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& faces);
+
+}  // namespace sdg
