@@ -12,25 +12,39 @@
 
 namespace sdg::verify {
 
-using Interval = CGAL::Interval_nt<true>;  // protects the rounding mode itself
+using Interval = CGAL::Interval_nt<true>;  // protects the rounding mode itself, per operation
+// For hot loops: valid only while a CGAL::Protect_FPU_rounding<true> guard is alive.
+using UnprotectedInterval = CGAL::Interval_nt<false>;
 
-struct IntervalVector3 {
-  Interval x, y, z;
+template <class I>
+struct BasicIntervalVector3 {
+  I x, y, z;
 };
+using IntervalVector3 = BasicIntervalVector3<Interval>;
+using UnprotectedIntervalVector3 = BasicIntervalVector3<UnprotectedInterval>;
 
 inline Interval enclose(const Rational& q) { return Interval(CGAL::to_interval(q)); }
 inline IntervalVector3 enclose(const Point3& p) { return {enclose(p.x), enclose(p.y), enclose(p.z)}; }
+inline UnprotectedIntervalVector3 unprotected(const IntervalVector3& v) {
+  return {UnprotectedInterval(v.x.pair()), UnprotectedInterval(v.y.pair()), UnprotectedInterval(v.z.pair())};
+}
 
-inline IntervalVector3 operator-(const IntervalVector3& a, const IntervalVector3& b) {
+template <class I>
+BasicIntervalVector3<I> operator-(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
-inline Interval dot(const IntervalVector3& a, const IntervalVector3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline IntervalVector3 cross(const IntervalVector3& a, const IntervalVector3& b) {
+template <class I>
+I dot(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class I>
+BasicIntervalVector3<I> cross(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
 // The sign of the enclosed number when the interval decides it.
-inline std::optional<int> certain_sign(const Interval& i) {
+template <class I>
+std::optional<int> certain_sign(const I& i) {
   if (i.inf() > 0) return 1;
   if (i.sup() < 0) return -1;
   if (i.inf() == 0 && i.sup() == 0) return 0;

@@ -23,20 +23,21 @@ namespace sdg::verify {
 namespace {
 
 // Interval filter: true when p certainly projects outside the triangle.
-bool certainly_beside(const TriangleMesh& m, const Triangle& t, const IntervalVector3& p) {
-  const IntervalVector3 &a = m.enclosure(t.v[0]), &b = m.enclosure(t.v[1]), &c = m.enclosure(t.v[2]);
-  const IntervalVector3 n = cross(b - a, c - a);
-  const IntervalVector3* corner[3] = {&a, &b, &c};
+// Runs under the rounding guard of check_overlaying_faces.
+bool certainly_beside(const std::vector<UnprotectedIntervalVector3>& vertex, const Triangle& t,
+                      const UnprotectedIntervalVector3& p) {
+  const UnprotectedIntervalVector3 &a = vertex[t.v[0]], &b = vertex[t.v[1]], &c = vertex[t.v[2]];
+  const UnprotectedIntervalVector3 n = cross(b - a, c - a);
+  const UnprotectedIntervalVector3* corner[3] = {&a, &b, &c};
   for (std::size_t k = 0; k < 3; ++k) {
-    const IntervalVector3 &x = *corner[k], &y = *corner[(k + 1) % 3];
+    const UnprotectedIntervalVector3 &x = *corner[k], &y = *corner[(k + 1) % 3];
     if (certain_sign(dot(n, cross(y - x, p - x))) == -1) return true;
   }
   return false;
 }
 
-bool face_overlays_point(const TriangleMesh& m, const Triangle& t, const Point3& p, const IntervalVector3& p_enclosure,
-                         const AngleThreshold& threshold) {
-  if (certainly_beside(m, t, p_enclosure)) return false;
+// Exact; call with the default rounding mode.
+bool face_overlays_point(const TriangleMesh& m, const Triangle& t, const Point3& p, const AngleThreshold& threshold) {
   const Point3 *corner[3] = {&m.point(t.v[0]), &m.point(t.v[1]), &m.point(t.v[2])};
   for (const Point3* c : corner)
     if (*c == p) return false;
@@ -73,15 +74,19 @@ void check_overlaying_faces(const TriangleMesh& m, const std::vector<Point3>& po
   distinct.erase(std::unique(distinct.begin(), distinct.end(),
                              [&](std::size_t i, std::size_t j) { return points[i] == points[j]; }),
                  distinct.end());
-  std::vector<IntervalVector3> enclosures(points.size());
-  for (std::size_t p : distinct) enclosures[p] = enclose(points[p]);
+  std::vector<UnprotectedIntervalVector3> point_enclosures(points.size()), vertex_enclosures;
+  for (std::size_t p : distinct) point_enclosures[p] = unprotected(enclose(points[p]));
+  for (const IntervalVector3& v : m.enclosures) vertex_enclosures.push_back(unprotected(v));
+  // Called only under an upward rounding guard (the unprotected filter needs it).
   auto test = [&](std::uint32_t t, std::size_t p) {
-    if (face_overlays_point(m, m.triangles[t], points[p], enclosures[p], threshold))
-      found.push_back({m.triangles[t].face, p});
+    if (certainly_beside(vertex_enclosures, m.triangles[t], point_enclosures[p])) return;
+    CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // exact code runs in the default mode
+    if (face_overlays_point(m, m.triangles[t], points[p], threshold)) found.push_back({m.triangles[t].face, p});
   };
   if (threshold.degrees() == 0) {
     // nothing is below 0°
   } else if (options.brute_force) {
+    CGAL::Protect_FPU_rounding<true> upward;
     for (std::uint32_t t = 0; t < m.triangles.size(); ++t)
       for (std::size_t p : distinct) test(t, p);
   } else {
@@ -93,10 +98,10 @@ void check_overlaying_faces(const TriangleMesh& m, const std::vector<Point3>& po
     for (std::uint32_t t = 0; t < m.triangles.size(); ++t) {
       CGAL::Bbox_3 box;
       for (std::size_t v : m.triangles[t].v) box += enclosing_box(m.point(v));
-      double longest = 0;
+      double longest = 0;  // an upper bound of the longest squared edge length
       for (std::size_t k = 0; k < 3; ++k) {
-        const Vector3 e = m.point(m.triangles[t].v[(k + 1) % 3]) - m.point(m.triangles[t].v[k]);
-        longest = std::max(longest, CGAL::to_interval(squared_length(e)).second);
+        const IntervalVector3 e = m.enclosure(m.triangles[t].v[(k + 1) % 3]) - m.enclosure(m.triangles[t].v[k]);
+        longest = std::max(longest, dot(e, e).sup());
       }
       const double r = std::isinf(tan_up) ? std::numeric_limits<double>::max() / 4
                                           : std::sqrt(longest) * (1 + 1e-6) * tan_up;
@@ -105,6 +110,7 @@ void check_overlaying_faces(const TriangleMesh& m, const std::vector<Point3>& po
                          t);
     }
     for (std::size_t p : distinct) point_boxes.emplace_back(enclosing_box(points[p]), static_cast<std::uint32_t>(p));
+    CGAL::Protect_FPU_rounding<true> upward;
     CGAL::box_intersection_d(faces.begin(), faces.end(), point_boxes.begin(), point_boxes.end(),
                              [&](const Box& f, const Box& p) { test(f.info(), p.info()); });
   }
