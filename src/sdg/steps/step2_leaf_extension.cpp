@@ -6,8 +6,11 @@
 
 namespace sdg {
 
-LeafSearch::LeafSearch(const Params& params)
-    : half_angle(params.leaf_search_cone_angle / 2), length_factor(params.leaf_srch_len_factmax) {}
+LeafSearch::LeafSearch(const Params& params, const std::vector<Point3>& points)
+    : boxes(point_boxes(points)),
+      opposite_angle(180 - params.leaf_search_cone_angle / 2),
+      in_cone(points, boxes, opposite_angle),
+      length_factor(params.leaf_srch_len_factmax) {}
 
 std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& points, std::size_t leaf,
                                                   std::size_t neighbour, const LeafSearch& search,
@@ -22,7 +25,7 @@ std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& poi
     const Vector3 lp = points[p] - l;
     const Rational d = squared_length(lp);
     if (d > max_squared || (best && d >= best_squared)) return;  // ties: the smaller index, seen first
-    if (compare_angle(axis, lp, search.half_angle) == CGAL::LARGER) return;
+    if (search.in_cone.compare(neighbour, leaf, p) == CGAL::SMALLER) return;
     best = p;
     best_squared = d;
   };
@@ -49,7 +52,7 @@ Decision leaf_decision(std::size_t leaf) {
 
 Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
   const auto& points = context.points.points;
-  const LeafSearch search(context.params);
+  const LeafSearch search(context.params, points);
   const Rule01 rule01(context.params);
   const Rule02 rule02(context.params);
   std::optional<PointKdTree> kd_tree;

@@ -24,17 +24,23 @@
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
+#include "sdg/spatial/angle_filter.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 
 #include <optional>
 
 namespace sdg {
 
-// The search cone and length bound, prepared once per step.
+// The search cone and length bound, prepared once per step for these points.
+// p is in the cone of leaf l with neighbour q iff angle(l − q, p − l) <= half
+// the opening, i.e. iff angle(q − l, p − l) >= 180° − half (exactly the same
+// test, evaluated through an interval-filtered exact predicate).
 struct LeafSearch {
-  explicit LeafSearch(const Params& params);
-  AngleThreshold half_angle;   // leaf_search_cone_angle / 2
-  Rational length_factor;      // leaf_srch_len_factmax
+  LeafSearch(const Params& params, const std::vector<Point3>& points);
+  std::vector<Box> boxes;         // point_box of every point
+  AngleThreshold opposite_angle;  // 180° − leaf_search_cone_angle / 2
+  AngleFilter in_cone;            // compare(q, l, p) != SMALLER: p in the cone
+  Rational length_factor;         // leaf_srch_len_factmax
 };
 
 // The closest point p (ties: smaller index) in the search cone of the leaf with

@@ -27,7 +27,7 @@ struct Scene {
 Scene scene(const std::vector<Point3>& points) { return {make_point_set(points, "test")}; }
 
 std::optional<std::size_t> closest(const Scene& s, std::size_t leaf, std::size_t neighbour, const Params& params = {}) {
-  const LeafSearch search(params);
+  const LeafSearch search(params, s.set.points);
   const PointKdTree index(s.set.points);
   const auto brute = closest_in_search_cone(s.set.points, s[leaf], s[neighbour], search, nullptr);
   const auto indexed = closest_in_search_cone(s.set.points, s[leaf], s[neighbour], search, &index);
@@ -152,7 +152,7 @@ TEST_CASE("Step 2: no leaf of SDG(2) on a 2,000-point torus has a valid cone can
   const PipelineResult result = run_pipeline({set, params, false}, 3, trace);
   const Sdg& sdg1 = result.stages[0];
   const Sdg& sdg2 = result.stages[1];
-  const LeafSearch search(params);
+  const LeafSearch search(params, set.points);
   const Rule01 rule01(params);
   const Rule02 rule02(params);
   const PointKdTree index(set.points);

@@ -2,6 +2,9 @@
 
 #include "sdg/defs/def1_ring.hpp"
 #include "sdg/defs/def2_path.hpp"
+#include "sdg/spatial/angle_filter.hpp"
+
+#include <CGAL/Interval_nt.h>
 
 #include <algorithm>
 #include <set>
@@ -45,6 +48,31 @@ Decision feature_decision(const char* rule, std::vector<std::size_t> candidate, 
   d.accepted = accepted;
   d.note = std::move(note);
   return d;
+}
+
+// ring_turn_holds (Definition 1, condition 4) behind an interval filter.
+bool ring_turn_holds_filtered(const std::vector<Point3>& points, const std::vector<Box>& boxes, std::size_t p0,
+                              std::size_t p1, std::size_t p2, std::size_t p3) {
+  using Interval = CGAL::Interval_nt<true>;
+  auto at = [&](std::size_t i, int k) { return Interval(boxes[i].lo[k], boxes[i].hi[k]); };
+  Interval e1[3], e2[3], e3[3];
+  for (int k = 0; k < 3; ++k) {
+    e1[k] = at(p1, k) - at(p0, k);
+    e2[k] = at(p2, k) - at(p1, k);
+    e3[k] = at(p3, k) - at(p2, k);
+  }
+  auto cross = [](const Interval* a, const Interval* b, Interval* out) {
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+  };
+  Interval c12[3], c13[3];
+  cross(e1, e2, c12);
+  cross(e1, e3, c13);
+  const Interval s = c12[0] * c13[0] + c12[1] * c13[1] + c12[2] * c13[2];
+  if (s.inf() > 0) return true;
+  if (s.sup() <= 0) return false;
+  return ring_turn_holds(points[p0], points[p1], points[p2], points[p3]);
 }
 
 // Rotates a cycle to start at its smallest vertex, then orients it so that the
@@ -109,8 +137,10 @@ bool extend_back(const Continuations& straight, std::vector<std::size_t>& path, 
 std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size_t& truncated, Trace& trace) {
   const auto& points = context.points.points;
   const Def1 def(context.params);
+  const std::vector<Box> boxes = point_boxes(points);
+  const AngleFilter angle(points, boxes, def.angle_min);  // = ring_angle_holds, filtered
   const Continuations turn(graph, [&](std::size_t u, std::size_t v, std::size_t w) {
-    return ring_angle_holds(points[u], points[v], points[w], def);
+    return angle.compare(u, v, w) != CGAL::SMALLER;
   });
   const std::size_t n = graph.vertex_count();
   std::vector<char> on_path(n, 0);
@@ -150,7 +180,7 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
           continue;
         }
         if (w < s || on_path[w]) continue;
-        if (path.size() >= 3 && !ring_turn_holds(points[path[path.size() - 3]], points[prev], points[cur], points[w]))
+        if (path.size() >= 3 && !ring_turn_holds_filtered(points, boxes, path[path.size() - 3], prev, cur, w))
           continue;
         if (path.size() >= kRingLengthMax) {
           cut = true;
@@ -176,8 +206,10 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
 std::vector<Path> find_paths(const Context& context, const Sdg& graph, std::size_t& truncated, Trace& trace) {
   const auto& points = context.points.points;
   const Def2 def(context.params);
+  const std::vector<Box> boxes = point_boxes(points);
+  const AngleFilter angle(points, boxes, def.angle_min);  // = path_angle_holds, filtered
   const Continuations straight(graph, [&](std::size_t u, std::size_t v, std::size_t w) {
-    return path_angle_holds(points[u], points[v], points[w], def);
+    return angle.compare(u, v, w) != CGAL::SMALLER;
   });
   const std::size_t n = graph.vertex_count();
   std::set<std::vector<std::size_t>> open, closed;
