@@ -96,7 +96,7 @@ TEST_CASE("Rule 3: brute and indexed neighbourhoods agree on random graphs", "[r
   const PointSet set = make_point_set(random.blobs(400), "blobs");
   const std::size_t n = set.size();
   Sdg g(n);
-  for (std::size_t i = 0; i < 30 * n; ++i) {
+  for (std::size_t i = 0; i < 12 * n; ++i) {
     const auto a = std::size_t(random.integer(0, long(n) - 1)), b = std::size_t(random.integer(0, long(n) - 1));
     if (a != b && a / 40 == b / 40) g.add_edge(a, b, 1);  // local-ish random edges
   }

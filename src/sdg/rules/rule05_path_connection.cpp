@@ -1,0 +1,25 @@
+#include "sdg/rules/rule05_path_connection.hpp"
+
+#include <algorithm>
+
+namespace sdg {
+
+Rule05::Rule05(const Params& params) : def2(params), factor(params.path_conn_factormax) {}
+
+bool rule05_length_holds(const std::vector<Point3>& points, const PathEnd& p, const PathEnd& c, const Rule05& rule) {
+  const Rational ep = squared_distance(points[p.point], points[p.inner]);
+  const Rational ec = squared_distance(points[c.point], points[c.inner]);
+  return squared_distance(points[p.point], points[c.point]) <= rule.factor * rule.factor * std::max(ep, ec);
+}
+
+Verdict rule05_path_connection(const std::vector<Point3>& points, const PathEnd& p, const PathEnd& c,
+                               const Rule05& rule) {
+  if (!path_angle_holds(points[p.inner], points[p.point], points[c.point], rule.def2))
+    return Verdict::rejected_by_edge(p.point, p.inner);
+  if (!path_angle_holds(points[p.point], points[c.point], points[c.inner], rule.def2))
+    return Verdict::rejected_by_edge(c.point, c.inner);
+  if (!rule05_length_holds(points, p, c, rule)) return {false, "", {}};
+  return Verdict::accept();
+}
+
+}  // namespace sdg

@@ -1,0 +1,19 @@
+#include "sdg/rules/rule06_quadrilateral.hpp"
+
+namespace sdg {
+
+Rule06::Rule06(const Params& params) : angle_min(params.quadri_edge_anglemin) {}
+
+Verdict rule06_quadrilateral(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& e,
+                             const Rule06& rule) {
+  if (graph.has_edge(e.first, e.second)) return Verdict::accept();  // valid by default
+  for (const auto& [x, y] : {e, EdgeKey{e.second, e.first}}) {
+    const Vector3 along = points[y] - points[x];
+    for (std::size_t w : graph.neighbours(x))
+      if (compare_angle(along, points[w] - points[x], rule.angle_min) == CGAL::SMALLER)
+        return Verdict::rejected_by_edge(x, w);
+  }
+  return Verdict::accept();
+}
+
+}  // namespace sdg

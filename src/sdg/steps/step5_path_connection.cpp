@@ -1,0 +1,159 @@
+#include "sdg/steps/step5_path_connection.hpp"
+
+#include "sdg/rules/rule01_overlaying_edges.hpp"
+#include "sdg/rules/rule02_thin_triangle.hpp"
+#include "sdg/spatial/box.hpp"
+#include "sdg/spatial/point_kd_tree.hpp"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+
+namespace sdg {
+namespace {
+
+// The runs of consecutive surviving edges of one path (vertex lists, >= 2 edges).
+void surviving_runs(const Path& path, const Sdg& graph, std::vector<std::vector<std::size_t>>& runs) {
+  std::vector<std::size_t> v = path.vertices;
+  const std::size_t m = v.size();
+  auto alive = [&](std::size_t i, std::size_t j) { return graph.has_edge(v[i], v[j]); };
+  if (path.closed) {
+    // Start the walk just after a deleted edge; an intact closed path has no ends.
+    std::size_t cut = m;
+    for (std::size_t i = 0; i < m && cut == m; ++i)
+      if (!alive(i, (i + 1) % m)) cut = i;
+    if (cut == m) return;
+    std::rotate(v.begin(), v.begin() + std::ptrdiff_t((cut + 1) % m), v.end());
+  }
+  std::vector<std::size_t> run{v[0]};
+  auto flush = [&] {
+    if (run.size() >= 3) runs.push_back(run);
+    run.clear();
+  };
+  for (std::size_t i = 0; i + 1 < m; ++i) {
+    if (alive(i, i + 1)) {
+      run.push_back(v[i + 1]);
+    } else {
+      flush();
+      run.push_back(v[i + 1]);
+    }
+  }
+  flush();
+}
+
+bool before(const std::vector<Point3>& points, const std::pair<PathEnd, PathEnd>& x,
+            const std::pair<PathEnd, PathEnd>& y) {
+  const Rational lx = squared_distance(points[x.first.point], points[x.second.point]);
+  const Rational ly = squared_distance(points[y.first.point], points[y.second.point]);
+  if (lx != ly) return lx < ly;
+  const auto kx = edge_key(x.first.point, x.second.point), ky = edge_key(y.first.point, y.second.point);
+  if (kx != ky) return kx < ky;
+  return x < y;
+}
+
+}  // namespace
+
+std::vector<PathEnd> path_ends(const Features& features, const Sdg& graph) {
+  std::vector<PathEnd> ends;
+  for (const Path& path : features.paths) {
+    std::vector<std::vector<std::size_t>> runs;
+    surviving_runs(path, graph, runs);
+    for (const auto& run : runs) {
+      ends.push_back({run.front(), run[1]});
+      ends.push_back({run.back(), run[run.size() - 2]});
+    }
+  }
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  return ends;
+}
+
+std::vector<std::pair<PathEnd, PathEnd>> path_connection_candidates(const Context& context, const Sdg& graph,
+                                                                    const std::vector<PathEnd>& ends) {
+  const auto& points = context.points.points;
+  const Rule05 rule(context.params);
+  std::vector<std::pair<PathEnd, PathEnd>> out;
+  auto consider = [&](const PathEnd& p, const PathEnd& c) {
+    if (p.point == c.point || graph.has_edge(p.point, c.point)) return;
+    if (!rule05_length_holds(points, p, c, rule)) return;
+    out.push_back(c < p ? std::make_pair(c, p) : std::make_pair(p, c));
+  };
+  if (context.brute) {
+    for (std::size_t i = 0; i < ends.size(); ++i)
+      for (std::size_t j = i + 1; j < ends.size(); ++j) consider(ends[i], ends[j]);
+  } else {
+    std::vector<Point3> end_points;
+    for (const PathEnd& e : ends) end_points.push_back(points[e.point]);
+    const PointKdTree index(end_points);
+    std::vector<std::size_t> near;
+    for (const PathEnd& p : ends) {
+      near.clear();
+      index.points_in_box(ball_box(points[p.point], points[p.point], points[p.inner], rule.factor), near);
+      for (std::size_t j : near) consider(p, ends[j]);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
+  std::sort(out.begin(), out.end(), [&](const auto& x, const auto& y) { return before(points, x, y); });
+  return out;
+}
+
+Sdg step5_path_connection(const Context& context, Sdg graph, const Features& features, Trace& trace) {
+  const auto& points = context.points.points;
+  const Rule05 rule05(context.params);
+  const Rule01 rule01(context.params);
+  const Rule02 rule02(context.params);
+  std::optional<PointKdTree> kd_tree;
+  std::optional<SegmentGrid> overlay_index;
+  if (!context.brute) {
+    kd_tree.emplace(points);
+    overlay_index = rule01_index(points, graph, rule01);
+  }
+  const std::vector<PathEnd> ends = path_ends(features, graph);
+  std::set<std::size_t> joined;  // end points that are no longer path ends
+  for (const auto& [p, c] : path_connection_candidates(context, graph, ends)) {
+    Decision d;
+    d.step = 5;
+    d.candidate = {p.point, c.point};
+    if (joined.count(p.point) || joined.count(c.point)) {
+      d.rule = "step5_path_connection";
+      d.note = "an end point was already joined to another path end";
+      trace.record(std::move(d));
+      continue;
+    }
+    if (graph.has_edge(p.point, c.point)) continue;  // both ends of an earlier pair on this edge
+    const Verdict rule5 = rule05_path_connection(points, p, c, rule05);
+    if (!rule5.accepted) {
+      d.rule = "rule05_path_connection";
+      d.witness_kind = rule5.witness_kind;
+      d.witness = rule5.witness;
+      d.note = rule5.witness.empty() ? "longer than path_conn_factormax * max end edge"
+                                     : "Definition 2 fails at the witness end edge";
+      trace.record(std::move(d));
+      continue;
+    }
+    const EdgeKey candidate = edge_key(p.point, c.point);
+    Verdict verdict = rule01_overlaying_edges(context, graph, candidate, rule01, overlay_index ? &*overlay_index : nullptr);
+    d.rule = "rule01_overlaying_edges";
+    if (verdict.accepted) {
+      verdict = rule02_thin_triangle(context, candidate, rule02, kd_tree ? &*kd_tree : nullptr);
+      d.rule = "rule02_thin_triangle";
+    }
+    d.accepted = verdict.accepted;
+    d.witness_kind = verdict.witness_kind;
+    d.witness = verdict.witness;
+    if (verdict.accepted) {
+      d.rule = "step5_path_connection";
+      d.note = "path ends joined: Rules 5, 1 and 2 hold";
+      graph.add_edge(p.point, c.point, 5);
+      if (overlay_index) overlay_index->insert(candidate, rule01_reach_box(points, candidate, rule01));
+      joined.insert(p.point);
+      joined.insert(c.point);
+    }
+    trace.record(std::move(d));
+  }
+  return graph;
+}
+
+}  // namespace sdg

@@ -1,0 +1,184 @@
+#include "sdg/steps/step6_associated_edges.hpp"
+
+#include "sdg/rules/feature_connection.hpp"
+#include "sdg/rules/rule01_overlaying_edges.hpp"
+#include "sdg/rules/rule02_thin_triangle.hpp"
+#include "sdg/rules/rule06_quadrilateral.hpp"
+#include "sdg/rules/rule08_object.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace sdg {
+namespace {
+
+Point3 midpoint(const Point3& a, const Point3& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2}; }
+
+std::vector<Point3> midpoints_of(const std::vector<Point3>& points, const std::vector<EdgeKey>& edges) {
+  std::vector<Point3> out;
+  out.reserve(edges.size());
+  for (const EdgeKey& e : edges) out.push_back(midpoint(points[e.first], points[e.second]));
+  return out;
+}
+
+Box bounds_of(const std::vector<Point3>& points) {
+  Box b{{0, 0, 0}, {0, 0, 0}};
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Box p = point_box(points[i]);
+    for (int k = 0; k < 3; ++k) {
+      b.lo[k] = i == 0 ? p.lo[k] : std::min(b.lo[k], p.lo[k]);
+      b.hi[k] = i == 0 ? p.hi[k] : std::max(b.hi[k], p.hi[k]);
+    }
+  }
+  return b;
+}
+
+bool covers(const Box& outer, const Box& inner) {
+  for (int k = 0; k < 3; ++k)
+    if (outer.lo[k] > inner.lo[k] || outer.hi[k] < inner.hi[k]) return false;
+  return true;
+}
+
+// An edge in the trace's numbering (input indices, docs/spec/trace.md).
+std::string edge_text(const PointSet& points, const EdgeKey& e) {
+  return "[" + std::to_string(points.input_index[e.first]) + "," + std::to_string(points.input_index[e.second]) + "]";
+}
+
+}  // namespace
+
+MidpointIndex::MidpointIndex(const std::vector<Point3>& points, std::vector<EdgeKey> edge_list)
+    : edges(std::move(edge_list)), midpoints(midpoints_of(points, edges)), tree(midpoints), bounds(bounds_of(midpoints)) {}
+
+bool is_associated(const std::vector<Point3>& points, const EdgeKey& e, const EdgeKey& e1,
+                   const AssociatedEdgeSearch& search) {
+  if (e1.first == e.first || e1.first == e.second || e1.second == e.first || e1.second == e.second) return false;
+  return almost_parallel(points[e.second] - points[e.first], points[e1.second] - points[e1.first], search.def4) &&
+         in_search_space(points, e, e1, search.rule07);
+}
+
+std::optional<EdgeKey> nearest_associated_edge(const std::vector<Point3>& points, const MidpointIndex& index,
+                                               const EdgeKey& e, const AssociatedEdgeSearch& search, bool brute) {
+  const Point3 m = midpoint(points[e.first], points[e.second]);
+  std::optional<std::size_t> best;
+  Rational best_squared;
+  // Candidates j with squared midpoint distance <= limit (no limit when limit < 0).
+  auto consider = [&](std::size_t j, const Rational& limit) {
+    const Rational d = squared_distance(index.midpoints[j], m);
+    if (sgn(limit) >= 0 && d > limit) return;
+    if (best && (d > best_squared || (d == best_squared && index.edges[j] > index.edges[*best]))) return;
+    if (!is_associated(points, e, index.edges[j], search)) return;
+    best = j;
+    best_squared = d;
+  };
+  if (brute) {
+    for (std::size_t j = 0; j < index.edges.size(); ++j) consider(j, Rational(-1));
+  } else {
+    const Rational length_squared = squared_distance(points[e.first], points[e.second]);
+    std::vector<std::size_t> near;
+    for (Rational factor = 1;; factor *= 2) {
+      const Box box = ball_box(m, points[e.first], points[e.second], factor);
+      const bool exhaustive = covers(box, index.bounds);
+      near.clear();
+      index.tree.points_in_box(box, near);
+      for (std::size_t j : near) consider(j, exhaustive ? Rational(-1) : factor * factor * length_squared);
+      if (best || exhaustive) break;
+    }
+  }
+  if (!best) return std::nullopt;
+  return index.edges[*best];
+}
+
+std::pair<EdgeKey, EdgeKey> quadrilateral_sides(const std::vector<Point3>& points, const EdgeKey& e,
+                                                const EdgeKey& e1) {
+  const auto [a, b] = e;
+  const auto [c, d] = e1;
+  if (sgn(dot(points[b] - points[a], points[d] - points[c])) > 0) return {edge_key(a, c), edge_key(b, d)};
+  return {edge_key(a, d), edge_key(b, c)};
+}
+
+Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& features,
+                           const Clustering& clustering, Trace& trace) {
+  const auto& points = context.points.points;
+  const AssociatedEdgeSearch search(context.params);
+  const Rule01 rule01(context.params);
+  const Rule02 rule02(context.params);
+  const Rule06 rule06(context.params);
+  const FeatureIndex feature_index(features, graph.vertex_count());
+  const Rule08 rule08{component_labels(graph), clustering.separated_rings, &feature_index};
+  std::optional<PointKdTree> kd_tree;
+  std::optional<SegmentGrid> overlay_index;
+  if (!context.brute) {
+    kd_tree.emplace(points);
+    overlay_index = rule01_index(points, graph, rule01);
+  }
+  const MidpointIndex partners(points, graph.edges());
+
+  for (const EdgeKey& e : partners.edges) {
+    Decision d;
+    d.step = 6;
+    d.candidate = {e.first, e.second};
+    const auto e1 = nearest_associated_edge(points, partners, e, search, context.brute);
+    if (!e1) {
+      d.rule = "rule07_search_space";
+      d.note = "no almost parallel edge (Definition 4) without a common point in the search space of e";
+      trace.record(std::move(d));
+      continue;
+    }
+    const auto [ea, eb] = quadrilateral_sides(points, e, *e1);
+    const std::string about = "quadrilateral of e = " + edge_text(context.points, e) + " and e1 = " +
+                              edge_text(context.points, *e1);
+    std::vector<EdgeKey> fresh;
+    for (const EdgeKey& side : {ea, eb})
+      if (!graph.has_edge(side.first, side.second)) fresh.push_back(side);
+    if (fresh.empty()) {
+      d.rule = "step6_associated_edges";
+      d.note = about + ": both sides already in the graph";
+      trace.record(std::move(d));
+      continue;
+    }
+    // The first rule that refuses a new side (Rules 8, 6, 1 — also between ea and eb — and 2).
+    auto judge = [&](const EdgeKey& side, std::string& rule) {
+      rule = "rule08_object";
+      Verdict v = rule08_object(rule08, side);
+      if (!v.accepted) return v;
+      rule = "rule06_quadrilateral";
+      v = rule06_quadrilateral(points, graph, side, rule06);
+      if (!v.accepted) return v;
+      rule = "rule01_overlaying_edges";
+      v = rule01_overlaying_edges(context, graph, side, rule01, overlay_index ? &*overlay_index : nullptr);
+      if (!v.accepted) return v;
+      if (fresh.size() == 2 && side == fresh[1] &&
+          edges_overlay(points[ea.first], points[ea.second], points[eb.first], points[eb.second], rule01))
+        return Verdict::rejected_by_edge(ea.first, ea.second);
+      rule = "rule02_thin_triangle";
+      return rule02_thin_triangle(context, side, rule02, kd_tree ? &*kd_tree : nullptr);
+    };
+    bool valid = true;
+    for (const EdgeKey& side : fresh) {
+      const Verdict v = judge(side, d.rule);
+      if (v.accepted) continue;
+      d.candidate = {side.first, side.second};
+      d.witness_kind = v.witness_kind;
+      d.witness = v.witness;
+      d.note = about;
+      trace.record(std::move(d));
+      valid = false;
+      break;
+    }
+    if (!valid) continue;
+    for (const EdgeKey& side : fresh) {
+      graph.add_edge(side.first, side.second, 6);
+      if (overlay_index) overlay_index->insert(side, rule01_reach_box(points, side, rule01));
+      Decision ins;
+      ins.step = 6;
+      ins.rule = "step6_associated_edges";
+      ins.candidate = {side.first, side.second};
+      ins.accepted = true;
+      ins.note = about + ": Rules 1, 2, 6 and 8 hold";
+      trace.record(std::move(ins));
+    }
+  }
+  return graph;
+}
+
+}  // namespace sdg

@@ -1,0 +1,83 @@
+// Step 6: connection of associated edges in the graph, SDG(6).
+//
+// Mencl & Müller: "FOR EACH edge e in SDG(5) DO 1. Search the nearest almost
+// parallel edge e1 according to Definition 4 and the Search Space Rule 7.
+// 2. Define the not selfcrossing quadrilateral q = e e1 ea eb. IF q fulfills
+// Rule 1 AND Rule 2 AND ea and eb of q do not violate Rule 6 AND they do not
+// violate Rule 8 THEN insert ea and eb."
+//
+// Decisions (docs/spec/step6.md):
+// - The edges e are those of SDG(5), in increasing (smaller, larger) index
+//   order; the partners e1 are searched among the edges of SDG(5) too (the
+//   new edges ea, eb are neither visited nor partners). Rules 1, 2, 6 and 8
+//   judge against the current graph, with the quadrilateral edges inserted
+//   for earlier e.
+// - "Nearest": by the distance between midpoints (the quantity of Rule 7);
+//   ties by the smaller edge. e1 must share no point with e (else there is no
+//   quadrilateral), be almost parallel to e (Definition 4) and lie in its
+//   search space (Rule 7). Only the nearest such e1 is tried, as the paper
+//   says; if its quadrilateral fails, e gets none.
+// - Pairing: with e = ab and e1 = cd, q = a b d c (ea = ac, eb = bd) when
+//   (b − a)·(d − c) > 0, else q = a b c d (ea = ad, eb = bc). Both edges run
+//   "the same way round", which is the not self-crossing quadrilateral for
+//   nearly parallel sides (the sign is never 0: the edges are almost parallel).
+// - ea and eb are inserted together or not at all; an edge already in the
+//   graph is valid by default (Rule 6) and not inserted again. For two new
+//   edges, Rule 1 also holds between ea and eb.
+// - Indexed nearest search: a kd-tree over the midpoints queried with the box
+//   of the ball of radius 2^k·|e| around e's midpoint, k = 0, 1, 2, …; the
+//   first ball holding a qualifying midpoint holds the nearest one (every
+//   qualifying edge at least as near is in the ball, hence in the box); when
+//   the box covers every midpoint the search is exhaustive. Brute: all edges.
+#pragma once
+
+#include "sdg/context.hpp"
+#include "sdg/defs/def4_almost_parallel.hpp"
+#include "sdg/graph/features.hpp"
+#include "sdg/graph/sdg.hpp"
+#include "sdg/graph/trace.hpp"
+#include "sdg/rules/rule07_search_space.hpp"
+#include "sdg/spatial/box.hpp"
+#include "sdg/spatial/point_kd_tree.hpp"
+#include "sdg/steps/step4_clustering.hpp"
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace sdg {
+
+// The edges e1 may be drawn from, with a kd-tree over their midpoints.
+struct MidpointIndex {
+  MidpointIndex(const std::vector<Point3>& points, std::vector<EdgeKey> edges);
+  std::vector<EdgeKey> edges;     // sorted
+  std::vector<Point3> midpoints;  // exact
+  PointKdTree tree;
+  Box bounds;                     // contains every midpoint's box
+};
+
+struct AssociatedEdgeSearch {
+  explicit AssociatedEdgeSearch(const Params& params) : def4(params), rule07(params) {}
+  Def4 def4;
+  Rule07 rule07;
+};
+
+// e1 qualifies for e: no common point, Definition 4, Rule 7.
+bool is_associated(const std::vector<Point3>& points, const EdgeKey& e, const EdgeKey& e1,
+                   const AssociatedEdgeSearch& search);
+
+// The nearest qualifying edge of index.edges (by midpoint distance, ties: smaller edge).
+// brute: every edge is examined; otherwise the expanding kd-tree search.
+std::optional<EdgeKey> nearest_associated_edge(const std::vector<Point3>& points, const MidpointIndex& index,
+                                               const EdgeKey& e, const AssociatedEdgeSearch& search, bool brute);
+
+// The two connecting edges (ea, eb) of the not self-crossing quadrilateral of e and e1.
+std::pair<EdgeKey, EdgeKey> quadrilateral_sides(const std::vector<Point3>& points, const EdgeKey& e,
+                                                const EdgeKey& e1);
+
+// SDG(6) from SDG(5). Rule 8 needs Step 3's rings and Step 4's separated ring pairs.
+// Records, for every e, the insertion of ea/eb or the rule that refused them.
+Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& features,
+                           const Clustering& clustering, Trace& trace);
+
+}  // namespace sdg
