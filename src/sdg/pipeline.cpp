@@ -3,6 +3,9 @@
 #include "sdg/steps/step1_emst.hpp"
 #include "sdg/steps/step2_leaf_extension.hpp"
 #include "sdg/steps/step3_features.hpp"
+#include "sdg/steps/step4_clustering.hpp"
+#include "sdg/steps/step5_path_connection.hpp"
+#include "sdg/steps/step6_associated_edges.hpp"
 
 #include <chrono>
 #include <string>
@@ -26,6 +29,13 @@ PipelineResult run_pipeline(const Context& context, int upto, Trace& trace) {
   timed(1, [&] { return step1_emst(context, trace); });
   if (upto >= 2) timed(2, [&] { return step2_leaf_extension(context, result.stages.back(), trace); });
   if (upto >= 3) timed(3, [&] { return step3_features(context, result.stages.back(), result.features, trace); });
+  if (upto >= 4)
+    timed(4, [&] { return step4_clustering(context, result.stages.back(), result.features, result.clustering, trace); });
+  if (upto >= 5) timed(5, [&] { return step5_path_connection(context, result.stages.back(), result.features, trace); });
+  if (upto >= 6)
+    timed(6, [&] {
+      return step6_associated_edges(context, result.stages.back(), result.features, result.clustering, trace);
+    });
   return result;
 }
 

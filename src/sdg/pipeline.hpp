@@ -7,6 +7,7 @@
 #include "sdg/graph/features.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
+#include "sdg/steps/step4_clustering.hpp"
 
 #include <stdexcept>
 #include <vector>
@@ -14,7 +15,7 @@
 namespace sdg {
 
 constexpr int kFinalStage = 7;            // Step 7 produces the mesh
-constexpr int kHighestImplementedStage = 3;
+constexpr int kHighestImplementedStage = 6;
 
 struct StageTiming {
   int step;
@@ -25,6 +26,7 @@ struct PipelineResult {
   std::vector<Sdg> stages;                // stages[k-1] = SDG(k)
   std::vector<StageTiming> timings;
   Features features;                      // rings and paths of Step 3 (when upto >= 3)
+  Clustering clustering;                  // Step 4: object counts, separated rings (when upto >= 4)
 };
 
 class NotImplementedStage : public std::runtime_error {
