@@ -176,3 +176,7 @@ TEST_CASE("Rule 11: a face that overlays an input point close above it") {
   points.back() = {5, 5, 0};  // in the plane but beside the face
   CHECK_FALSE(find_violation(check(mesh, &points), "overlaying_face"));
 }
+
+TEST_CASE("a file without faces is an empty mesh, not a valid surface") {
+  require_only(check(off("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")), "empty_mesh", {{{"faces", 0}}});
+}

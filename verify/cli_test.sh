@@ -1,5 +1,5 @@
 #!/bin/sh
-# `sdg verify` on the files in testdata/: a bad mesh NAME.off must exit 1 and
+# `sdg verify` on the files in testdata/: a bad mesh NAME.off/.obj must exit 1 and
 # report exactly the "check count" lines of NAME.expected; a good mesh (whose
 # NAME.expected holds a component summary line) must exit 0 and print that
 # line. Unreadable input and bad bounds must exit 2.
@@ -8,8 +8,8 @@ sdg=$1
 dir=$2
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-for mesh in "$dir"/*.off; do
-  name=${mesh%.off}
+for mesh in "$dir"/*.off "$dir"/*.obj; do
+  name=${mesh%.*}
   out=$("$sdg" verify "$mesh")
   status=$?
   if grep -q '^component' "$name.expected"; then

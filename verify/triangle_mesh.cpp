@@ -54,6 +54,11 @@ TriangleMesh build_triangle_mesh(const RawMesh& mesh, const CheckOptions& option
                                  std::vector<Violation>& violations) {
   TriangleMesh m;
   m.vertices = &mesh.vertices;
+  if (mesh.faces.empty()) {
+    Violation empty{"empty_mesh"};  // a file without faces is no surface
+    add_witness(empty, {{"faces", 0}}, options);
+    violations.push_back(std::move(empty));
+  }
   Violation non_triangle{"non_triangle_face"}, out_of_range{"index_out_of_range"},
       degenerate{"degenerate_face"}, duplicate{"duplicate_face"};
   std::vector<std::pair<std::array<std::size_t, 3>, std::size_t>> sorted_corners;  // for duplicates

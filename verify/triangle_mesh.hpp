@@ -1,6 +1,6 @@
 // The structure check and the mesh every later check works on.
 //
-// Faces that are not triangles, reference a vertex out of range, repeat an
+// A mesh without faces is reported as empty. Faces that are not triangles, reference a vertex out of range, repeat an
 // index, have collinear corners, or repeat an earlier face (same vertex set, any
 // order) are reported and left out of all later checks, so that each planted
 // defect is reported once, by the check that names it. Edges are indexed once.
