@@ -148,9 +148,9 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
   truncated = 0;
   for (std::size_t s = 0; s < n; ++s) {
     std::size_t expansions = 0;
-    bool cut = false;
+    bool out_of_budget = false, too_long = false;
     for (std::size_t v1 : turn.nb[s]) {
-      if (v1 < s || cut) continue;
+      if (v1 < s || out_of_budget) continue;
       std::vector<std::size_t> path{s, v1};
       on_path[s] = on_path[v1] = 1;
       std::vector<std::size_t> cursor{0};
@@ -165,7 +165,7 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
         }
         const std::size_t w = candidates[cursor.back()++];
         if (++expansions > kRingSearchExpansionsMax) {
-          cut = true;
+          out_of_budget = true;
           break;
         }
         if (w == s) {
@@ -182,8 +182,8 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
         if (w < s || on_path[w]) continue;
         if (path.size() >= 3 && !ring_turn_holds_filtered(points, boxes, path[path.size() - 3], prev, cur, w))
           continue;
-        if (path.size() >= kRingLengthMax) {
-          cut = true;
+        if (path.size() >= kRingLengthMax) {  // do not extend this walk; search on
+          too_long = true;
           continue;
         }
         path.push_back(w);
@@ -192,7 +192,7 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
       }
       for (std::size_t v : path) on_path[v] = 0;
     }
-    if (cut) {
+    if (out_of_budget || too_long) {
       ++truncated;
       trace.record(feature_decision("ring_search_bound", {s}, false,
                                     "ring search from this vertex hit kRingSearchExpansionsMax or kRingLengthMax; "

@@ -175,3 +175,18 @@ TEST_CASE("Step 3: every path edge of a random SDG lies on a reported path", "[s
     CHECK(on_paths.count({a, b}) == (straight ? 1u : 0u));
   }
 }
+
+TEST_CASE("Step 3: a ring longer than kRingLengthMax is not reported but the bound hit is", "[step3]") {
+  const std::size_t n = kRingLengthMax + 8;
+  const Scene s = scene(circle(int(n), 100), chain(n, true));
+  Features f;
+  Trace trace(true);
+  step3_features({s.set, Params{}, false}, s.graph, f, trace);
+  CHECK(f.rings.empty());
+  CHECK(f.ring_searches_truncated >= 1);  // start vertices whose walks reached the bound
+  bool traced = false;
+  for (const Decision& d : trace.decisions()) traced = traced || d.rule == "ring_search_bound";
+  CHECK(traced);
+  REQUIRE(f.paths.size() == 1);  // still one closed path
+  CHECK(f.paths[0].closed);
+}
