@@ -1,7 +1,8 @@
 // RapidCheck properties: random valid meshes (triangulated spheres, tori,
 // bumpy grids, moved by a random rational translation) always certify with the
 // right genus; moving one vertex through a neighbouring face (to its centroid,
-// pushed slightly past its plane) is always caught.
+// pushed slightly past its plane) is always caught, and the indexed search
+// reports exactly what the brute-force search reports.
 #include "certify.hpp"
 #include "test_meshes.hpp"
 
@@ -78,8 +79,17 @@ TEST_CASE("moving a vertex through a neighbouring face is caught") {
     const Rational step(*rc::gen::inRange(0, 101), 1000);
     const sdg::Vector3 offset = (-side * step) * n;
     m.vertices[v] = {centroid.x + offset.x, centroid.y + offset.y, centroid.z + offset.z};
-    const Certificate cert = certify(m, nullptr, {});
+    const Certificate cert = certify(m, &m.vertices, {});
     RC_ASSERT_FALSE(cert.valid);
     RC_ASSERT(find_violation(cert, "dihedral_angle") || find_violation(cert, "face_intersection"));
+    RC_CLASSIFY(find_violation(cert, "face_intersection") != nullptr, "intersection");
+    RC_CLASSIFY(find_violation(cert, "dihedral_angle") != nullptr, "dihedral");
+    RC_CLASSIFY(find_violation(cert, "overlaying_face") != nullptr, "overlay");
+    // The box index finds exactly what the all-pairs search finds.
+    CheckOptions brute;
+    brute.brute_force = true;
+    nlohmann::json indexed_json = to_json(cert), brute_json = to_json(certify(m, &m.vertices, brute));
+    indexed_json.erase("search"), brute_json.erase("search");
+    RC_ASSERT(indexed_json == brute_json);
   });
 }
