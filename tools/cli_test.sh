@@ -48,7 +48,13 @@ expect_rejected "out-of-range parameter" "$work/good.xyz" --upto 1 --param edge_
 expect_rejected "stage out of range" "$work/good.xyz" --upto 9
 printf '{"edge_overlay_anglemin": [1]}' >"$work/bad.json"
 expect_rejected "bad parameter file" "$work/good.xyz" --upto 1 --params "$work/bad.json"
-expect_rejected "stage not implemented" "$work/good.xyz" --upto 7
+# Stage 7 (issue 5): the full reconstruction of a triangle writes that one face.
+if "$sdg" reconstruct "$work/good.xyz" -o "$work/mesh.off" >/dev/null 2>&1 &&
+   [ "$(sed -n 2p "$work/mesh.off")" = "3 1 0" ]; then
+  echo "ok: full reconstruction writes the mesh"; passed=$((passed + 1))
+else
+  fail "full reconstruction: no mesh with one face"
+fi
 
 # Duplicates are merged with a warning that counts them.
 printf '0 0 0\n1 0 0\n0 0 0\n0 1 0\n1 0 0\n' >"$work/dup.xyz"

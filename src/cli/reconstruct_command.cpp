@@ -1,12 +1,18 @@
 // `sdg reconstruct IN -o OUT [--upto K] [--stages-dir DIR] [--trace FILE]
-//  [--param k=v]... [--params FILE] [--brute]`
+//  [--report FILE.json] [--param k=v]... [--params FILE] [--brute]`
+// With stage 7 computed, OUT is the mesh (.off/.ply/.obj), faces oriented
+// consistently per orientable component (steps/step7_mesh_topology.hpp).
 #include "cli/commands.hpp"
 #include "cli/param_options.hpp"
 
+#include "sdg/io/atomic_file.hpp"
 #include "sdg/io/point_set.hpp"
 #include "sdg/io/raw_mesh.hpp"
 #include "sdg/io/writers.hpp"
 #include "sdg/pipeline.hpp"
+#include "sdg/steps/step7_mesh_topology.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <iostream>
@@ -15,7 +21,7 @@ namespace sdg::cli {
 namespace {
 
 struct ReconstructOptions {
-  std::string input, output, stages_dir, trace;
+  std::string input, output, stages_dir, trace, report;
   int upto = kFinalStage;
   bool brute = false;
   ParamOptions params;
@@ -31,21 +37,59 @@ int run_reconstruct(const ReconstructOptions& o) {
   const Context context{points, params, o.brute};
   const PipelineResult result = run_pipeline(context, o.upto, trace);
 
+  const bool mesh = o.upto == kFinalStage;
+  const MeshTopology topology = mesh_topology(points.size(), result.faces);
   if (!o.stages_dir.empty()) {
     std::filesystem::create_directories(o.stages_dir);
     for (std::size_t k = 0; k < result.stages.size(); ++k)
       write_graph(o.stages_dir + "/sdg" + std::to_string(k + 1) + ".obj", points, result.stages[k]);
+    if (mesh) write_mesh(o.stages_dir + "/mesh.obj", points, topology.oriented);
   }
-  write_graph(o.output, points, result.stages.back());
+  if (mesh)
+    write_mesh(o.output, points, topology.oriented);
+  else
+    write_graph(o.output, points, result.stages.back());
   if (!o.trace.empty()) trace.write_json_lines(o.trace, points);
 
+  nlohmann::json report;
+  report["input"] = o.input;
+  report["points"] = {{"read", points.input_size()}, {"distinct", points.size()},
+                      {"duplicates_merged", points.duplicates_merged}};
   std::cout << "points: " << points.input_size() << " read, " << points.size() << " distinct, "
             << points.duplicates_merged << " duplicates merged\n";
-  for (std::size_t k = 0; k < result.stages.size(); ++k)
+  double total = 0;
+  for (std::size_t k = 0; k < result.stages.size(); ++k) {
     std::cout << "SDG(" << k + 1 << "): " << result.stages[k].edge_count() << " edges, "
               << result.timings[k].seconds << " s\n";
+    report["stages"].push_back({{"step", result.timings[k].step},
+                                {"edges", result.stages[k].edge_count()},
+                                {"seconds", result.timings[k].seconds}});
+    total += result.timings[k].seconds;
+  }
+  if (mesh) {
+    std::cout << "mesh: " << result.faces.size() << " faces, " << topology.components << " object(s), "
+              << topology.boundary_loops << " boundary loop(s), " << topology.non_orientable_components
+              << " non-orientable object(s), " << topology.vertices_without_face << " point(s) in no face\n";
+    std::cout << "step 7: " << result.step7_pairs_considered << " edge pairs considered:";
+    for (const auto& [verdict, count] : result.step7_verdicts) std::cout << ' ' << verdict << ' ' << count;
+    std::cout << '\n';
+    report["mesh"] = {{"faces", result.faces.size()},
+                      {"objects", topology.components},
+                      {"boundary_loops", topology.boundary_loops},
+                      {"boundary_edges", topology.boundary_edges},
+                      {"non_orientable_objects", topology.non_orientable_components},
+                      {"non_manifold_edges", topology.non_manifold_edges},
+                      {"points_in_no_face", topology.vertices_without_face}};
+    report["step7"] = {{"edge_pairs_considered", result.step7_pairs_considered},
+                       {"verdicts", result.step7_verdicts}};
+  }
+  report["seconds"] = total;
+  report["output"] = o.output;
+  std::cout << "time: " << total << " s\n";
+  if (!o.report.empty())
+    write_file_atomically(o.report, [&](std::ostream& out) { out << report.dump(2) << '\n'; });
   std::cout << "output: " << o.output << '\n';
-  if (!o.stages_dir.empty()) std::cout << "stages: " << o.stages_dir << "/sdg1.obj ..\n";
+  if (!o.stages_dir.empty()) std::cout << "stages: " << o.stages_dir << "/sdg1.obj .." << (mesh ? " mesh.obj" : "") << '\n';
   if (!o.trace.empty()) std::cout << "trace: " << o.trace << '\n';
   return 0;
 }
@@ -61,6 +105,7 @@ Runner add_reconstruct_command(CLI::App& app) {
   sub->add_option("--upto", o->upto, "Stop after stage K (1..7)")->check(CLI::Range(1, kFinalStage));
   sub->add_option("--stages-dir", o->stages_dir, "Write DIR/sdg1.obj .. one file per computed stage");
   sub->add_option("--trace", o->trace, "Write every decision as JSON Lines");
+  sub->add_option("--report", o->report, "Write the summary as JSON");
   sub->add_flag("--brute", o->brute, "Use the literal brute-force form of every rule");
   o->params.add_to(*sub);
   return [o] { return run_reconstruct(*o); };

@@ -6,6 +6,7 @@
 #include "sdg/steps/step4_clustering.hpp"
 #include "sdg/steps/step5_path_connection.hpp"
 #include "sdg/steps/step6_associated_edges.hpp"
+#include "sdg/steps/step7_fill_triangles.hpp"
 
 #include <chrono>
 #include <string>
@@ -35,6 +36,14 @@ PipelineResult run_pipeline(const Context& context, int upto, Trace& trace) {
   if (upto >= 6)
     timed(6, [&] {
       return step6_associated_edges(context, result.stages.back(), result.features, result.clustering, trace);
+    });
+  if (upto >= 7)
+    timed(7, [&] {
+      Step7Result filled = step7_fill_triangles(context, result.stages.back(), trace);
+      result.faces = std::move(filled.faces);
+      result.step7_pairs_considered = filled.pairs_considered;
+      result.step7_verdicts = std::move(filled.verdicts);
+      return std::move(filled.graph);
     });
   return result;
 }

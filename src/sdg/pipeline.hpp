@@ -7,15 +7,18 @@
 #include "sdg/graph/features.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
+#include "sdg/io/writers.hpp"
 #include "sdg/steps/step4_clustering.hpp"
 
+#include <map>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace sdg {
 
 constexpr int kFinalStage = 7;            // Step 7 produces the mesh
-constexpr int kHighestImplementedStage = 6;
+constexpr int kHighestImplementedStage = 7;
 
 struct StageTiming {
   int step;
@@ -27,6 +30,9 @@ struct PipelineResult {
   std::vector<StageTiming> timings;
   Features features;                      // rings and paths of Step 3 (when upto >= 3)
   Clustering clustering;                  // Step 4: object counts, separated rings (when upto >= 4)
+  std::vector<Face> faces;                // Step 7: the triangle set FT (when upto == 7)
+  std::size_t step7_pairs_considered = 0;
+  std::map<std::string, std::size_t> step7_verdicts;  // Step 7: edge pairs per verdict
 };
 
 class NotImplementedStage : public std::runtime_error {

@@ -2,6 +2,9 @@
 
 #include "sdg/spatial/box.hpp"
 
+#include <CGAL/Interval_nt.h>
+#include <CGAL/mpq_class.h>
+
 namespace sdg {
 
 Rule11::Rule11(const Params& params)
@@ -9,8 +12,43 @@ Rule11::Rule11(const Params& params)
       bounded(params.overlay_anglemin < 90),
       reach(bounded ? Rational(1 + tan_upper_bound(params.overlay_anglemin)) : Rational(0)) {}
 
+namespace {
+
+using Interval = CGAL::Interval_nt<true>;
+
+struct IntervalVector {
+  Interval x, y, z;
+};
+
+IntervalVector interval_difference(const Point3& p, const Point3& q) {
+  return {Interval(CGAL::to_interval(p.x)) - Interval(CGAL::to_interval(q.x)),
+          Interval(CGAL::to_interval(p.y)) - Interval(CGAL::to_interval(q.y)),
+          Interval(CGAL::to_interval(p.z)) - Interval(CGAL::to_interval(q.z))};
+}
+
+IntervalVector interval_cross(const IntervalVector& u, const IntervalVector& v) {
+  return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+}
+
+Interval interval_dot(const IntervalVector& u, const IntervalVector& v) { return u.x * v.x + u.y * v.y + u.z * v.z; }
+
+// A certified filter: true when the projection of p certainly falls outside abc.
+bool certainly_projects_outside(const Point3& a, const Point3& b, const Point3& c, const Point3& p) {
+  const IntervalVector n = interval_cross(interval_difference(b, a), interval_difference(c, a));
+  const Point3* corner[3] = {&a, &b, &c};
+  for (int k = 0; k < 3; ++k) {
+    const Point3& x = *corner[k];
+    const Point3& y = *corner[(k + 1) % 3];
+    if (interval_dot(interval_cross(interval_difference(y, x), interval_difference(p, x)), n).sup() < 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 bool overlays_face(const Point3& a, const Point3& b, const Point3& c, const Point3& p, const Rule11& rule) {
   if (p == a || p == b || p == c) return false;
+  if (certainly_projects_outside(a, b, c, p)) return false;
   const Vector3 n = cross(b - a, c - a);
   const Point3* corner[3] = {&a, &b, &c};
   // The projection of p lies in the closed triangle iff p is on the inner side
