@@ -5,12 +5,14 @@
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
 
+#include <algorithm>
+
 namespace sdg {
 
 Rule11::Rule11(const Params& params)
     : overlay(params.overlay_anglemin),
       bounded(params.overlay_anglemin < 90),
-      reach(bounded ? Rational(1 + tan_upper_bound(params.overlay_anglemin)) : Rational(0)) {}
+      reach(bounded ? tan_upper_bound(params.overlay_anglemin) : Rational(0)) {}
 
 namespace {
 
@@ -93,8 +95,16 @@ Verdict rule11_overlaying_faces_indexed(const std::vector<Point3>& points, const
   std::size_t x = candidate[0], y = candidate[1];
   for (const auto& [u, v] : {EdgeKey{candidate[0], candidate[2]}, EdgeKey{candidate[1], candidate[2]}})
     if (squared_distance(points[u], points[v]) > squared_distance(points[x], points[y])) x = u, y = v;
+  // box(abc) grown by reach·L = box(xy grown by reach·L) ∪ box(z grown by reach·L).
+  const std::size_t z = candidate[0] + candidate[1] + candidate[2] - x - y;
+  Box box = segment_reach_box(points[x], points[y], rule.reach);
+  const Box corner = ball_box(points[z], points[x], points[y], rule.reach);
+  for (int k = 0; k < 3; ++k) {
+    box.lo[k] = std::min(box.lo[k], corner.lo[k]);
+    box.hi[k] = std::max(box.hi[k], corner.hi[k]);
+  }
   std::vector<std::size_t> near;
-  index.points_in_box(ball_box(points[candidate[0]], points[x], points[y], rule.reach), near);
+  index.points_in_box(box, near);
   return first_violator(points, candidate, rule, near);
 }
 

@@ -13,9 +13,9 @@
 //
 // Brute form: every point of P. Indexed form (overlay_anglemin < 90°): a
 // violator p projects to q in abc at height h <= tan θ · dist(q, xy) <= tan θ · L
-// (L the longest edge), and |q − a| <= L, so |p − a| <= (1 + tan θ)·L; the
-// kd-tree returns every point in that ball's box. Both test points in
-// increasing index and report the first violator.
+// (L the longest edge), so p lies in the box of abc grown by tan θ · L; the
+// kd-tree returns every point in that box. Both test points in increasing
+// index and report the first violator.
 #pragma once
 
 #include "sdg/exact/angle_predicates.hpp"
@@ -32,7 +32,7 @@ struct Rule11 {
   explicit Rule11(const Params& params);
   AngleThreshold overlay;  // overlay_anglemin
   bool bounded;            // overlay_anglemin < 90°
-  Rational reach;          // 1 + (a rational > tan overlay_anglemin), when bounded
+  Rational reach;          // a rational > tan overlay_anglemin, when bounded
 };
 
 // True when p violates Rule 11 for the triangle abc (exact). Precondition: abc non-degenerate.
