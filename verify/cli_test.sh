@@ -23,6 +23,7 @@ for mesh in "$dir"/*.off "$dir"/*.obj; do
 done
 "$sdg" verify "$dir/does-not-exist.off" 2>/dev/null; [ $? -eq 2 ] || fail "missing file: expected exit 2"
 "$sdg" verify "$dir/torus.off" --bounds nonsense=1 2>/dev/null; [ $? -eq 2 ] || fail "bad bound: expected exit 2"
+"$sdg" verify "$dir/torus.off" --json /nonexistent-dir/cert.json 2>/dev/null; [ $? -eq 2 ] || fail "unwritable --json: expected exit 2"
 "$sdg" verify "$dir/torus.off" --json - | grep -q '"valid": true' || fail "--json - on torus"
 [ $failures -eq 0 ] && echo "all sdg verify CLI checks passed"
 exit $failures

@@ -1,9 +1,10 @@
 // `sdg verify MESH [--points IN] [--json OUT] [--bounds k=v]... [--brute]
 //  [--max-witnesses N]`: certify a triangle mesh (issue 6, verify/).
-// Exit status: 0 valid, 1 invalid, 2 unreadable input or bad usage.
+// Exit status: 0 valid, 1 invalid, 2 unreadable input, unwritable --json or bad usage.
 #include "cli/commands.hpp"
 
 #include "sdg/io/atomic_file.hpp"
+#include "sdg/io/input_error.hpp"
 #include "verify/certify.hpp"
 
 #include <iostream>
@@ -30,7 +31,11 @@ int run_verify(const VerifyOptions& o) {
   if (o.json == "-") {
     std::cout << json.dump(2) << '\n';
   } else if (!o.json.empty()) {
-    write_file_atomically(o.json, [&](std::ostream& out) { out << json.dump(2) << '\n'; });
+    try {
+      write_file_atomically(o.json, [&](std::ostream& out) { out << json.dump(2) << '\n'; });
+    } catch (const std::runtime_error& e) {
+      throw InputError(e.what());  // an unwritable --json path is a usage error: exit 2
+    }
   } else {
     std::cout << verify::summary(certificate);
   }
