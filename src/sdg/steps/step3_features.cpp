@@ -40,6 +40,88 @@ struct Continuations {
   }
 };
 
+// The strongly connected components of the continuation graph, whose nodes are
+// the directed edges u → v and whose arcs are the allowed continuations. Every
+// closed walk (every ring) lies inside one non-trivial component, so a walk
+// never needs to leave the component of its first directed edge, and directed
+// edges in trivial components (open curves, dead ends) start no walk at all.
+// This keeps long open chains from costing a walk per vertex (Tarjan, iterative).
+struct ContinuationComponents {
+  std::vector<std::size_t> first;      // node (u → v) = first[v] + position of u in nb[v]
+  std::vector<std::size_t> component;  // per node
+  std::vector<std::size_t> size;       // per component
+  std::vector<char> single_cycle;      // per component: every node has exactly one successor inside it
+  std::vector<std::size_t> head;       // per node: that successor, for nodes of single-cycle components
+
+  explicit ContinuationComponents(const Continuations& c) {
+    const std::size_t n = c.nb.size();
+    first.assign(n + 1, 0);
+    for (std::size_t v = 0; v < n; ++v) first[v + 1] = first[v] + c.nb[v].size();
+    const std::size_t nodes = first[n];
+    std::vector<std::vector<std::size_t>> succ(nodes);
+    for (std::size_t v = 0; v < n; ++v)
+      for (std::size_t k = 0; k < c.nb[v].size(); ++k)
+        for (std::size_t w : c.next[v][k]) succ[first[v] + k].push_back(node(c, v, w));
+    constexpr std::size_t kNone = std::size_t(-1);
+    std::vector<std::size_t> index(nodes, kNone), low(nodes, 0), stack;
+    std::vector<char> on_stack(nodes, 0);
+    component.assign(nodes, kNone);
+    std::size_t counter = 0;
+    std::vector<std::pair<std::size_t, std::size_t>> calls;  // (node, next successor position)
+    for (std::size_t root = 0; root < nodes; ++root) {
+      if (index[root] != kNone) continue;
+      auto enter = [&](std::size_t x) {
+        index[x] = low[x] = counter++;
+        stack.push_back(x);
+        on_stack[x] = 1;
+        calls.emplace_back(x, 0);
+      };
+      enter(root);
+      while (!calls.empty()) {
+        auto& [x, i] = calls.back();
+        if (i < succ[x].size()) {
+          const std::size_t y = succ[x][i++];
+          if (index[y] == kNone) {
+            enter(y);
+          } else if (on_stack[y]) {
+            low[x] = std::min(low[x], index[y]);
+          }
+          continue;
+        }
+        const std::size_t done = x;
+        calls.pop_back();
+        if (low[done] == index[done]) {
+          const std::size_t id = size.size();
+          size.push_back(0);
+          std::size_t y;
+          do {
+            y = stack.back();
+            stack.pop_back();
+            on_stack[y] = 0;
+            component[y] = id;
+            ++size[id];
+          } while (y != done);
+        }
+        if (!calls.empty()) low[calls.back().first] = std::min(low[calls.back().first], low[done]);
+      }
+    }
+    single_cycle.assign(size.size(), 1);
+    head.assign(nodes, kNone);
+    for (std::size_t x = 0; x < nodes; ++x) {
+      std::size_t inside = 0;
+      for (std::size_t y : succ[x])
+        if (component[y] == component[x]) {
+          ++inside;
+          head[x] = y;
+        }
+      if (inside != 1) single_cycle[component[x]] = 0;
+    }
+  }
+  std::size_t node(const Continuations& c, std::size_t u, std::size_t v) const {
+    return first[v] + std::size_t(std::lower_bound(c.nb[v].begin(), c.nb[v].end(), u) - c.nb[v].begin());
+  }
+};
+
 Decision feature_decision(const char* rule, std::vector<std::size_t> candidate, bool accepted, std::string note) {
   Decision d;
   d.step = 3;
@@ -142,15 +224,53 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
   const Continuations turn(graph, [&](std::size_t u, std::size_t v, std::size_t w) {
     return angle.compare(u, v, w) != CGAL::SMALLER;
   });
+  const ContinuationComponents components(turn);
   const std::size_t n = graph.vertex_count();
   std::vector<char> on_path(n, 0);
   std::vector<Ring> rings;
   truncated = 0;
+  // A component that is a single directed cycle has exactly one closed walk:
+  // the cycle itself, read off in linear time (no search from each of its vertices).
+  std::set<std::vector<std::size_t>> cycles_seen;
+  std::vector<char> component_done(components.size.size(), 0);
+  std::vector<std::size_t> vertex_of(components.first.back());
+  for (std::size_t v = 0; v < n; ++v)
+    for (std::size_t k = 0; k < turn.nb[v].size(); ++k) vertex_of[components.first[v] + k] = v;
+  for (std::size_t x = 0; x < vertex_of.size(); ++x) {
+    const std::size_t c = components.component[x];
+    if (components.size[c] < 2 || !components.single_cycle[c] || component_done[c]) continue;
+    component_done[c] = 1;
+    std::vector<std::size_t> cycle;
+    std::size_t y = x;
+    do {
+      cycle.push_back(vertex_of[y]);
+      y = components.head[y];
+    } while (y != x);
+    std::vector<std::size_t> sorted = cycle;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;  // not a simple cycle
+    if (cycle.size() > kRingLengthMax) {
+      ++truncated;
+      trace.record(feature_decision("ring_search_bound", {*std::min_element(cycle.begin(), cycle.end())}, false,
+                                    "a cycle longer than kRingLengthMax was not examined"));
+      continue;
+    }
+    cycle = canonical_cycle(cycle);
+    if (!cycles_seen.insert(cycle).second) continue;  // the reverse direction
+    const RingCheck check = check_ring(points, cycle, def);
+    if (check.failed_condition == 0) rings.push_back(check.ring);
+    trace.record(feature_decision("def1_ring", cycle, check.failed_condition == 0,
+                                  check.failed_condition == 0
+                                      ? "a ring"
+                                      : "condition " + std::to_string(check.failed_condition) + " fails"));
+  }
   for (std::size_t s = 0; s < n; ++s) {
     std::size_t expansions = 0;
     bool out_of_budget = false, too_long = false;
     for (std::size_t v1 : turn.nb[s]) {
       if (v1 < s || out_of_budget) continue;
+      const std::size_t component = components.component[components.node(turn, s, v1)];
+      if (components.size[component] < 2 || component_done[component]) continue;  // no walk needed
       std::vector<std::size_t> path{s, v1};
       on_path[s] = on_path[v1] = 1;
       std::vector<std::size_t> cursor{0};
@@ -179,7 +299,7 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
           }
           continue;
         }
-        if (w < s || on_path[w]) continue;
+        if (w < s || on_path[w] || components.component[components.node(turn, cur, w)] != component) continue;
         if (path.size() >= 3 && !ring_turn_holds_filtered(points, boxes, path[path.size() - 3], prev, cur, w))
           continue;
         if (path.size() >= kRingLengthMax) {  // do not extend this walk; search on
