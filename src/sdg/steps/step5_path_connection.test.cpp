@@ -1,6 +1,7 @@
 #include "sdg/steps/step5_path_connection.hpp"
 
 #include "sdg/steps/step3_features.hpp"
+#include "sdg/testing/random_points.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -89,5 +90,23 @@ TEST_CASE("Step 5 scenario (Fig. 7): collinear scan line pieces are joined; too 
     }
     CHECK(thin);
     CHECK(inserted);
+  }
+}
+
+TEST_CASE("Step 5: candidate pairs through the kd-tree equal all pairs", "[step5]") {
+  testing::RandomPoints random(21);
+  for (int shape = 0; shape < 3; ++shape) {
+    const auto pts = shape == 0 ? random.sphere(400) : shape == 1 ? random.plane(400) : random.blobs(400);
+    const PointSet set = make_point_set(pts, "ends");
+    const Params params;
+    // Random path ends: every point an end, with a random nearby inner point (end edge lengths vary).
+    std::vector<PathEnd> ends;
+    for (std::size_t i = 0; i < set.size(); i += 2) ends.push_back({i, (i + 1 + std::size_t(random.integer(0, 3))) % set.size()});
+    std::sort(ends.begin(), ends.end());
+    const Sdg graph(set.size());
+    const auto brute = path_connection_candidates({set, params, true}, graph, ends);
+    const auto indexed = path_connection_candidates({set, params, false}, graph, ends);
+    CHECK(brute == indexed);
+    CHECK(brute.size() > 100);
   }
 }
