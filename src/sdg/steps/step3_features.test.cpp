@@ -190,3 +190,22 @@ TEST_CASE("Step 3: a ring longer than kRingLengthMax is not reported but the bou
   REQUIRE(f.paths.size() == 1);  // still one closed path
   CHECK(f.paths[0].closed);
 }
+
+TEST_CASE("Step 3: a ring with a bypass around one vertex gives both rings (branching walk search)", "[step3]") {
+  auto points = circle(16);
+  const double t = 2 * kPi / 16;
+  points.push_back(testing::RandomPoints::point(1.03 * std::cos(t), 1.03 * std::sin(t), 0));  // 16: beside vertex 1
+  auto edges = chain(16, true);
+  edges.emplace_back(0, 16);
+  edges.emplace_back(16, 2);
+  const Scene s = scene(points, edges);
+  const Features f = features_of(s);
+  REQUIRE(f.rings.size() == 2);
+  std::set<std::size_t> in_first(f.rings[0].vertices.begin(), f.rings[0].vertices.end());
+  std::set<std::size_t> in_second(f.rings[1].vertices.begin(), f.rings[1].vertices.end());
+  CHECK(in_first.size() == 16);
+  CHECK(in_second.size() == 16);
+  CHECK(in_first.count(s[1]) + in_second.count(s[1]) == 1);
+  CHECK(in_first.count(s[16]) + in_second.count(s[16]) == 1);
+  CHECK(f.ring_searches_truncated == 0);
+}
