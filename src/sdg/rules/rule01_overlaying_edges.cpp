@@ -1,6 +1,30 @@
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 
+#include <CGAL/Interval_nt.h>
+#include <CGAL/mpq_class.h>
+
 namespace sdg {
+namespace {
+
+using Interval = CGAL::Interval_nt<true>;
+
+// False only when the closest points of the two lines certainly do not lie
+// strictly inside both segments (or the lines are certainly not parallel and
+// this is certain): an interval filter in front of the exact test.
+bool may_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  auto iv = [](const Rational& r) { return Interval(CGAL::to_interval(r)); };
+  const Interval u[3] = {iv(b.x) - iv(a.x), iv(b.y) - iv(a.y), iv(b.z) - iv(a.z)};
+  const Interval v[3] = {iv(d.x) - iv(c.x), iv(d.y) - iv(c.y), iv(d.z) - iv(c.z)};
+  const Interval w[3] = {iv(a.x) - iv(c.x), iv(a.y) - iv(c.y), iv(a.z) - iv(c.z)};
+  auto dot = [](const Interval* x, const Interval* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  const Interval uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);
+  const Interval denom = uu * vv - CGAL::square(uv);
+  if (denom.inf() <= 0) return true;  // possibly parallel: let the exact test decide
+  const Interval s_num = uv * vw - vv * uw, t_num = uu * vw - uv * uw;
+  return !(s_num.sup() <= 0 || (s_num - denom).inf() >= 0 || t_num.sup() <= 0 || (t_num - denom).inf() >= 0);
+}
+
+}  // namespace
 
 Rule01::Rule01(const Params& params)
     : flat(180 - params.edge_overlay_anglemin),
@@ -8,6 +32,7 @@ Rule01::Rule01(const Params& params)
       reach(bounded ? Rational(tan_upper_bound(params.edge_overlay_anglemin) / 2) : Rational(0)) {}
 
 bool edges_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d, const Rule01& rule) {
+  if (!may_overlay(a, b, c, d)) return false;
   const Vector3 u = b - a, v = d - c, w = a - c;
   const Vector3 n = cross(u, v);
   if (is_zero(n)) {

@@ -1,6 +1,22 @@
 #include "sdg/rules/rule02_thin_triangle.hpp"
 
+#include <CGAL/Interval_nt.h>
+#include <CGAL/mpq_class.h>
+
 namespace sdg {
+namespace {
+
+using Interval = CGAL::Interval_nt<true>;
+
+// An interval containing (p − o)·(q − o); used only to skip points that are
+// certainly not beside the segment (the exact test decides everything else).
+Interval approximate_dot(const Point3& o, const Point3& p, const Point3& q) {
+  auto c = [](const Rational& r) { return Interval(CGAL::to_interval(r)); };
+  return (c(p.x) - c(o.x)) * (c(q.x) - c(o.x)) + (c(p.y) - c(o.y)) * (c(q.y) - c(o.y)) +
+         (c(p.z) - c(o.z)) * (c(q.z) - c(o.z));
+}
+
+}  // namespace
 
 Rule02::Rule02(const Params& params)
     : thin(params.thin_triangle_anglemin),
@@ -9,6 +25,7 @@ Rule02::Rule02(const Params& params)
 
 bool makes_thin_triangle(const Point3& a, const Point3& b, const Point3& p, const Rule02& rule) {
   if (p == a || p == b) return false;
+  if (approximate_dot(a, b, p).sup() <= 0 || approximate_dot(b, a, p).sup() <= 0) return false;  // filter
   const Vector3 ab = b - a, ap = p - a, ba = a - b, bp = p - b;
   // Beside the segment: both angles at a and b below 90°.
   if (sgn(dot(ab, ap)) <= 0 || sgn(dot(ba, bp)) <= 0) return false;

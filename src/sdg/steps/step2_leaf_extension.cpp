@@ -4,6 +4,9 @@
 #include "sdg/rules/rule02_thin_triangle.hpp"
 #include "sdg/spatial/box.hpp"
 
+#include <CGAL/Interval_nt.h>
+#include <CGAL/mpq_class.h>
+
 namespace sdg {
 
 LeafSearch::LeafSearch(const Params& params, const std::vector<Point3>& points)
@@ -18,10 +21,17 @@ std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& poi
   const Point3& l = points[leaf];
   const Vector3 axis = l - points[neighbour];
   const Rational max_squared = search.length_factor * search.length_factor * squared_length(axis);
+  using Interval = CGAL::Interval_nt<true>;
+  const double max_squared_up = CGAL::to_interval(max_squared).second;
+  const Box& lb = search.boxes[leaf];
   std::optional<std::size_t> best;
   Rational best_squared;
   auto consider = [&](std::size_t p) {
     if (p == leaf) return;
+    const Box& pb = search.boxes[p];
+    Interval approximate(0);
+    for (int k = 0; k < 3; ++k) approximate += CGAL::square(Interval(pb.lo[k], pb.hi[k]) - Interval(lb.lo[k], lb.hi[k]));
+    if (approximate.inf() > max_squared_up) return;  // certainly beyond the length bound
     const Vector3 lp = points[p] - l;
     const Rational d = squared_length(lp);
     if (d > max_squared || (best && d >= best_squared)) return;  // ties: the smaller index, seen first
