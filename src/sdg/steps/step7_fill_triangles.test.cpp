@@ -14,7 +14,8 @@ using namespace sdg;
 
 namespace {
 
-// Step 7 on the graph with the given edges (input indices) over the given points.
+// Step 7 on the graph with the given edges (input indices) over the given points,
+// in the requested form, checked against the other form.
 struct Run {
   PointSet set;
   Params params;
@@ -29,6 +30,11 @@ struct Run {
     for (const auto& [a, b] : input_edges) graph.add_edge(idx(a), idx(b), 6);
     result = step7_fill_triangles({set, params, brute}, graph, trace);
     topology = mesh_topology(set.size(), result.faces);
+    // Every scenario also runs in the other form and must give the same mesh and graph.
+    Trace other_trace;
+    const Step7Result other = step7_fill_triangles({set, params, !brute}, graph, other_trace);
+    CHECK(other.faces == result.faces);
+    CHECK(other.graph.edges() == result.graph.edges());
   }
   std::size_t idx(std::size_t input) const { return set.canonical_of_input[input]; }
   Face face(std::size_t a, std::size_t b, std::size_t c) const { return canonical_face(idx(a), idx(b), idx(c)); }
