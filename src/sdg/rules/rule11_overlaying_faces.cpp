@@ -22,35 +22,41 @@ struct IntervalVector {
   Interval x, y, z;
 };
 
-IntervalVector interval_difference(const Point3& p, const Point3& q) {
-  return {Interval(CGAL::to_interval(p.x)) - Interval(CGAL::to_interval(q.x)),
-          Interval(CGAL::to_interval(p.y)) - Interval(CGAL::to_interval(q.y)),
-          Interval(CGAL::to_interval(p.z)) - Interval(CGAL::to_interval(q.z))};
-}
-
 IntervalVector interval_cross(const IntervalVector& u, const IntervalVector& v) {
   return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
 }
 
 Interval interval_dot(const IntervalVector& u, const IntervalVector& v) { return u.x * v.x + u.y * v.y + u.z * v.z; }
 
-// A certified filter: true when the projection of p certainly falls outside abc.
-bool certainly_projects_outside(const Point3& a, const Point3& b, const Point3& c, const Point3& p) {
-  const IntervalVector n = interval_cross(interval_difference(b, a), interval_difference(c, a));
-  const Point3* corner[3] = {&a, &b, &c};
-  for (int k = 0; k < 3; ++k) {
-    const Point3& x = *corner[k];
-    const Point3& y = *corner[(k + 1) % 3];
-    if (interval_dot(interval_cross(interval_difference(y, x), interval_difference(p, x)), n).sup() < 0) return true;
+// A certified filter, prepared once per triangle: true when the projection of p
+// certainly falls outside abc (interval arithmetic on the exact coordinates).
+class ProjectionFilter {
+ public:
+  ProjectionFilter(const Point3& a, const Point3& b, const Point3& c)
+      : corner_{to_intervals(a), to_intervals(b), to_intervals(c)} {
+    n_ = interval_cross(minus(corner_[1], corner_[0]), minus(corner_[2], corner_[0]));
+    for (int k = 0; k < 3; ++k) edge_[k] = minus(corner_[(k + 1) % 3], corner_[k]);
   }
-  return false;
-}
+  bool certainly_outside(const Point3& p) const {
+    const IntervalVector q = to_intervals(p);
+    for (int k = 0; k < 3; ++k)
+      if (interval_dot(interval_cross(edge_[k], minus(q, corner_[k])), n_).sup() < 0) return true;
+    return false;
+  }
 
-}  // namespace
+ private:
+  static IntervalVector to_intervals(const Point3& p) {
+    return {Interval(CGAL::to_interval(p.x)), Interval(CGAL::to_interval(p.y)), Interval(CGAL::to_interval(p.z))};
+  }
+  static IntervalVector minus(const IntervalVector& u, const IntervalVector& v) { return {u.x - v.x, u.y - v.y, u.z - v.z}; }
+  IntervalVector corner_[3], edge_[3], n_;
+};
 
-bool overlays_face(const Point3& a, const Point3& b, const Point3& c, const Point3& p, const Rule11& rule) {
+// The exact test (the header's overlays_face) after the filter.
+bool overlays_face_filtered(const ProjectionFilter& filter, const Point3& a, const Point3& b, const Point3& c,
+                            const Point3& p, const Rule11& rule) {
   if (p == a || p == b || p == c) return false;
-  if (certainly_projects_outside(a, b, c, p)) return false;
+  if (filter.certainly_outside(p)) return false;
   const Vector3 n = cross(b - a, c - a);
   const Point3* corner[3] = {&a, &b, &c};
   // The projection of p lies in the closed triangle iff p is on the inner side
@@ -70,22 +76,25 @@ bool overlays_face(const Point3& a, const Point3& b, const Point3& c, const Poin
   return false;
 }
 
-namespace {
-
 Verdict first_violator(const std::vector<Point3>& points, const Face& f, const Rule11& rule,
                        const std::vector<std::size_t>& order) {
+  const Point3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
+  const ProjectionFilter filter(a, b, c);
   for (std::size_t i : order)
-    if (overlays_face(points[f[0]], points[f[1]], points[f[2]], points[i], rule)) return Verdict::rejected_by_point(i);
+    if (overlays_face_filtered(filter, a, b, c, points[i], rule)) return Verdict::rejected_by_point(i);
   return Verdict::accept();
 }
 
 }  // namespace
 
+bool overlays_face(const Point3& a, const Point3& b, const Point3& c, const Point3& p, const Rule11& rule) {
+  return overlays_face_filtered(ProjectionFilter(a, b, c), a, b, c, p, rule);
+}
+
 Verdict rule11_overlaying_faces_brute(const std::vector<Point3>& points, const Face& candidate, const Rule11& rule) {
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (overlays_face(points[candidate[0]], points[candidate[1]], points[candidate[2]], points[i], rule))
-      return Verdict::rejected_by_point(i);
-  return Verdict::accept();
+  std::vector<std::size_t> all(points.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return first_violator(points, candidate, rule, all);
 }
 
 Verdict rule11_overlaying_faces_indexed(const std::vector<Point3>& points, const Face& candidate,
