@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -124,4 +126,29 @@ TEST_CASE("bounds are parsed exactly and refused when unknown or out of range") 
   CHECK_THROWS_AS(set_bound(b, "facepair_anglemin=200"), std::invalid_argument);
   CHECK_THROWS_AS(set_bound(b, "facepair_anglemin"), std::invalid_argument);
   CHECK_THROWS_AS(set_bound(b, "facepair_anglemin=abc"), std::invalid_argument);
+}
+
+TEST_CASE("the octahedron read from ascii and binary PLY certifies the same") {
+  const float xyz[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const std::int32_t faces[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  const std::string header_tail =
+      "element vertex 6\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 8\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string ascii = "ply\nformat ascii 1.0\n" + header_tail;
+  std::string binary = "ply\nformat binary_little_endian 1.0\n" + header_tail;
+  for (const auto& p : xyz) {
+    ascii += std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\n";
+    binary.append(reinterpret_cast<const char*>(p), sizeof p);  // x86: little endian
+  }
+  for (const auto& f : faces) {
+    ascii += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+    binary += static_cast<char>(3);
+    binary.append(reinterpret_cast<const char*>(f), sizeof f);
+  }
+  const Certificate a = certify(sdg::read_ply("a.ply", ascii), nullptr, {});
+  const Certificate b = certify(sdg::read_ply("b.ply", binary), nullptr, {});
+  CHECK(a.valid);
+  CHECK(to_json(a) == to_json(b));
+  REQUIRE(b.topology.components.size() == 1);
+  CHECK(b.topology.components[0].genus == 0);
 }
