@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <tuple>
 
 using namespace sdg;
 
@@ -176,6 +177,45 @@ TEST_CASE("Step 4 scenario (Fig. 6, spiral with inner torus): ring-to-ring bridg
     std::size_t rule04 = 0;
     for (const Decision& d : trace.decisions()) rule04 += d.rule == "rule04_ring_clustering" && d.witness_kind == "rings";
     CHECK(rule04 == bridges.size());
+  }
+}
+
+TEST_CASE("Step 4 scenario (Fig. 6, spiral with inner torus) through Steps 1-3: Rule 4 separates the tubes",
+          "[step4][scenario]") {
+  // 24 meridian rings of 12 points on an inner torus tube (radius 1/4 around the unit circle)
+  // and 24 rings on an outer tube (radius 1/5 around the circle of radius 1.9), each outer ring
+  // turned by 0.05 rad. Steps 1-3 run for real: Step 2 closes every ring, Step 3 recognises them.
+  std::vector<Point3> pts;
+  for (int k = 0; k < 24; ++k) {
+    const double u = 2 * kPi * k / 24;
+    for (const auto& [centre, radius, turn] : {std::tuple{1.0, 0.25, 0.0}, std::tuple{1.9, 0.2, 0.05}})
+      for (int s = 0; s < 12; ++s) {
+        const double t = 2 * kPi * s / 12, w = centre + radius * std::cos(t);
+        pts.push_back(testing::RandomPoints::point(w * std::cos(u + turn), w * std::sin(u + turn), radius * std::sin(t)));
+      }
+  }
+  for (bool brute : {false, true}) {
+    Upto3 r = run_upto3(pts, brute);
+    CHECK(r.features.rings.size() == 48);
+    std::vector<std::size_t> outer(r.set.size());
+    for (std::size_t i = 0; i < outer.size(); ++i) {
+      const Point3& p = r.set.points[i];
+      outer[i] = p.x * p.x + p.y * p.y > Rational(9, 4) ? 1 : 0;
+    }
+    EdgeKey bridge;
+    REQUIRE(longest_edge_between(r.set, r.sdg3, outer, bridge) >= 1);
+    Trace trace(true);
+    Clustering clustering;
+    const Sdg sdg4 = step4_clustering({r.set, r.params, brute}, r.sdg3, r.features, clustering, trace);
+    EdgeKey none;
+    CHECK(longest_edge_between(r.set, sdg4, outer, none) == 0);
+    CHECK(clustering.objects.with_edges == 2);
+    for (const Decision& d : trace.decisions()) {
+      if (d.rule == "objects") continue;
+      CHECK(d.rule == "rule04_ring_clustering");  // every deletion is a torus-to-spiral bridge of Rule 4
+      CHECK(outer[d.candidate[0]] != outer[d.candidate[1]]);
+    }
+    CHECK_FALSE(clustering.separated_rings.empty());
   }
 }
 
