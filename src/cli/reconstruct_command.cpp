@@ -14,6 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -35,7 +38,16 @@ int run_reconstruct(const ReconstructOptions& o) {
     std::cerr << "sdg: warning: " << points.duplicates_merged << " exact duplicate point(s) merged\n";
   Trace trace(!o.trace.empty());
   const Context context{points, params, o.brute};
-  const PipelineResult result = run_pipeline(context, o.upto, trace);
+  // A progress line on stderr (stage and percentage), only when stderr is a terminal.
+  Progress progress;
+  if (isatty(STDERR_FILENO))
+    progress = [](int step, double fraction) {
+      std::fprintf(stderr, "\rsdg: step %d/7 %3.0f%%", step, 100 * fraction);
+      if (step == kFinalStage && fraction >= 1) std::fprintf(stderr, "\n");
+      std::fflush(stderr);
+    };
+  const PipelineResult result = run_pipeline(context, o.upto, trace, progress);
+  if (progress && o.upto < kFinalStage) std::fprintf(stderr, "\n");
 
   const bool mesh = o.upto == kFinalStage;
   const MeshTopology topology = mesh_topology(points.size(), result.faces);

@@ -13,7 +13,7 @@
 
 namespace sdg {
 
-PipelineResult run_pipeline(const Context& context, int upto, Trace& trace) {
+PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, const Progress& progress) {
   if (upto < 1 || upto > kFinalStage)
     throw std::invalid_argument("--upto must lie in 1.." + std::to_string(kFinalStage));
   if (upto > kHighestImplementedStage)
@@ -22,8 +22,10 @@ PipelineResult run_pipeline(const Context& context, int upto, Trace& trace) {
                               std::to_string(kHighestImplementedStage) + ")");
   PipelineResult result;
   auto timed = [&](int step, auto compute) {
+    if (progress) progress(step, 0);
     const auto start = std::chrono::steady_clock::now();
     result.stages.push_back(compute());
+    if (progress) progress(step, 1);
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
     result.timings.push_back({step, elapsed.count()});
   };
@@ -39,7 +41,9 @@ PipelineResult run_pipeline(const Context& context, int upto, Trace& trace) {
     });
   if (upto >= 7)
     timed(7, [&] {
-      Step7Result filled = step7_fill_triangles(context, result.stages.back(), trace);
+      Step7Result filled = step7_fill_triangles(context, result.stages.back(), trace, [&](double fraction) {
+        if (progress) progress(7, fraction);
+      });
       result.faces = std::move(filled.faces);
       result.step7_pairs_considered = filled.pairs_considered;
       result.step7_verdicts = std::move(filled.verdicts);

@@ -10,6 +10,7 @@
 #include "sdg/io/writers.hpp"
 #include "sdg/steps/step4_clustering.hpp"
 
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -40,7 +41,11 @@ class NotImplementedStage : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Called with (step, fraction done in [0, 1]) at the start and end of each step,
+// and by Step 7 as it goes.
+using Progress = std::function<void(int step, double fraction)>;
+
 // Throws NotImplementedStage when upto > kHighestImplementedStage.
-PipelineResult run_pipeline(const Context& context, int upto, Trace& trace);
+PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, const Progress& progress = {});
 
 }  // namespace sdg

@@ -67,7 +67,7 @@ class Filler {
     }
   }
 
-  Step7Result run() {
+  Step7Result run(const std::function<void(double)>& progress) {
     for (std::size_t p = 0; p < points_.size(); ++p) {
       const std::vector<std::size_t> n = graph_.neighbours(p);
       for (std::size_t i = 0; i < n.size(); ++i)
@@ -79,6 +79,7 @@ class Filler {
       queue_.pop();
       ++result.pairs_considered;
       consider(pair, result.verdicts);
+      if (progress && result.pairs_considered % 1000 == 0) progress(double(result.pairs_considered) / double(pushed_.size()));
     }
     result.graph = graph_;
     result.faces = faces_.faces();
@@ -197,8 +198,9 @@ class Filler {
 
 }  // namespace
 
-Step7Result step7_fill_triangles(const Context& context, const Sdg& graph, Trace& trace) {
-  return Filler(context, graph, trace).run();
+Step7Result step7_fill_triangles(const Context& context, const Sdg& graph, Trace& trace,
+                                 const std::function<void(double)>& progress) {
+  return Filler(context, graph, trace).run(progress);
 }
 
 }  // namespace sdg

@@ -30,6 +30,7 @@
 #include "sdg/graph/trace.hpp"
 #include "sdg/io/writers.hpp"
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -43,6 +44,9 @@ struct Step7Result {
   std::map<std::string, std::size_t> verdicts;  // "accepted", "face_exists", "rule09", ... -> count
 };
 
-Step7Result step7_fill_triangles(const Context& context, const Sdg& graph, Trace& trace);
+// `progress`, when given, is called about every 1% of the edge pairs with the
+// fraction considered so far (pairs considered / pairs queued so far).
+Step7Result step7_fill_triangles(const Context& context, const Sdg& graph, Trace& trace,
+                                 const std::function<void(double)>& progress = {});
 
 }  // namespace sdg
