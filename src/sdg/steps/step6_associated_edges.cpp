@@ -6,6 +6,9 @@
 #include "sdg/rules/rule06_quadrilateral.hpp"
 #include "sdg/rules/rule08_object.hpp"
 
+#include <CGAL/Interval_nt.h>
+#include <CGAL/mpq_class.h>
+
 #include <algorithm>
 #include <string>
 
@@ -33,6 +36,22 @@ Box bounds_of(const std::vector<Point3>& points) {
   return b;
 }
 
+using Interval = CGAL::Interval_nt<true>;
+
+// An interval containing the squared distance of any two points of the boxes p and q.
+Interval squared_distance_enclosure(const Box& p, const Box& q) {
+  Interval s(0);
+  for (int k = 0; k < 3; ++k) s += CGAL::square(Interval(p.lo[k], p.hi[k]) - Interval(q.lo[k], q.hi[k]));
+  return s;
+}
+
+std::vector<Box> boxes_of(const std::vector<Point3>& points) {
+  std::vector<Box> out;
+  out.reserve(points.size());
+  for (const Point3& p : points) out.push_back(point_box(p));
+  return out;
+}
+
 bool covers(const Box& outer, const Box& inner) {
   for (int k = 0; k < 3; ++k)
     if (outer.lo[k] > inner.lo[k] || outer.hi[k] < inner.hi[k]) return false;
@@ -47,7 +66,11 @@ std::string edge_text(const PointSet& points, const EdgeKey& e) {
 }  // namespace
 
 MidpointIndex::MidpointIndex(const std::vector<Point3>& points, std::vector<EdgeKey> edge_list)
-    : edges(std::move(edge_list)), midpoints(midpoints_of(points, edges)), tree(midpoints), bounds(bounds_of(midpoints)) {}
+    : edges(std::move(edge_list)),
+      midpoints(midpoints_of(points, edges)),
+      boxes(boxes_of(midpoints)),
+      tree(midpoints),
+      bounds(bounds_of(midpoints)) {}
 
 bool is_associated(const std::vector<Point3>& points, const EdgeKey& e, const EdgeKey& e1,
                    const AssociatedEdgeSearch& search) {
@@ -59,19 +82,26 @@ bool is_associated(const std::vector<Point3>& points, const EdgeKey& e, const Ed
 std::optional<EdgeKey> nearest_associated_edge(const std::vector<Point3>& points, const MidpointIndex& index,
                                                const EdgeKey& e, const AssociatedEdgeSearch& search, bool brute) {
   const Point3 m = midpoint(points[e.first], points[e.second]);
+  const Box m_box = point_box(m);
   std::optional<std::size_t> best;
   Rational best_squared;
+  double best_sup = 0;  // upper bound of best_squared
   // Candidates j with squared midpoint distance <= limit (no limit when limit < 0).
-  auto consider = [&](std::size_t j, const Rational& limit) {
+  // limit_sup: an upper bound of limit.
+  auto consider = [&](std::size_t j, const Rational& limit, double limit_sup) {
+    const Interval enclosure = squared_distance_enclosure(index.boxes[j], m_box);
+    if (sgn(limit) >= 0 && enclosure.inf() > limit_sup) return;  // certainly beyond
+    if (best && enclosure.inf() > best_sup) return;                                    // certainly farther
     const Rational d = squared_distance(index.midpoints[j], m);
     if (sgn(limit) >= 0 && d > limit) return;
     if (best && (d > best_squared || (d == best_squared && index.edges[j] > index.edges[*best]))) return;
     if (!is_associated(points, e, index.edges[j], search)) return;
     best = j;
     best_squared = d;
+    best_sup = enclosure.sup();
   };
   if (brute) {
-    for (std::size_t j = 0; j < index.edges.size(); ++j) consider(j, Rational(-1));
+    for (std::size_t j = 0; j < index.edges.size(); ++j) consider(j, Rational(-1), 0);
   } else {
     const Rational length_squared = squared_distance(points[e.first], points[e.second]);
     std::vector<std::size_t> near;
@@ -80,7 +110,9 @@ std::optional<EdgeKey> nearest_associated_edge(const std::vector<Point3>& points
       const bool exhaustive = covers(box, index.bounds);
       near.clear();
       index.tree.points_in_box(box, near);
-      for (std::size_t j : near) consider(j, exhaustive ? Rational(-1) : factor * factor * length_squared);
+      const Rational limit = exhaustive ? Rational(-1) : Rational(factor * factor * length_squared);
+      const double limit_sup = CGAL::to_interval(limit).second;
+      for (std::size_t j : near) consider(j, limit, limit_sup);
       if (best || exhaustive) break;
     }
   }

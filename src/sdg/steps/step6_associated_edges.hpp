@@ -29,6 +29,9 @@
 //   first ball holding a qualifying midpoint holds the nearest one (every
 //   qualifying edge at least as near is in the ball, hence in the box); when
 //   the box covers every midpoint the search is exhaustive. Brute: all edges.
+//   Distances are compared exactly; an interval enclosure of each distance
+//   only skips candidates that are certainly farther than the ball or than the
+//   best one so far (both forms).
 #pragma once
 
 #include "sdg/context.hpp"
@@ -52,6 +55,7 @@ struct MidpointIndex {
   MidpointIndex(const std::vector<Point3>& points, std::vector<EdgeKey> edges);
   std::vector<EdgeKey> edges;     // sorted
   std::vector<Point3> midpoints;  // exact
+  std::vector<Box> boxes;         // point_box of each midpoint (interval filter of the distances)
   PointKdTree tree;
   Box bounds;                     // contains every midpoint's box
 };
