@@ -50,7 +50,7 @@ int run_reconstruct(const ReconstructOptions& o) {
   if (progress && o.upto < kFinalStage) std::fprintf(stderr, "\n");
 
   const bool mesh = o.upto == kFinalStage;
-  const MeshTopology topology = mesh_topology(points.size(), result.faces);
+  const MeshTopology topology = mesh_topology(points.points, result.faces);
   if (!o.stages_dir.empty()) {
     std::filesystem::create_directories(o.stages_dir);
     for (std::size_t k = 0; k < result.stages.size(); ++k)

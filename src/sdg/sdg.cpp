@@ -9,7 +9,7 @@ Result reconstruct(const std::vector<Point3>& points, const Params& params, cons
   Result result{make_point_set(points, "sdg::reconstruct"), {}, {}, Trace(options.trace), {}};
   const Context context{result.points, params, options.brute};
   PipelineResult run = run_pipeline(context, kFinalStage, result.trace);
-  const MeshTopology topology = mesh_topology(result.points.size(), run.faces);
+  const MeshTopology topology = mesh_topology(result.points.points, run.faces);
   for (const Face& f : topology.oriented)
     result.mesh.push_back({result.points.input_index[f[0]], result.points.input_index[f[1]],
                            result.points.input_index[f[2]]});

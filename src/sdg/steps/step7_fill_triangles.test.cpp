@@ -72,6 +72,14 @@ TEST_CASE("Step 7: a regular tetrahedron's four points give the closed tetrahedr
     CHECK(run.topology.components == 1);
     CHECK(run.topology.non_orientable_components == 0);
   }
+  // Oriented outward: each face's normal points away from the opposite corner.
+  const Run run(pts, {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}});
+  const MeshTopology outward = mesh_topology(run.set.points, run.result.faces);
+  for (const Face& f : outward.oriented) {
+    const std::size_t opposite = 6 - f[0] - f[1] - f[2];
+    const auto& P = run.set.points;
+    CHECK(sgn(dot(cross(P[f[1]] - P[f[0]], P[f[2]] - P[f[0]]), P[opposite] - P[f[0]])) < 0);
+  }
   // From the EMST alone (a path of three edges) the closing edges are found too.
   const Run from_path(pts, {{0, 1}, {1, 2}, {2, 3}});
   CHECK(from_path.result.faces.size() == 4);

@@ -59,9 +59,10 @@ MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& fa
     if (on_boundary[v] && boundary.find(v) == v) ++t.boundary_loops;
 
   std::vector<bool> seen(faces.size(), false);
+  t.component_of_face.assign(faces.size(), 0);
   for (std::size_t start = 0; start < faces.size(); ++start) {
     if (seen[start]) continue;
-    ++t.components;
+    const std::size_t component = t.components++;
     bool orientable = true;
     std::queue<std::size_t> queue;
     queue.push(start);
@@ -69,6 +70,7 @@ MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& fa
     while (!queue.empty()) {
       const std::size_t f = queue.front();
       queue.pop();
+      t.component_of_face[f] = component;
       for (int k = 0; k < 3; ++k) {
         const std::size_t u = t.oriented[f][k], v = t.oriented[f][(k + 1) % 3];
         const auto& ids = at_edge[edge_key(u, v)];
@@ -88,8 +90,30 @@ MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& fa
         }
       }
     }
-    if (!orientable) ++t.non_orientable_components;
+    if (!orientable) ++t.non_orientable_components, t.non_orientable.push_back(component);
   }
+  return t;
+}
+
+MeshTopology mesh_topology(const std::vector<Point3>& points, const std::vector<Face>& faces) {
+  MeshTopology t = mesh_topology(points.size(), faces);
+  std::vector<bool> open(t.components, false);
+  for (std::size_t c : t.non_orientable) open[c] = true;
+  std::map<EdgeKey, std::size_t> faces_at_edge;
+  for (const Face& f : faces)
+    for (int k = 0; k < 3; ++k) ++faces_at_edge[edge_key(f[k], f[(k + 1) % 3])];
+  for (std::size_t id = 0; id < faces.size(); ++id)
+    for (int k = 0; k < 3; ++k)
+      if (faces_at_edge[edge_key(faces[id][k], faces[id][(k + 1) % 3])] != 2) open[t.component_of_face[id]] = true;
+  std::vector<Rational> volume(t.components, Rational(0));
+  for (std::size_t id = 0; id < faces.size(); ++id) {
+    const Face& f = t.oriented[id];
+    const Point3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
+    volume[t.component_of_face[id]] += dot(Vector3{a.x, a.y, a.z}, cross(Vector3{b.x, b.y, b.z}, Vector3{c.x, c.y, c.z}));
+  }
+  for (std::size_t id = 0; id < faces.size(); ++id)
+    if (!open[t.component_of_face[id]] && sgn(volume[t.component_of_face[id]]) < 0)
+      std::swap(t.oriented[id][0], t.oriented[id][1]);
   return t;
 }
 

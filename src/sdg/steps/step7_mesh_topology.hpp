@@ -7,9 +7,12 @@
 // exactly two faces the neighbour is turned so that it runs the edge the other
 // way. A conflict makes the component non-orientable (Möbius strip); its faces
 // keep the orientation the search gave them. Edges with more than two faces
-// (impossible under Rule 9) do not propagate orientation.
+// (impossible under Rule 9) do not propagate orientation. With the points
+// given, every closed orientable component is turned outward: its signed
+// volume Σ det(a, b, c) / 6 (exact) is made positive.
 #pragma once
 
+#include "sdg/exact/rational.hpp"
 #include "sdg/io/writers.hpp"
 
 #include <vector>
@@ -18,8 +21,10 @@ namespace sdg {
 
 struct MeshTopology {
   std::vector<Face> oriented;             // the faces in input order, turned per component
+  std::vector<std::size_t> component_of_face;
   std::size_t components = 0;             // connected through shared edges
   std::size_t non_orientable_components = 0;
+  std::vector<std::size_t> non_orientable;  // their component ids
   std::size_t boundary_edges = 0;         // edges with one face
   std::size_t boundary_loops = 0;         // connected components of the boundary edges
   std::size_t non_manifold_edges = 0;     // edges with more than two faces
@@ -27,5 +32,6 @@ struct MeshTopology {
 };
 
 MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& faces);
+MeshTopology mesh_topology(const std::vector<Point3>& points, const std::vector<Face>& faces);
 
 }  // namespace sdg
