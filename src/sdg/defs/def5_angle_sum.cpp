@@ -78,9 +78,13 @@ Comparison from_sign(int s) { return s < 0 ? CGAL::SMALLER : (s > 0 ? CGAL::LARG
 }  // namespace
 
 ExactAngle make_exact_angle(const Vector3& u, const Vector3& v) {
+  return make_exact_angle(dot(u, v), squared_length(u) * squared_length(v));
+}
+
+ExactAngle make_exact_angle(const Rational& d, const Rational& norms) {
   ExactAngle a;
-  a.dot = dot(u, v);
-  a.norms = squared_length(u) * squared_length(v);
+  a.dot = d;
+  a.norms = norms;
   a.key = a.dot * a.dot / a.norms;
   if (sgn(a.dot) < 0) a.key = -a.key;
   mpfr_t lo, hi;

@@ -33,6 +33,8 @@ struct ExactAngle {
 
 // Precondition: u, v non-zero.
 ExactAngle make_exact_angle(const Vector3& u, const Vector3& v);
+// The same from d = u·v and N = |u|²|v|² > 0.
+ExactAngle make_exact_angle(const Rational& dot, const Rational& norms);
 
 // Counters of how comparisons were decided (docs and tests).
 struct AngleSumStats {

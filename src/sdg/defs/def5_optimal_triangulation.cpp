@@ -49,11 +49,19 @@ const ExactAngle& TriangulationAroundPoint::weight(int v, int a, int b) const {
   const std::uint64_t key = (std::uint64_t(v) * d + std::uint64_t(a)) * d + std::uint64_t(b);
   auto it = weights_.find(key);
   if (it == weights_.end()) {
+    const Normal &na = normal(v, a), &nb = normal(v, b);
+    it = weights_.emplace(key, make_exact_angle(dot(na.n, nb.n), na.squared * nb.squared)).first;
+  }
+  return it->second;
+}
+
+const TriangulationAroundPoint::Normal& TriangulationAroundPoint::normal(int v, int a) const {
+  const std::uint64_t key = std::uint64_t(v) * neighbours_.size() + std::uint64_t(a);
+  auto it = normals_.find(key);
+  if (it == normals_.end()) {
     const Point3& p = points_[p_];
-    const Vector3 pv = points_[neighbours_[std::size_t(v)]] - p;
-    const Vector3 na = cross(pv, points_[neighbours_[std::size_t(a)]] - p);
-    const Vector3 nb = cross(pv, points_[neighbours_[std::size_t(b)]] - p);
-    it = weights_.emplace(key, make_exact_angle(na, nb)).first;
+    const Vector3 n = cross(points_[neighbours_[std::size_t(v)]] - p, points_[neighbours_[std::size_t(a)]] - p);
+    it = normals_.emplace(key, Normal{n, squared_length(n)}).first;
   }
   return it->second;
 }
@@ -106,6 +114,9 @@ struct Def5Search {
     Interval value{0};
     bool has_marked = false;
   };
+
+  Def5Search(const TriangulationAroundPoint& f, Mode m, int forced_position = -1)
+      : fan(f), mode(m), forced(forced_position) {}
 
   const TriangulationAroundPoint& fan;
   Mode mode;

@@ -92,6 +92,12 @@ class TriangulationAroundPoint {
   std::vector<std::vector<int>> admissible_at_;    // per local vertex: positions in admissible_
   mutable std::unordered_map<std::uint64_t, bool> compatible_memo_;  // by point pairs
   mutable std::unordered_map<std::uint64_t, ExactAngle> weights_;
+  struct Normal {
+    Vector3 n;            // (x_v − p) × (x_a − p)
+    Rational squared;     // |n|²
+  };
+  const Normal& normal(int v, int a) const;
+  mutable std::unordered_map<std::uint64_t, Normal> normals_;
   mutable std::size_t nodes_ = 0;
   // The optimum of the current kept set, computed on first use.
   mutable bool optimum_known_ = false;
