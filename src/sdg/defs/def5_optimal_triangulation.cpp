@@ -22,31 +22,29 @@ int TriangulationAroundPoint::local(std::size_t x) const {
   return it != neighbours_.end() && *it == x ? int(it - neighbours_.begin()) : -1;
 }
 
-namespace {
-
-std::uint64_t pair_id(std::pair<int, int> e, std::size_t d) { return std::uint64_t(e.first) * d + std::uint64_t(e.second); }
-
-}  // namespace
+void TriangulationAroundPoint::set_neighbours(std::vector<std::size_t> neighbours) {
+  neighbours_ = std::move(neighbours);
+  set_kept({});
+}
 
 bool TriangulationAroundPoint::compatible(int pos1, int pos2) const {
-  const std::size_t d = neighbours_.size();
-  auto a = admissible_[std::size_t(pos1)], b = admissible_[std::size_t(pos2)];
-  std::uint64_t k1 = pair_id(a, d), k2 = pair_id(b, d);
-  if (k1 > k2) std::swap(k1, k2), std::swap(a, b);
-  const std::uint64_t key = k1 * d * d + k2;
+  const auto& a = admissible_[std::size_t(pos1)];
+  const auto& b = admissible_[std::size_t(pos2)];
+  EdgeKey e1{neighbours_[std::size_t(a.first)], neighbours_[std::size_t(a.second)]};
+  EdgeKey e2{neighbours_[std::size_t(b.first)], neighbours_[std::size_t(b.second)]};
+  if (e2 < e1) std::swap(e1, e2);
+  const std::array<std::size_t, 4> key{e1.first, e1.second, e2.first, e2.second};
   const auto it = compatible_memo_.find(key);
   if (it != compatible_memo_.end()) return it->second;
-  const Face f = canonical_face(p_, neighbours_[std::size_t(a.first)], neighbours_[std::size_t(a.second)]);
-  const Face g = canonical_face(p_, neighbours_[std::size_t(b.first)], neighbours_[std::size_t(b.second)]);
-  const bool ok = !test_.intersect(f, g);
+  const bool ok = !test_.intersect(canonical_face(p_, e1.first, e1.second), canonical_face(p_, e2.first, e2.second));
   compatible_memo_.emplace(key, ok);
   return ok;
 }
 
 const ExactAngle& TriangulationAroundPoint::weight(int v, int a, int b) const {
   if (a > b) std::swap(a, b);
-  const std::uint64_t d = neighbours_.size();
-  const std::uint64_t key = (std::uint64_t(v) * d + std::uint64_t(a)) * d + std::uint64_t(b);
+  const std::array<std::size_t, 3> key{neighbours_[std::size_t(v)], neighbours_[std::size_t(a)],
+                                       neighbours_[std::size_t(b)]};
   auto it = weights_.find(key);
   if (it == weights_.end()) {
     const Normal &na = normal(v, a), &nb = normal(v, b);
@@ -56,7 +54,7 @@ const ExactAngle& TriangulationAroundPoint::weight(int v, int a, int b) const {
 }
 
 const TriangulationAroundPoint::Normal& TriangulationAroundPoint::normal(int v, int a) const {
-  const std::uint64_t key = std::uint64_t(v) * neighbours_.size() + std::uint64_t(a);
+  const std::array<std::size_t, 2> key{neighbours_[std::size_t(v)], neighbours_[std::size_t(a)]};
   auto it = normals_.find(key);
   if (it == normals_.end()) {
     const Point3& p = points_[p_];

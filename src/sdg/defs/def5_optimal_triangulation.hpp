@@ -39,6 +39,7 @@
 #include "sdg/graph/sdg.hpp"
 #include "sdg/rules/rule10_triangle_intersection.hpp"
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <unordered_map>
@@ -54,6 +55,11 @@ class TriangulationAroundPoint {
 
   std::size_t point() const { return p_; }
   const std::vector<std::size_t>& neighbours() const { return neighbours_; }
+
+  // N(p) grew (Step 7 added closing edges at p): the kept set is cleared (set it
+  // again); the memoised angles and intersection tests, keyed by point
+  // indices, stay valid and are kept.
+  void set_neighbours(std::vector<std::size_t> neighbours);
 
   // The inserted triangles at p, each as the pair of its other corners (point
   // indices, both in N(p)). Precondition: they form a triangulation around p.
@@ -90,14 +96,23 @@ class TriangulationAroundPoint {
   std::vector<std::pair<int, int>> kept_;          // local pairs
   std::vector<std::pair<int, int>> admissible_;    // local pairs (i < j), lexicographic
   std::vector<std::vector<int>> admissible_at_;    // per local vertex: positions in admissible_
-  mutable std::unordered_map<std::uint64_t, bool> compatible_memo_;  // by point pairs
-  mutable std::unordered_map<std::uint64_t, ExactAngle> weights_;
+  // Memos keyed by point indices (they survive set_neighbours).
+  template <std::size_t K>
+  struct KeyHash {
+    std::size_t operator()(const std::array<std::size_t, K>& k) const {
+      std::size_t h = 0;
+      for (std::size_t x : k) h = h * 1000003u ^ x;
+      return h;
+    }
+  };
+  mutable std::unordered_map<std::array<std::size_t, 4>, bool, KeyHash<4>> compatible_memo_;  // (x1, y1, x2, y2)
+  mutable std::unordered_map<std::array<std::size_t, 3>, ExactAngle, KeyHash<3>> weights_;      // (x, y, z), y < z
   struct Normal {
-    Vector3 n;            // (x_v − p) × (x_a − p)
+    Vector3 n;            // (x − p) × (y − p)
     Rational squared;     // |n|²
   };
   const Normal& normal(int v, int a) const;
-  mutable std::unordered_map<std::uint64_t, Normal> normals_;
+  mutable std::unordered_map<std::array<std::size_t, 2>, Normal, KeyHash<2>> normals_;
   mutable std::size_t nodes_ = 0;
   // The optimum of the current kept set, computed on first use.
   mutable bool optimum_known_ = false;

@@ -95,8 +95,11 @@ class Filler {
 
   TriangulationAroundPoint& fan(std::size_t p) {
     auto& f = fans_[p];
-    if (!f || f->neighbours().size() != graph_.degree(p)) {
+    if (!f) {
       f = std::make_unique<TriangulationAroundPoint>(points_, p, graph_.neighbours(p), intersection_);
+      fan_faces_[p] = std::size_t(-1);
+    } else if (f->neighbours().size() != graph_.degree(p)) {
+      f->set_neighbours(graph_.neighbours(p));
       fan_faces_[p] = std::size_t(-1);
     }
     if (fan_faces_[p] != faces_.at_vertex(p).size()) {
