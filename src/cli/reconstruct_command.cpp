@@ -10,6 +10,7 @@
 #include "sdg/io/raw_mesh.hpp"
 #include "sdg/io/writers.hpp"
 #include "sdg/pipeline.hpp"
+#include "sdg/steps/step4_clustering.hpp"
 #include "sdg/steps/step7_mesh_topology.hpp"
 
 #include <nlohmann/json.hpp>
@@ -77,6 +78,12 @@ int run_reconstruct(const ReconstructOptions& o) {
                                 {"edges", result.stages[k].edge_count()},
                                 {"seconds", result.timings[k].seconds}});
     total += result.timings[k].seconds;
+  }
+  if (result.stages.size() >= 4) {  // Step 4's remark: the objects are the disjoint subgraphs
+    const ObjectCount& objects = result.clustering.objects;
+    std::cout << "objects after Step 4: " << objects.objects() << " (" << objects.with_edges << " with edges, "
+              << objects.isolated_points << " isolated point(s))\n";
+    report["objects_after_step4"] = {{"with_edges", objects.with_edges}, {"isolated_points", objects.isolated_points}};
   }
   if (mesh) {
     std::cout << "mesh: " << result.faces.size() << " faces, " << topology.components << " object(s), "
