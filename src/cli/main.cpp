@@ -29,13 +29,10 @@ int main(int argc, char** argv) {
   try {
     for (const auto& [sub, run] : runners)
       if (sub->parsed()) return run();
-  } catch (const sdg::InputError& e) {
+  } catch (const sdg::InputError& e) {  // unreadable input
     std::cerr << "sdg: error: " << e.what() << '\n';
     return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "sdg: error: " << e.what() << '\n';
-    return 2;
-  } catch (const sdg::NotImplementedStage& e) {
+  } catch (const std::invalid_argument& e) {  // bad parameters or options
     std::cerr << "sdg: error: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {

@@ -16,10 +16,6 @@ namespace sdg {
 PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, const Progress& progress) {
   if (upto < 1 || upto > kFinalStage)
     throw std::invalid_argument("--upto must lie in 1.." + std::to_string(kFinalStage));
-  if (upto > kHighestImplementedStage)
-    throw NotImplementedStage("stage " + std::to_string(upto) + " is not implemented yet; the highest stage this " +
-                              "version computes is " + std::to_string(kHighestImplementedStage) + " (use --upto " +
-                              std::to_string(kHighestImplementedStage) + ")");
   PipelineResult result;
   auto timed = [&](int step, auto compute) {
     if (progress) progress(step, 0);

@@ -1,6 +1,5 @@
-// The sequence SDG(1) .. SDG(k) of the paper, computed up to a requested
-// stage, with the time of each step. Stages not yet implemented are refused
-// with a clear message instead of being faked.
+// The sequence SDG(1) .. SDG(6) of the paper and Step 7's triangle set,
+// computed up to a requested stage, with the time of each step.
 #pragma once
 
 #include "sdg/context.hpp"
@@ -19,7 +18,6 @@
 namespace sdg {
 
 constexpr int kFinalStage = 7;            // Step 7 produces the mesh
-constexpr int kHighestImplementedStage = 7;
 
 struct StageTiming {
   int step;
@@ -36,16 +34,11 @@ struct PipelineResult {
   std::map<std::string, std::size_t> step7_verdicts;  // Step 7: edge pairs per verdict
 };
 
-class NotImplementedStage : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 // Called with (step, fraction done in [0, 1]) at the start and end of each step,
 // and by Step 7 as it goes.
 using Progress = std::function<void(int step, double fraction)>;
 
-// Throws NotImplementedStage when upto > kHighestImplementedStage.
+// Computes SDG(1) .. SDG(upto); throws std::invalid_argument unless 1 <= upto <= 7.
 PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, const Progress& progress = {});
 
 }  // namespace sdg
