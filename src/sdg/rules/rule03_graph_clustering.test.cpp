@@ -2,20 +2,12 @@
 
 #include "sdg/testing/random_points.hpp"
 
+#include "sdg/testing/test_sets.hpp"
+
 #include <catch2/catch.hpp>
 
 using namespace sdg;
-
-namespace {
-
-// Points already in canonical (lexicographic) order, so indices are the given ones.
-PointSet canonical(const std::vector<Point3>& pts) {
-  PointSet set = make_point_set(pts, "test");
-  for (std::size_t i = 0; i < pts.size(); ++i) REQUIRE(set.canonical_of_input[i] == i);
-  return set;
-}
-
-}  // namespace
+using testing::canonical;
 
 TEST_CASE("Rule 3: average of lengths compared exactly, equality included", "[rule03]") {
   // |ab| = √8 = 2√2, two more edges of length √2: k = 3, Σ = 4√2, 3·2√2 = 6√2 = (3/2)·4√2.

@@ -2,26 +2,14 @@
 
 #include "sdg/spatial/segment_distance.hpp"
 
+#include "sdg/testing/test_sets.hpp"
+
 #include <catch2/catch.hpp>
 
 using namespace sdg;
+using testing::make_ring;
 
 namespace {
-
-// A ring with exact centroid and Newell normal, as Step 3 builds them.
-Ring make_ring(const std::vector<Point3>& points, std::vector<std::size_t> cycle) {
-  Ring r;
-  r.vertices = std::move(cycle);
-  Rational x = 0, y = 0, z = 0;
-  for (std::size_t v : r.vertices) x += points[v].x, y += points[v].y, z += points[v].z;
-  const Rational m(static_cast<unsigned long>(r.vertices.size()));
-  r.centroid = {x / m, y / m, z / m};
-  r.normal = {0, 0, 0};
-  for (std::size_t i = 0; i < r.vertices.size(); ++i)
-    r.normal = r.normal + cross(points[r.vertices[i]] - r.centroid,
-                                points[r.vertices[(i + 1) % r.vertices.size()]] - r.centroid);
-  return r;
-}
 
 // An axis-aligned square "ring" of half side h around c, in the plane normal to axis (0 x, 1 y, 2 z).
 std::vector<std::size_t> add_square(std::vector<Point3>& pts, const Point3& c, const Rational& h, int axis) {

@@ -7,12 +7,15 @@
 #include "sdg/steps/step3_features.hpp"
 #include "sdg/testing/random_points.hpp"
 
+#include "sdg/testing/test_sets.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <tuple>
 
 using namespace sdg;
+using testing::make_ring;
 
 namespace {
 
@@ -57,20 +60,6 @@ std::size_t longest_edge_between(const PointSet& set, const Sdg& g, const std::v
       if (l > best) best = l, found = e;
     }
   return count;
-}
-
-Ring make_ring(const std::vector<Point3>& points, std::vector<std::size_t> cycle) {
-  Ring r;
-  r.vertices = std::move(cycle);
-  Rational x = 0, y = 0, z = 0;
-  for (std::size_t v : r.vertices) x += points[v].x, y += points[v].y, z += points[v].z;
-  const Rational m(static_cast<unsigned long>(r.vertices.size()));
-  r.centroid = {x / m, y / m, z / m};
-  r.normal = {0, 0, 0};
-  for (std::size_t i = 0; i < r.vertices.size(); ++i)
-    r.normal = r.normal + cross(points[r.vertices[i]] - r.centroid,
-                                points[r.vertices[(i + 1) % r.vertices.size()]] - r.centroid);
-  return r;
 }
 
 }  // namespace

@@ -3,19 +3,12 @@
 #include "sdg/steps/step3_features.hpp"
 #include "sdg/testing/random_points.hpp"
 
+#include "sdg/testing/test_sets.hpp"
+
 #include <catch2/catch.hpp>
 
 using namespace sdg;
-
-namespace {
-
-PointSet canonical(const std::vector<Point3>& pts) {
-  PointSet set = make_point_set(pts, "test");
-  for (std::size_t i = 0; i < pts.size(); ++i) REQUIRE(set.canonical_of_input[i] == i);
-  return set;
-}
-
-}  // namespace
+using testing::canonical;
 
 TEST_CASE("Step 5: path ends of Step 3's paths cut by Step 4's deletions", "[step5]") {
   Features f;
