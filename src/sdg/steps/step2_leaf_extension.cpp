@@ -1,5 +1,6 @@
 #include "sdg/steps/step2_leaf_extension.hpp"
 
+#include "sdg/rules/new_edge_rules.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/rule02_thin_triangle.hpp"
 #include "sdg/spatial/box.hpp"
@@ -93,16 +94,9 @@ Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
     }
     const EdgeKey candidate = edge_key(leaf, *add);
     d.candidate = {leaf, *add};
-    Verdict verdict = rule01_overlaying_edges(context, graph, candidate, rule01, overlay_index ? &*overlay_index : nullptr);
-    d.rule = "rule01_overlaying_edges";
-    if (verdict.accepted) {
-      verdict = rule02_thin_triangle(context, candidate, rule02, points_index);
-      d.rule = "rule02_thin_triangle";
-    }
-    d.accepted = verdict.accepted;
-    d.witness_kind = verdict.witness_kind;
-    d.witness = verdict.witness;
-    if (verdict.accepted) {
+    decide_rules01_02(context, graph, candidate, rule01, overlay_index ? &*overlay_index : nullptr, rule02,
+                      points_index, d);
+    if (d.accepted) {
       d.rule = "step2_leaf_extension";
       d.note = "closest cone point; length, Rule 1 and Rule 2 hold";
       graph.add_edge(leaf, *add, 2);

@@ -1,5 +1,6 @@
 #include "sdg/steps/step5_path_connection.hpp"
 
+#include "sdg/rules/new_edge_rules.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/rule02_thin_triangle.hpp"
 #include "sdg/spatial/box.hpp"
@@ -134,16 +135,9 @@ Sdg step5_path_connection(const Context& context, Sdg graph, const Features& fea
       continue;
     }
     const EdgeKey candidate = edge_key(p.point, c.point);
-    Verdict verdict = rule01_overlaying_edges(context, graph, candidate, rule01, overlay_index ? &*overlay_index : nullptr);
-    d.rule = "rule01_overlaying_edges";
-    if (verdict.accepted) {
-      verdict = rule02_thin_triangle(context, candidate, rule02, kd_tree ? &*kd_tree : nullptr);
-      d.rule = "rule02_thin_triangle";
-    }
-    d.accepted = verdict.accepted;
-    d.witness_kind = verdict.witness_kind;
-    d.witness = verdict.witness;
-    if (verdict.accepted) {
+    decide_rules01_02(context, graph, candidate, rule01, overlay_index ? &*overlay_index : nullptr, rule02,
+                      kd_tree ? &*kd_tree : nullptr, d);
+    if (d.accepted) {
       d.rule = "step5_path_connection";
       d.note = "path ends joined: Rules 5, 1 and 2 hold";
       graph.add_edge(p.point, c.point, 5);
