@@ -12,8 +12,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_program(SDG_CCACHE ccache)
 if(SDG_CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${SDG_CCACHE})
+  # Paths relative to the source tree, so clones and worktrees share one cache.
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${SDG_CCACHE})
 endif()
+
+# The real scans (../shared/data beside the checkout); tests that need them
+# skip with a message when the folder is absent.
+set(SDG_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of real scans")
 
 # All dependencies are Debian packages (see tools/setup).
 find_package(CGAL 5.5 REQUIRED)
