@@ -1,6 +1,6 @@
 # Tools built with the project: the point sampler (demo, tests, benchmarks)
 # and the Step 1 benchmark driver.
-add_executable(sdg_sample examples/sample_points.cpp)
+add_executable(sdg_sample examples/sample_points.cpp examples/paper_shapes.cpp examples/poisson_disk.cpp)
 target_link_libraries(sdg_sample PRIVATE CLI11::CLI11)
 set_target_properties(sdg_sample PROPERTIES OUTPUT_NAME sdg-sample RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
@@ -12,3 +12,8 @@ set_target_properties(sdg_bench_step1 PROPERTIES OUTPUT_NAME sdg-bench-step1 RUN
 add_test(NAME "cli: bad input and invariance" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
 set_tests_properties("cli: bad input and invariance" PROPERTIES LABELS cli)
+
+# The paper's examples (issue 9): the certificate checker of tools/examples/run_example.sh.
+add_executable(sdg_check_example examples/check_example.cpp)
+target_link_libraries(sdg_check_example PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+set_target_properties(sdg_check_example PROPERTIES OUTPUT_NAME sdg-check-example RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,9 +1,12 @@
-// sdg-sample: deterministic point samples of simple surfaces, for the demo,
-// the tests and the benchmarks. The random stream is std::mt19937_64 (fully
-// specified by the C++ standard) turned into [0,1) by integer arithmetic, so a
-// (shape, n, seed) triple gives the same file on every machine up to the last
-// printed digit of libm's sin/cos (9 decimals are printed; 6 for the evenly
-// spaced shapes, which need no seed).
+// sdg-sample: deterministic point samples of simple surfaces and of the
+// paper's example kinds (paper_shapes.hpp), for the demo, the tests, the
+// benchmarks and the gallery. A (shape, n, seed) triple gives the same file on
+// every machine up to the last printed digit of libm's sin/cos (sampler.hpp;
+// 9 decimals are printed; 6 for the evenly spaced shapes, which need no seed).
+#include "paper_shapes.hpp"
+#include "poisson_disk.hpp"
+#include "sampler.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -17,15 +20,9 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-struct Sampler {
-  std::mt19937_64 engine;
-  double uniform() { return double(engine() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-};
-
-struct P { double x, y, z; };
+using sdg_examples::kPi;
+using sdg_examples::P;
+using sdg_examples::Sampler;
 
 P sphere(Sampler& s) {
   const double z = s.uniform(-1, 1), t = s.uniform(0, 2 * kPi), r = std::sqrt(1 - z * z);
@@ -115,7 +112,10 @@ int main(int argc, char** argv) {
                                      "even-mobius"};
   CLI::App app{"sdg-sample: deterministic samples. Random: sphere, hemisphere, torus, plane, cylinder, two-spheres, "
                "mobius. Evenly spaced: even-sphere, even-hemisphere, even-torus, even-two-spheres, even-mobius. "
-               "Planar: grid"};
+               "Planar: grid. The paper's kinds (random, and evenly spaced with the prefix even-; the count of an "
+               "evenly spaced set is approximate): cube, plane-hole, linked-tori, cup, spiral-tube, head, mask. "
+               "Every random shape with the prefix pd-: a random sample with a minimum spacing (Poisson disk; "
+               "about n points)"};
   std::string shape, output;
   std::size_t n = 1000;
   std::uint64_t seed = 1;
@@ -124,7 +124,10 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "Random seed");
   app.add_option("-o,--output", output, "Output .xyz file")->required();
   CLI11_PARSE(app, argc, argv);
-  if (shape != "grid" && !shapes.count(shape) && !even.count(shape)) {
+  const bool paper = sdg_examples::is_paper_shape(shape);
+  const std::string pd_base = shape.rfind("pd-", 0) == 0 ? shape.substr(3) : "";
+  const bool pd = shapes.count(pd_base) || (sdg_examples::is_paper_shape(pd_base) && pd_base.rfind("even-", 0) != 0);
+  if (shape != "grid" && !shapes.count(shape) && !even.count(shape) && !paper && !pd) {
     std::fprintf(stderr, "sdg-sample: unknown shape '%s'\n", shape.c_str());
     return 2;
   }
@@ -133,14 +136,24 @@ int main(int argc, char** argv) {
     std::perror(output.c_str());
     return 2;
   }
-  if (even.count(shape)) {
+  if (pd) {
+    const auto candidate = shapes.count(pd_base) ? shapes.at(pd_base) : sdg_examples::paper_random_shape(pd_base);
+    const bool own = !shapes.count(pd_base);
+    const auto spacing = [&](const P& p) { return own ? sdg_examples::paper_shape_spacing(pd_base, p) : 1.0; };
+    const double max_spacing = own ? sdg_examples::paper_shape_max_spacing(pd_base) : 1.0;
+    for (const P& p : sdg_examples::poisson_disk(candidate, n, seed, spacing, max_spacing))
+      std::fprintf(out, "%.9f %.9f %.9f\n", p.x, p.y, p.z);
+  } else if (paper) {
+    const char* format = shape.rfind("even-", 0) == 0 ? "%.6f %.6f %.6f\n" : "%.9f %.9f %.9f\n";
+    for (const P& p : sdg_examples::paper_shape(shape, n, seed)) std::fprintf(out, format, p.x, p.y, p.z);
+  } else if (even.count(shape)) {
     for (const P& p : even_shape(shape, n)) std::fprintf(out, "%.6f %.6f %.6f\n", p.x, p.y, p.z);
   } else if (shape == "grid") {
     const auto side = std::size_t(std::sqrt(double(n)));
     for (std::size_t i = 0; i < side; ++i)
       for (std::size_t j = 0; j < side; ++j) std::fprintf(out, "%zu %zu 0\n", i, j);
   } else {
-    Sampler sampler{std::mt19937_64(seed)};
+    Sampler sampler(seed);
     for (std::size_t i = 0; i < n; ++i) {
       const P p = shapes.at(shape)(sampler);
       std::fprintf(out, "%.9f %.9f %.9f\n", p.x, p.y, p.z);
