@@ -60,6 +60,7 @@ class Filler {
         edgepair_(context.params.edgepair_anglemax),
         intersection_(points_),
         fans_(points_.size()),
+        refused14_(points_.size()),
         fan_faces_(points_.size(), std::size_t(-1)) {
     if (!context.brute) {
       segments_.emplace(rule01_index(points_, graph_, rule01_));
@@ -155,6 +156,7 @@ class Filler {
     }
     const auto failure = first_failure(e, t);
     if (failure) {
+      if (failure->first == "rule14") refused14_[e.p].push_back({e.a, e.b});
       d.rule = failure->first;
       d.witness_kind = failure->second.witness_kind;
       d.witness = failure->second.witness;
@@ -172,6 +174,16 @@ class Filler {
   void insert(const EdgePair& e, const Face& t) {
     const std::size_t id = faces_.add(t);
     face_grid_.insert(id, triangle_box(points_, t));
+    // A Rule 14 refusal depended on the faces kept at its point: reconsider it
+    // now that x has one more (docs/spec/rule14.md).
+    for (std::size_t x : t) {
+      std::vector<std::pair<std::size_t, std::size_t>> again;
+      again.swap(refused14_[x]);
+      for (const auto& [a, b] : again) {
+        pushed_.erase({x, a, b});
+        push(x, a, b);
+      }
+    }
     if (graph_.add_edge(e.a, e.b, 7)) {
       if (segments_) segments_->insert(edge_key(e.a, e.b), rule01_reach_box(points_, edge_key(e.a, e.b), rule01_));
       for (const auto& [x, y] : {std::pair{e.a, e.b}, std::pair{e.b, e.a}})
@@ -196,6 +208,7 @@ class Filler {
   std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair> queue_;
   std::set<std::tuple<std::size_t, std::size_t, std::size_t>> pushed_;
   std::vector<std::unique_ptr<TriangulationAroundPoint>> fans_;
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> refused14_;  // per point: (a, b) refused by Rule 14
   std::vector<std::size_t> fan_faces_;  // faces at p when fans_[p] was last given its kept set
 };
 

@@ -12,8 +12,9 @@
 //   p, increasing, compared exactly (the key sign(d)·d²/(|pa|²|pb|²) is strictly
 //   decreasing in the angle); ties by (p, a, b) lexicographically.
 // - Each pair enters the queue once (at the start, or when the closing edge of
-//   an accepted triangle creates it) and is considered once when popped; a
-//   refused pair is not reconsidered later.
+//   an accepted triangle creates it) and is considered when popped; a pair
+//   refused by Rules 1, 2, 9–13 is not reconsidered, one refused by Rule 14
+//   returns to the queue when a face at its point is inserted (rule14.md).
 // - "Considered" when its triangle already is in FT (inserted through another
 //   pair of the same triangle): the pair is popped and recorded as
 //   `face_exists`, nothing changes.

@@ -9,6 +9,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <array>
+#include <map>
+#include <string>
 
 using namespace sdg;
 
@@ -187,4 +190,48 @@ TEST_CASE("Step 7: brute and indexed forms give the same mesh on SDG(2) of spher
   const MeshTopology t = mesh_topology(set.size(), a.faces);
   CHECK(t.non_manifold_edges == 0);
   CHECK(a.faces.size() > set.size());
+}
+
+TEST_CASE("Step 7: a pair refused by Rule 14 is considered again when a face is added at its point", "[step7]") {
+  // docs/spec/rule14.md. 33 points of a Poisson-disk sample of a sphere
+  // (sdg-sample pd-two-spheres 1000 --seed 1, the points within 0.5 of point
+  // 817, in nano units) with the SDG(6) edges among them. Of the
+  // quadrilateral 6-26-31-22 only the split by the diagonal 6-31 passes Rules
+  // 2 and 13. (26; 6, 31) is first refused by Rule 14: the optimum at 26 then
+  // holds a triangle that Rule 1 refuses later; after the next face at 26 the
+  // pair is in an optimal triangulation and accepted, and (6; 22, 31) closes
+  // the quadrilateral. Considered once only, the hole stayed open.
+  const std::vector<std::array<long, 3>> nano = {
+      {3445845635, 514816883, -732246712}, {2776409024, 72958174, -971948651}, {3165147383, 432139824, -886555985},
+      {2726067822, 514071619, -812829338}, {3080321385, 785366487, -613797977}, {2902445063, 397197858, -912533230},
+      {3076092351, 48513040, -995919896}, {3311005843, 216183683, -925494452}, {3118787830, 693195539, -710893379},
+      {2796171056, 261802796, -943352033}, {3215201363, 776264058, -592539015}, {3284374661, 451162526, -845921644},
+      {2740425412, 726513945, -636237787}, {2573242283, 277636336, -860695019}, {2960664082, 711850871, -701228224},
+      {2970281443, 599428844, -799876158}, {2682025244, 610250721, -725593627}, {3295493313, 622710563, -724510356},
+      {2847517538, 636942571, -755680660}, {2711253825, 393126156, -872970488}, {3429281248, 408949226, -805281404},
+      {2570946446, 523698273, -735970900}, {3160340164, 182401153, -970062292}, {3240776479, 19811208, -970378381},
+      {3174113501, 557258944, -811878660}, {2963492483, 274219835, -960973820}, {3037917451, 446517525, -893971122},
+      {2861425648, 760726689, -634107288}, {2584632986, 418956514, -807431534}, {2889407958, 508215676, -854099658},
+      {2906233058, 77547757, -992569446}, {3101245498, 327455311, -939426617}, {3246878997, 326202227, -912492667},
+  };
+  const std::vector<EdgeKey> edges = {
+      {2, 32}, {4, 8}, {7, 32}, {8, 24}, {16, 21}, {0, 20}, {1, 30}, {2, 11},
+      {2, 24}, {2, 26}, {2, 31}, {3, 16}, {3, 19}, {4, 10}, {5, 25}, {5, 26},
+      {5, 29}, {6, 22}, {6, 23}, {9, 25}, {11, 20}, {12, 27}, {13, 28}, {14, 18},
+      {14, 27}, {15, 18}, {15, 29}, {21, 28}, {22, 31}, {9, 19}, {17, 24}, {0, 17},
+      {1, 9}, {2, 23}, {3, 21}, {3, 28}, {3, 29}, {5, 9}, {5, 19}, {6, 26},
+      {7, 11}, {11, 17}, {12, 18}, {13, 19}, {14, 15}, {18, 27}, {18, 29}, {19, 28},
+      {25, 26}, {25, 30},
+  };
+  std::vector<Point3> pts;
+  for (const auto& c : nano)
+    pts.push_back({ratio(c[0], 1000000000), ratio(c[1], 1000000000), ratio(c[2], 1000000000)});
+  const Run run(pts, edges);
+  CHECK(run.has_face(26, 6, 31));
+  CHECK(run.has_face(6, 22, 31));
+  std::vector<std::string> verdicts;
+  const std::vector<std::size_t> pair = {run.idx(26), std::min(run.idx(6), run.idx(31)), std::max(run.idx(6), run.idx(31))};
+  for (const Decision& d : run.trace.decisions())
+    if (d.candidate == pair) verdicts.push_back(d.accepted ? "accepted" : d.rule);
+  CHECK(verdicts == std::vector<std::string>{"rule14", "accepted"});
 }
