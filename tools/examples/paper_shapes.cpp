@@ -16,15 +16,19 @@ namespace {
 
 std::size_t root(double x) { return std::max<std::size_t>(3, std::size_t(std::lround(std::sqrt(std::max(x, 0.0))))); }
 
-// ---- cube [-1,1]^3: faces sampled on an m x m grid, edge and corner points shared.
+// ---- cube [-1,1]^3: each face an m x m grid, its sharp edges sampled twice as
+// densely (spacing 1/m). With the same spacing along and across an edge, a
+// point of the next face projects onto a corner of a face triangle at exactly
+// 45 degrees, Rule 11's bound, which it must exceed (docs/gallery.md).
 std::vector<P> even_cube(std::size_t n) {
-  const std::size_t m = root(double(n - 2) / 6);
+  const std::size_t m = root(double(n) / 6), e = 2 * m;
   std::vector<P> out;
-  for (std::size_t i = 0; i <= m; ++i)
-    for (std::size_t j = 0; j <= m; ++j)
-      for (std::size_t k = 0; k <= m; ++k) {
-        if (i != 0 && i != m && j != 0 && j != m && k != 0 && k != m) continue;
-        out.push_back({-1 + 2 * double(i) / double(m), -1 + 2 * double(j) / double(m), -1 + 2 * double(k) / double(m)});
+  for (std::size_t i = 0; i <= e; ++i)
+    for (std::size_t j = 0; j <= e; ++j)
+      for (std::size_t k = 0; k <= e; ++k) {
+        const int extreme = (i == 0 || i == e) + (j == 0 || j == e) + (k == 0 || k == e);
+        if (extreme == 0 || (extreme == 1 && (i % 2 || j % 2 || k % 2))) continue;
+        out.push_back({-1 + double(i) / double(m), -1 + double(j) / double(m), -1 + double(k) / double(m)});
       }
   return out;
 }
