@@ -20,3 +20,26 @@ set_target_properties(sdg_check_example PROPERTIES OUTPUT_NAME sdg-check-example
 add_executable(sdg_close_pairs examples/close_pairs.cpp)
 target_link_libraries(sdg_close_pairs PRIVATE CLI11::CLI11)
 set_target_properties(sdg_close_pairs PROPERTIES OUTPUT_NAME sdg-close-pairs RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# One CTest per example of tools/examples/examples.tsv whose size is small (label
+# examples, in CI) or long (label long): it certifies the reconstruction with the
+# default parameters against the example's true topology. Uniform random samples
+# and the documented failures are not tests (docs/gallery.md says why).
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples.tsv example_rows REGEX "^[^#]")
+foreach(row IN LISTS example_rows)
+  string(REPLACE "\t" ";" fields "${row}")
+  list(GET fields 0 example_name)
+  list(GET fields 4 example_size)
+  if(example_size STREQUAL "small")
+    set(example_label examples)
+  elseif(example_size STREQUAL "long")
+    set(example_label long)
+  else()
+    continue()
+  endif()
+  add_test(NAME "example: ${example_name}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/run_example.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_BINARY_DIR}/examples ${example_name})
+  set_tests_properties("example: ${example_name}" PROPERTIES LABELS ${example_label})
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples.tsv)

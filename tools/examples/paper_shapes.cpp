@@ -82,7 +82,7 @@ P on_torus(const Torus& t, double u, double v) {
   return {w * std::cos(u), w * std::sin(u), t.r * std::sin(v)};
 }
 std::vector<P> even_torus(const Torus& t, std::size_t n) {  // nv per tube circle, rows staggered
-  const auto nv = std::max<std::size_t>(6, std::size_t(std::lround(std::sqrt(double(n) * t.r / t.R))));
+  const auto nv = 2 * std::max<std::size_t>(3, std::size_t(std::lround(std::sqrt(double(n) * t.r / t.R) / 2)));  // even: the stagger closes
   const std::size_t nu = std::max<std::size_t>(3, n / nv);
   std::vector<P> out;
   for (std::size_t i = 0; i < nu; ++i)
@@ -148,8 +148,8 @@ P random_cup(Sampler& s) {
 // ---- spiral tube wound around an inner torus (Figs. 6, 15): the inner torus
 // R = 1, r = 0.15; the tube (radius 0.15) follows the curve that winds 3 times
 // around the torus core at distance 0.7, so the surfaces keep 0.4 apart.
-constexpr Torus kInner{1, 0.15};
-constexpr double kSpiralA = 0.7, kTube = 0.15;
+constexpr Torus kInner{1, 0.2};
+constexpr double kSpiralA = 0.75, kTube = 0.15;
 constexpr int kWindings = 3;
 P spiral_core(double t) {
   const double w = 1 + kSpiralA * std::cos(kWindings * t);
