@@ -13,5 +13,6 @@ using Runner = std::function<int()>;
 Runner add_reconstruct_command(CLI::App& app);
 Runner add_params_command(CLI::App& app);
 Runner add_verify_command(CLI::App& app);
+Runner add_rules_command(CLI::App& app);
 
 }  // namespace sdg::cli

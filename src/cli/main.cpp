@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   remember(sdg::cli::add_reconstruct_command(app));
   remember(sdg::cli::add_params_command(app));
   remember(sdg::cli::add_verify_command(app));
+  remember(sdg::cli::add_rules_command(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,9 +1,11 @@
 // `sdg reconstruct IN -o OUT [--upto K] [--stages-dir DIR] [--trace FILE]
-//  [--report FILE.json] [--param k=v]... [--params FILE] [--brute]`
+//  [--report FILE.json] [--param k=v]... [--params FILE] [--brute]
+//  [--disable NAME]... [--enable NAME]...`
 // With stage 7 computed, OUT is the mesh (.off/.ply/.obj), faces oriented
 // consistently per orientable component (steps/step7_mesh_topology.hpp).
 #include "cli/commands.hpp"
 #include "cli/param_options.hpp"
+#include "cli/rule_options.hpp"
 
 #include "sdg/io/atomic_file.hpp"
 #include "sdg/io/point_set.hpp"
@@ -29,16 +31,18 @@ struct ReconstructOptions {
   int upto = kFinalStage;
   bool brute = false;
   ParamOptions params;
+  RuleOptions rules;
 };
 
 int run_reconstruct(const ReconstructOptions& o) {
   const Params params = o.params.resolve();
+  const RuleSet rules = o.rules.resolve();
   const RawMesh raw = read_mesh_file(o.input);
   const PointSet points = make_point_set(raw.vertices, o.input);
   if (points.duplicates_merged > 0)
     std::cerr << "sdg: warning: " << points.duplicates_merged << " exact duplicate point(s) merged\n";
   Trace trace(!o.trace.empty());
-  const Context context{points, params, o.brute};
+  const Context context{points, params, o.brute, rules};
   // A progress line on stderr (stage and percentage), only when stderr is a terminal.
   Progress progress;
   if (isatty(STDERR_FILENO))
@@ -66,6 +70,7 @@ int run_reconstruct(const ReconstructOptions& o) {
 
   nlohmann::json report;
   report["input"] = o.input;
+  report["rules"] = {{"disabled", rules.disabled()}, {"user_rules", rules.user_rules()}, {"summary", rules.summary()}};
   report["points"] = {{"read", points.input_size()}, {"distinct", points.size()},
                       {"duplicates_merged", points.duplicates_merged}};
   std::cout << "points: " << points.input_size() << " read, " << points.size() << " distinct, "
@@ -127,6 +132,7 @@ Runner add_reconstruct_command(CLI::App& app) {
   sub->add_option("--report", o->report, "Write the summary as JSON");
   sub->add_flag("--brute", o->brute, "Use the literal brute-force form of every rule");
   o->params.add_to(*sub);
+  o->rules.add_to(*sub);
   return [o] { return run_reconstruct(*o); };
 }
 

@@ -16,6 +16,7 @@ namespace sdg {
 PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, const Progress& progress) {
   if (upto < 1 || upto > kFinalStage)
     throw std::invalid_argument("--upto must lie in 1.." + std::to_string(kFinalStage));
+  context.rules.check();
   PipelineResult result;
   auto timed = [&](int step, auto compute) {
     if (progress) progress(step, 0);

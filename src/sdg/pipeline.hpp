@@ -38,7 +38,8 @@ struct PipelineResult {
 // and by Step 7 as it goes.
 using Progress = std::function<void(int step, double fraction)>;
 
-// Computes SDG(1) .. SDG(upto); throws std::invalid_argument unless 1 <= upto <= 7.
+// Computes SDG(1) .. SDG(upto) with the rule set of the context; throws
+// std::invalid_argument unless 1 <= upto <= 7 and the rule set passes RuleSet::check().
 PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, const Progress& progress = {});
 
 }  // namespace sdg

@@ -6,17 +6,24 @@
 //   sdg::Result r = sdg::reconstruct(points, sdg::Params());
 //   for (const sdg::Face& f : r.mesh) ...           // indices into `points`
 //
+// Rules can be switched off by name and user-defined rules added through
+// Options::rules (sdg/rules/rule_set.hpp, docs/spec/rules.md).
 // Everything is exact (GMP rationals, certified predicates); the result does
 // not depend on the order of the input points (docs/spec/input.md). Exact
 // duplicates are merged: their first occurrence is the mesh vertex.
 #pragma once
 
+#include "sdg/context.hpp"
 #include "sdg/exact/rational.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
 #include "sdg/io/point_set.hpp"
 #include "sdg/io/writers.hpp"
 #include "sdg/params.hpp"
+#include "sdg/rules/registry.hpp"
+#include "sdg/rules/rule_set.hpp"
+#include "sdg/rules/verdict.hpp"
+#include "sdg/steps/step7_face_set.hpp"
 
 #include <map>
 #include <string>
@@ -27,6 +34,7 @@ namespace sdg {
 struct Options {
   bool brute = false;   // the literal brute-force form of every rule (slow; same result)
   bool trace = false;   // collect every decision in Result::trace
+  RuleSet rules;        // rules disabled and user-defined rules added (sdg/rules/rule_set.hpp)
 };
 
 struct StageReport {
@@ -56,7 +64,8 @@ struct Result {
 };
 
 // The complete algorithm (Steps 1–7). Throws InputError for fewer than three
-// distinct points, std::invalid_argument for invalid parameters.
+// distinct points, std::invalid_argument for invalid parameters or a rule set
+// that fails RuleSet::check().
 Result reconstruct(const std::vector<Point3>& points, const Params& params = Params(),
                    const Options& options = Options());
 

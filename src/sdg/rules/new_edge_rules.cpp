@@ -2,18 +2,38 @@
 
 namespace sdg {
 
-void decide_rules01_02(const Context& context, const Sdg& graph, const EdgeKey& candidate, const Rule01& rule01,
-                       const SegmentGrid* overlay_index, const Rule02& rule02, const PointKdTree* points_index,
-                       Decision& d) {
-  Verdict verdict = rule01_overlaying_edges(context, graph, candidate, rule01, overlay_index);
-  d.rule = "rule01_overlaying_edges";
-  if (verdict.accepted) {
-    verdict = rule02_thin_triangle(context, candidate, rule02, points_index);
-    d.rule = "rule02_thin_triangle";
-  }
+std::vector<BuiltinRule<EdgeCandidate>> rules01_02(const Context& context, const Rule01& rule01,
+                                                   const SegmentGrid* overlay_index, const Rule02& rule02,
+                                                   const PointKdTree* points_index) {
+  const auto& points = context.points.points;
+  return {
+      {"rule01",
+       {"rule01_overlaying_edges",
+        [&context, &points, &rule01, overlay_index](const EdgeCandidate& c) {
+          Verdict v = rule01_overlaying_edges(context, c.graph, c.edge, rule01, overlay_index);
+          if (v.accepted && c.partner) {
+            const EdgeKey& e = c.edge;
+            const EdgeKey& f = *c.partner;
+            if (edges_overlay(points[f.first], points[f.second], points[e.first], points[e.second], rule01))
+              return Verdict::rejected_by_edge(f.first, f.second);
+          }
+          return v;
+        }}},
+      {"rule02",
+       {"rule02_thin_triangle",
+        [&context, &rule02, points_index](const EdgeCandidate& c) {
+          return rule02_thin_triangle(context, c.edge, rule02, points_index);
+        }}},
+  };
+}
+
+void decide_new_edge(const StepRules<EdgeCandidate>& rules, const EdgeCandidate& candidate, Decision& d) {
+  auto [failed, verdict] = first_failure(rules, candidate);
   d.accepted = verdict.accepted;
-  d.witness_kind = verdict.witness_kind;
-  d.witness = verdict.witness;
+  if (!failed) return;
+  d.rule = failed->name;
+  d.witness_kind = std::move(verdict.witness_kind);
+  d.witness = std::move(verdict.witness);
 }
 
 }  // namespace sdg

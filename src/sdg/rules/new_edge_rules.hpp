@@ -1,17 +1,24 @@
-// Rules 1 and 2 for an edge about to be added to the graph, as Steps 2 and 5
-// apply them: the Overlaying Edges Rule first, then the Thin Triangle Rule.
-// The decision records the rule that decided and its witness.
+// Rules 1 and 2 for an edge about to be added to the graph, as Steps 2, 5 and
+// 6 apply them (bound to the step's indices; the step passes them with its
+// other built-in rules to bind_step_rules, step_rules.hpp): the Overlaying
+// Edges Rule, which in Step 6 also holds between the two new sides of a
+// quadrilateral (EdgeCandidate::partner), and the Thin Triangle Rule.
 #pragma once
 
 #include "sdg/graph/trace.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/rule02_thin_triangle.hpp"
+#include "sdg/rules/step_rules.hpp"
 
 namespace sdg {
 
-// Sets d.rule, d.accepted, d.witness_kind and d.witness. A null index means the brute form.
-void decide_rules01_02(const Context& context, const Sdg& graph, const EdgeKey& candidate, const Rule01& rule01,
-                       const SegmentGrid* overlay_index, const Rule02& rule02, const PointKdTree* points_index,
-                       Decision& d);
+// A null index means the brute form. The references must outlive the rules.
+std::vector<BuiltinRule<EdgeCandidate>> rules01_02(const Context& context, const Rule01& rule01,
+                                                   const SegmentGrid* overlay_index, const Rule02& rule02,
+                                                   const PointKdTree* points_index);
+
+// Applies `rules` to the candidate: d.accepted, and for a refusal d.rule (the
+// rule that refused), d.witness_kind and d.witness.
+void decide_new_edge(const StepRules<EdgeCandidate>& rules, const EdgeCandidate& candidate, Decision& d);
 
 }  // namespace sdg

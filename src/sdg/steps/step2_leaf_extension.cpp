@@ -71,6 +71,9 @@ Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
   std::optional<SegmentGrid> overlay_index;
   if (!context.brute) overlay_index = rule01_index(points, graph, rule01);
   const PointKdTree* points_index = kd_tree ? &*kd_tree : nullptr;
+  const StepRules<EdgeCandidate> rules =
+      bind_step_rules(context, 2, rules01_02(context, rule01, overlay_index ? &*overlay_index : nullptr, rule02, points_index),
+                      context.rules.edge_rules());
 
   std::vector<std::size_t> leaves;
   for (std::size_t v = 0; v < graph.vertex_count(); ++v)
@@ -94,8 +97,7 @@ Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
     }
     const EdgeKey candidate = edge_key(leaf, *add);
     d.candidate = {leaf, *add};
-    decide_rules01_02(context, graph, candidate, rule01, overlay_index ? &*overlay_index : nullptr, rule02,
-                      points_index, d);
+    decide_new_edge(rules, {2, graph, candidate, std::nullopt}, d);
     if (d.accepted) {
       d.rule = "step2_leaf_extension";
       d.note = "closest cone point; length, Rule 1 and Rule 2 hold";

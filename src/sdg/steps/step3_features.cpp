@@ -386,8 +386,9 @@ std::vector<Path> find_paths(const Context& context, const Sdg& graph, std::size
 
 Sdg step3_features(const Context& context, Sdg graph, Features& features, Trace& trace) {
   features = Features{};
-  features.rings = find_rings(context, graph, features.ring_searches_truncated, trace);
-  features.paths = find_paths(context, graph, features.path_searches_truncated, trace);
+  // The definitions the rule set disables classify nothing (docs/spec/rules.md).
+  if (context.rules.enabled("def1")) features.rings = find_rings(context, graph, features.ring_searches_truncated, trace);
+  if (context.rules.enabled("def2")) features.paths = find_paths(context, graph, features.path_searches_truncated, trace);
   for (const Ring& r : features.rings)
     for (std::size_t i = 0; i < r.vertices.size(); ++i)
       graph.info(r.vertices[i], r.vertices[(i + 1) % r.vertices.size()]).features |= kRing;

@@ -37,6 +37,7 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
 std::vector<Path> find_paths(const Context& context, const Sdg& graph, std::size_t& truncated, Trace& trace);
 
 // SDG(3) from SDG(2): the same edges, classified; the features in `features`.
+// With def1 (def2) disabled in context.rules, no rings (paths) are recognised.
 Sdg step3_features(const Context& context, Sdg graph, Features& features, Trace& trace);
 
 }  // namespace sdg

@@ -2,6 +2,7 @@
 
 #include "sdg/rules/rule03_graph_clustering.hpp"
 #include "sdg/rules/rule04_ring_clustering.hpp"
+#include "sdg/rules/step_rules.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -52,28 +53,40 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
   std::optional<PointKdTree> kd_tree;
   if (!context.brute) kd_tree.emplace(points);
 
+  // Rule 4's violating rings of the edge under test (set by its test, read for the note).
+  std::optional<std::pair<std::size_t, std::size_t>> rings;
+  const StepRules<EdgeCandidate> rules = bind_step_rules<EdgeCandidate>(
+      context, 4,
+      {{"rule03",
+        {"rule03_graph_clustering",
+         [&](const EdgeCandidate& c) {
+           return rule03_graph_clustering(context, graph, feature_index, c.edge, rule03, kd_tree ? &*kd_tree : nullptr);
+         }}},
+       {"rule04",
+        {"rule04_ring_clustering",
+         [&](const EdgeCandidate& c) {
+           rings = rule04_violating_rings(points, feature_index, c.edge, rule04);
+           return rings ? rule04_ring_clustering(points, feature_index, c.edge, rule04) : Verdict::accept();
+         }}}},
+      context.rules.edge_rules());
+
   clustering.separated_rings.clear();
   std::vector<EdgeKey> deleted;
   for (const EdgeKey& e : graph.edges()) {
     Decision d;
     d.step = 4;
     d.candidate = {e.first, e.second};
-    Verdict verdict = rule03_graph_clustering(context, graph, feature_index, e, rule03, kd_tree ? &*kd_tree : nullptr);
-    d.rule = "rule03_graph_clustering";
-    if (!verdict.accepted) {
+    rings.reset();
+    const auto [failed, verdict] = first_failure(rules, EdgeCandidate{4, graph, e, std::nullopt});
+    if (failed) d.rule = failed->name;
+    if (d.rule == "rule03_graph_clustering") {
       d.note = "|ab| > clustering_factormax * average length of Nbhd(witness), and ab connects no ring with a ring or path";
-    } else {
-      const auto rings = rule04_violating_rings(points, feature_index, e, rule04);
-      if (rings) {
-        verdict = rule04_ring_clustering(points, feature_index, e, rule04);
-        d.rule = "rule04_ring_clustering";
-        d.note = "rings " + std::to_string(rings->first) + " (" +
-                 std::to_string(features.rings[rings->first].vertices.size()) + " points) and " +
-                 std::to_string(rings->second) + " (" +
-                 std::to_string(features.rings[rings->second].vertices.size()) +
-                 " points): centroid connection almost perpendicular to both normals and longer than their distance";
-        clustering.separated_rings.push_back(*rings);
-      }
+    } else if (rings) {
+      d.note = "rings " + std::to_string(rings->first) + " (" +
+               std::to_string(features.rings[rings->first].vertices.size()) + " points) and " +
+               std::to_string(rings->second) + " (" + std::to_string(features.rings[rings->second].vertices.size()) +
+               " points): centroid connection almost perpendicular to both normals and longer than their distance";
+      clustering.separated_rings.push_back(*rings);
     }
     if (verdict.accepted) continue;  // only deletions are recorded per edge
     d.accepted = false;

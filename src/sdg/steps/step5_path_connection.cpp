@@ -111,6 +111,11 @@ Sdg step5_path_connection(const Context& context, Sdg graph, const Features& fea
     kd_tree.emplace(points);
     overlay_index = rule01_index(points, graph, rule01);
   }
+  const StepRules<EdgeCandidate> rules =
+      bind_step_rules(context, 5,
+                      rules01_02(context, rule01, overlay_index ? &*overlay_index : nullptr, rule02,
+                                 kd_tree ? &*kd_tree : nullptr),
+                      context.rules.edge_rules());
   const std::vector<PathEnd> ends = path_ends(features, graph);
   std::set<std::size_t> joined;  // end points that are no longer path ends
   for (const auto& [p, c] : path_connection_candidates(context, graph, ends)) {
@@ -135,8 +140,7 @@ Sdg step5_path_connection(const Context& context, Sdg graph, const Features& fea
       continue;
     }
     const EdgeKey candidate = edge_key(p.point, c.point);
-    decide_rules01_02(context, graph, candidate, rule01, overlay_index ? &*overlay_index : nullptr, rule02,
-                      kd_tree ? &*kd_tree : nullptr, d);
+    decide_new_edge(rules, {5, graph, candidate, std::nullopt}, d);
     if (d.accepted) {
       d.rule = "step5_path_connection";
       d.note = "path ends joined: Rules 5, 1 and 2 hold";

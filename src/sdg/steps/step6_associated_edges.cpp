@@ -1,8 +1,7 @@
 #include "sdg/steps/step6_associated_edges.hpp"
 
 #include "sdg/rules/feature_connection.hpp"
-#include "sdg/rules/rule01_overlaying_edges.hpp"
-#include "sdg/rules/rule02_thin_triangle.hpp"
+#include "sdg/rules/new_edge_rules.hpp"
 #include "sdg/rules/rule06_quadrilateral.hpp"
 #include "sdg/rules/rule08_object.hpp"
 
@@ -76,7 +75,7 @@ bool is_associated(const std::vector<Point3>& points, const EdgeKey& e, const Ed
                    const AssociatedEdgeSearch& search) {
   if (e1.first == e.first || e1.first == e.second || e1.second == e.first || e1.second == e.second) return false;
   return almost_parallel(points[e.second] - points[e.first], points[e1.second] - points[e1.first], search.def4) &&
-         in_search_space(points, e, e1, search.rule07);
+         (!search.search_space || in_search_space(points, e, e1, search.rule07));
 }
 
 std::optional<EdgeKey> nearest_associated_edge(const std::vector<Point3>& points, const MidpointIndex& index,
@@ -131,7 +130,7 @@ std::pair<EdgeKey, EdgeKey> quadrilateral_sides(const std::vector<Point3>& point
 Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& features,
                            const Clustering& clustering, Trace& trace) {
   const auto& points = context.points.points;
-  const AssociatedEdgeSearch search(context.params);
+  const AssociatedEdgeSearch search(context.params, context.rules.enabled("rule07"));
   const Rule01 rule01(context.params);
   const Rule02 rule02(context.params);
   const Rule06 rule06(context.params);
@@ -144,6 +143,15 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
     overlay_index = rule01_index(points, graph, rule01);
   }
   const MidpointIndex partners(points, graph.edges());
+  std::vector<BuiltinRule<EdgeCandidate>> builtins = {
+      {"rule08", {"rule08_object", [&](const EdgeCandidate& c) { return rule08_object(rule08, c.edge); }}},
+      {"rule06",
+       {"rule06_quadrilateral", [&](const EdgeCandidate& c) { return rule06_quadrilateral(points, graph, c.edge, rule06); }}},
+  };
+  for (auto& r : rules01_02(context, rule01, overlay_index ? &*overlay_index : nullptr, rule02,
+                            kd_tree ? &*kd_tree : nullptr))
+    builtins.push_back(std::move(r));
+  const StepRules<EdgeCandidate> rules = bind_step_rules(context, 6, std::move(builtins), context.rules.edge_rules());
 
   for (const EdgeKey& e : partners.edges) {
     Decision d;
@@ -169,33 +177,18 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
       continue;
     }
     // The first rule that refuses a new side (Rules 8, 6, 1 — also between ea and eb — and 2).
-    auto judge = [&](const EdgeKey& side, std::string& rule) {
-      rule = "rule08_object";
-      Verdict v = rule08_object(rule08, side);
-      if (!v.accepted) return v;
-      rule = "rule06_quadrilateral";
-      v = rule06_quadrilateral(points, graph, side, rule06);
-      if (!v.accepted) return v;
-      rule = "rule01_overlaying_edges";
-      v = rule01_overlaying_edges(context, graph, side, rule01, overlay_index ? &*overlay_index : nullptr);
-      if (!v.accepted) return v;
-      if (fresh.size() == 2 && side == fresh[1] &&
-          edges_overlay(points[ea.first], points[ea.second], points[eb.first], points[eb.second], rule01))
-        return Verdict::rejected_by_edge(ea.first, ea.second);
-      rule = "rule02_thin_triangle";
-      return rule02_thin_triangle(context, side, rule02, kd_tree ? &*kd_tree : nullptr);
-    };
     bool valid = true;
-    for (const EdgeKey& side : fresh) {
-      const Verdict v = judge(side, d.rule);
-      if (v.accepted) continue;
-      d.candidate = {side.first, side.second};
+    for (std::size_t k = 0; k < fresh.size() && valid; ++k) {
+      const EdgeCandidate side{6, graph, fresh[k], k == 1 ? std::optional<EdgeKey>(fresh[0]) : std::nullopt};
+      const auto [failed, v] = first_failure(rules, side);
+      if (!failed) continue;
+      d.rule = failed->name;
+      d.candidate = {fresh[k].first, fresh[k].second};
       d.witness_kind = v.witness_kind;
       d.witness = v.witness;
       d.note = about;
       trace.record(std::move(d));
       valid = false;
-      break;
     }
     if (!valid) continue;
     for (const EdgeKey& side : fresh) {

@@ -61,12 +61,14 @@ struct MidpointIndex {
 };
 
 struct AssociatedEdgeSearch {
-  explicit AssociatedEdgeSearch(const Params& params) : def4(params), rule07(params) {}
+  explicit AssociatedEdgeSearch(const Params& params, bool search_space = true)
+      : def4(params), rule07(params), search_space(search_space) {}
   Def4 def4;
   Rule07 rule07;
+  bool search_space;  // false: Rule 7 is disabled (docs/spec/rules.md)
 };
 
-// e1 qualifies for e: no common point, Definition 4, Rule 7.
+// e1 qualifies for e: no common point, Definition 4, Rule 7 (when enabled).
 bool is_associated(const std::vector<Point3>& points, const EdgeKey& e, const EdgeKey& e1,
                    const AssociatedEdgeSearch& search);
 

@@ -9,10 +9,12 @@
 #include "sdg/rules/rule12_face_pair_angle.hpp"
 #include "sdg/rules/rule13_edge_pair_angle.hpp"
 #include "sdg/rules/rule14_smoothness.hpp"
+#include "sdg/rules/step_rules.hpp"
 #include "sdg/spatial/face_grid.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 #include "sdg/steps/step7_face_set.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <queue>
@@ -65,7 +67,10 @@ class Filler {
       segments_.emplace(rule01_index(points_, graph_, rule01_));
       kd_.emplace(points_);
     }
+    bind_rules();
   }
+  Filler(const Filler&) = delete;  // the bound rules point into this object
+  Filler& operator=(const Filler&) = delete;
 
   Step7Result run(const std::function<void(double)>& progress) {
     for (std::size_t p = 0; p < points_.size(); ++p) {
@@ -117,28 +122,63 @@ class Filler {
     return *f;
   }
 
-  // The first rule the pair fails, with its verdict; nullopt when all pass.
-  std::optional<std::pair<std::string, Verdict>> first_failure(const EdgePair& e, const Face& t) {
-    auto fail = [](const char* rule, Verdict v) { return std::optional<std::pair<std::string, Verdict>>({rule, v}); };
-    Verdict v = rule13_edge_pair_angle(points_, e.p, e.a, e.b, edgepair_);
-    if (!v.accepted) return fail("rule13", v);
-    if (is_zero(cross(points_[e.a] - points_[e.p], points_[e.b] - points_[e.p]))) return fail("degenerate", {false, "", {}});
-    if (!(v = rule09_triangle_incidence(faces_, t)).accepted) return fail("rule09", v);
-    if (!(v = rule12_face_pair_angle(points_, faces_, t, facepair_)).accepted) return fail("rule12", v);
-    const EdgeKey closing = edge_key(e.a, e.b);
-    if (!graph_.has_edge(e.a, e.b)) {
-      if (!(v = rule01_overlaying_edges(context_, graph_, closing, rule01_, segments_ ? &*segments_ : nullptr)).accepted)
-        return fail("rule01", v);
-      if (!(v = rule02_thin_triangle(context_, closing, rule02_, kd_ ? &*kd_ : nullptr)).accepted)
-        return fail("rule02", v);
+  // The rules of Step 7 from the registry, cheapest first (rules_of_step(7)):
+  // 13, degenerate, 9, 12, 1, 2, 11, 10, 14; Rules 1 and 2 and the user-defined
+  // edge rules judge the closing edge ab, and only when it is not yet in G
+  // (pa, pb are); then the user-defined triangle rules.
+  void bind_rules() {
+    auto closing_is_old = [this](const TriangleCandidate& t) { return graph_.has_edge(t.a, t.b); };
+    rules_ = bind_step_rules<TriangleCandidate>(
+        context_, 7,
+        {{"rule13",
+          {"rule13", [this](const TriangleCandidate& t) { return rule13_edge_pair_angle(points_, t.p, t.a, t.b, edgepair_); }}},
+         {"degenerate",
+          {"degenerate",
+           [this](const TriangleCandidate& t) {
+             return is_zero(cross(points_[t.a] - points_[t.p], points_[t.b] - points_[t.p])) ? Verdict{false, "", {}}
+                                                                                            : Verdict::accept();
+           }}},
+         {"rule09", {"rule09", [this](const TriangleCandidate& t) { return rule09_triangle_incidence(faces_, t.face); }}},
+         {"rule12",
+          {"rule12",
+           [this](const TriangleCandidate& t) { return rule12_face_pair_angle(points_, faces_, t.face, facepair_); }}},
+         {"rule01",
+          {"rule01",
+           [this, closing_is_old](const TriangleCandidate& t) {
+             if (closing_is_old(t)) return Verdict::accept();
+             return rule01_overlaying_edges(context_, graph_, edge_key(t.a, t.b), rule01_,
+                                            segments_ ? &*segments_ : nullptr);
+           }}},
+         {"rule02",
+          {"rule02",
+           [this, closing_is_old](const TriangleCandidate& t) {
+             if (closing_is_old(t)) return Verdict::accept();
+             return rule02_thin_triangle(context_, edge_key(t.a, t.b), rule02_, kd_ ? &*kd_ : nullptr);
+           }}},
+         {"rule11",
+          {"rule11",
+           [this](const TriangleCandidate& t) {
+             return kd_ ? rule11_overlaying_faces_indexed(points_, t.face, rule11_, *kd_)
+                        : rule11_overlaying_faces_brute(points_, t.face, rule11_);
+           }}},
+         {"rule10",
+          {"rule10",
+           [this](const TriangleCandidate& t) {
+             return kd_ ? rule10_triangle_intersection_indexed(points_, faces_, t.face, intersection_, face_grid_)
+                        : rule10_triangle_intersection_brute(faces_, t.face, intersection_);
+           }}},
+         {"rule14",
+          {"rule14",
+           [this](const TriangleCandidate& t) { return rule14_smoothness(fan(t.p), t.a, t.b, context_.brute); }}}});
+    for (const UserRule<EdgeRule>& u : context_.rules.edge_rules()) {
+      if (!context_.rules.enabled(u.name) || std::find(u.steps.begin(), u.steps.end(), 7) == u.steps.end()) continue;
+      const EdgeRule& f = u.rule;
+      rules_.push_back({u.name, [this, closing_is_old, &f](const TriangleCandidate& t) {
+                          if (closing_is_old(t)) return Verdict::accept();
+                          return f(context_, EdgeCandidate{7, graph_, edge_key(t.a, t.b), std::nullopt});
+                        }});
     }
-    v = kd_ ? rule11_overlaying_faces_indexed(points_, t, rule11_, *kd_) : rule11_overlaying_faces_brute(points_, t, rule11_);
-    if (!v.accepted) return fail("rule11", v);
-    v = kd_ ? rule10_triangle_intersection_indexed(points_, faces_, t, intersection_, face_grid_)
-            : rule10_triangle_intersection_brute(faces_, t, intersection_);
-    if (!v.accepted) return fail("rule10", v);
-    if (!(v = rule14_smoothness(fan(e.p), e.a, e.b, context_.brute)).accepted) return fail("rule14", v);
-    return std::nullopt;
+    append_user_rules(context_, 7, context_.rules.triangle_rules(), rules_);
   }
 
   void consider(const EdgePair& e, std::map<std::string, std::size_t>& verdicts) {
@@ -153,11 +193,11 @@ class Filler {
       trace_.record(std::move(d));
       return;
     }
-    const auto failure = first_failure(e, t);
-    if (failure) {
-      d.rule = failure->first;
-      d.witness_kind = failure->second.witness_kind;
-      d.witness = failure->second.witness;
+    const auto [failed, verdict] = first_failure(rules_, TriangleCandidate{graph_, faces_, e.p, e.a, e.b, t});
+    if (failed) {
+      d.rule = failed->name;
+      d.witness_kind = verdict.witness_kind;
+      d.witness = verdict.witness;
       ++verdicts[d.rule];
       trace_.record(std::move(d));
       return;
@@ -197,6 +237,7 @@ class Filler {
   std::set<std::tuple<std::size_t, std::size_t, std::size_t>> pushed_;
   std::vector<std::unique_ptr<TriangulationAroundPoint>> fans_;
   std::vector<std::size_t> fan_faces_;  // faces at p when fans_[p] was last given its kept set
+  StepRules<TriangleCandidate> rules_;
 };
 
 }  // namespace

@@ -1,0 +1,43 @@
+// The registry of the paper's rules and definitions (Mencl & Müller present
+// them as "an open framework which may be arbitrarily refined ... by
+// augmenting the system by further feature detection algorithms, and rules
+// based on them"): for each Rule 1–14 and Definition 1–5 its name, paper
+// number, title, one-line description, the steps that apply it, the
+// parameters it reads, what it cannot run without, and whether a step cannot
+// run without it. Every step takes its rules, in its order of evaluation, from
+// rules_of_step(); `sdg rules` prints this table (docs/spec/rules.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sdg {
+
+struct RuleInfo {
+  std::string name;                 // "rule01" .. "rule14", "def1" .. "def5" (the --disable NAME)
+  std::string paper;                // "Rule 1", "Definition 5"
+  std::string title;                // "Overlaying Edges Rule"
+  std::string description;          // one line
+  std::vector<int> steps;           // the steps that apply it
+  std::vector<std::string> params;  // the parameters it reads (Params member names)
+  std::vector<std::string> needs;   // entries it cannot be evaluated without
+  int required_by_step = 0;         // a step that cannot run without it (0: none); it cannot be disabled
+  std::string required_because;     // why, when required_by_step != 0
+};
+
+// Rules 1–14, then Definitions 1–5.
+const std::vector<RuleInfo>& rule_registry();
+
+// The entry of a name; "rule1" and "rule01" both name Rule 1. nullptr when unknown.
+const RuleInfo* find_rule_info(const std::string& name);
+
+// The built-in rules and definitions of step 1..7, in the order the step
+// evaluates them (the first that fails is the one recorded in the trace).
+// Step 7's list also holds "degenerate", its own refusal of a collinear
+// triangle (Definition 5's remark), which is no registry entry and is always on.
+const std::vector<std::string>& rules_of_step(int step);
+
+// The table printed by `sdg rules`.
+std::string rules_table();
+
+}  // namespace sdg
