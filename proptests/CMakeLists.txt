@@ -4,11 +4,13 @@
 # AddressSanitizer and UBSan. See proptests/README.md.
 set(SDG_PROPTEST_SOURCES
   emst_properties.cpp
+  pipeline_properties.cpp
+  mesh_properties.cpp
   degenerate_input_properties.cpp
   reader_properties.cpp)
 
 add_executable(sdg_proptests ${SDG_PROPTEST_SOURCES} ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp)
-target_link_libraries(sdg_proptests PRIVATE sdg_core rapidcheck Catch2::Catch2)
+target_link_libraries(sdg_proptests PRIVATE sdg_core sdg_verify rapidcheck Catch2::Catch2)
 catch_discover_tests(sdg_proptests TEST_PREFIX "proptest: "
   PROPERTIES LABELS proptest ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100")
 

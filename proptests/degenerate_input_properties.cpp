@@ -1,7 +1,12 @@
 // Degenerate input never crashes: duplicates, collinear and coplanar sets, and
 // 1–3 points give the documented error (InputError: fewer than 3 distinct
-// points) or a valid EMST (docs/spec/input.md).
+// points) or a valid EMST (docs/spec/input.md), and through all seven steps the
+// documented error or a mesh that `sdg verify` accepts (no faces at all for a
+// collinear set).
 #include "generators.hpp"
+#include "pipeline_runs.hpp"
+
+#include "verify/certify.hpp"
 
 #include "sdg/io/input_error.hpp"
 #include "sdg/io/point_set.hpp"
@@ -12,20 +17,29 @@
 using namespace sdg;
 using namespace sdg::proptest;
 
+namespace {
+
+// 1..max_count small integer points, any (kind 0), collinear (1) or coplanar
+// (2), then 0..3 exact duplicates of the first.
+std::vector<Point3> degenerate_points(std::size_t max_count, int kind) {
+  const auto count = *rc::gen::inRange<std::size_t>(1, max_count + 1);
+  std::vector<Point3> points;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Rational t = *rc::gen::inRange(-3, 4), u = *rc::gen::inRange(-3, 4), v = *rc::gen::inRange(-3, 4);
+    if (kind == 1) points.push_back({t, 2 * t, -t});
+    else if (kind == 2) points.push_back({t, u, t + u});
+    else points.push_back({t, u, v});
+  }
+  const auto copies = *rc::gen::inRange<std::size_t>(0, 4);  // exact duplicates of the first point
+  for (std::size_t i = 0; i < copies; ++i) points.push_back(points.front());
+  return points;
+}
+
+}  // namespace
+
 TEST_CASE("degenerate input properties", "[proptest][degenerate]") {
   rc::prop("few points, duplicates, collinear or coplanar: a valid tree or the documented error", [] {
-    const auto count = *rc::gen::inRange<std::size_t>(1, 12);
-    const auto kind = *rc::gen::inRange(0, 3);  // 0 any, 1 collinear, 2 coplanar
-    std::vector<Point3> points;
-    for (std::size_t i = 0; i < count; ++i) {
-      const Rational t = *rc::gen::inRange(-3, 4), u = *rc::gen::inRange(-3, 4), v = *rc::gen::inRange(-3, 4);
-      if (kind == 1) points.push_back({t, 2 * t, -t});
-      else if (kind == 2) points.push_back({t, u, t + u});
-      else points.push_back({t, u, v});
-    }
-    const auto copies = *rc::gen::inRange<std::size_t>(0, 4);  // exact duplicates of the first point
-    for (std::size_t i = 0; i < copies; ++i) points.push_back(points.front());
-
+    const std::vector<Point3> points = degenerate_points(11, *rc::gen::inRange(0, 3));
     std::vector<Point3> unique = points;
     std::sort(unique.begin(), unique.end(), lexicographically_less);
     unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
@@ -39,6 +53,29 @@ TEST_CASE("degenerate input properties", "[proptest][degenerate]") {
       RC_ASSERT(tree.edge_count() + 1 == set.size());
     } catch (const InputError& e) {
       RC_ASSERT(unique.size() < 3);
+      RC_ASSERT(std::string(e.what()).find("at least 3 are needed") != std::string::npos);
+    }
+  });
+
+  rc::prop("through all seven steps: the documented error, or a mesh sdg verify accepts (no face when collinear)", [] {
+    const int kind = *rc::gen::inRange(0, 3);
+    const std::vector<Point3> points = degenerate_points(30, kind);
+    try {
+      const Run run = run_by_input_index(points);
+      RC_ASSERT(distinct_points(points).size() >= 3);
+      if (kind == 1) RC_ASSERT(run.faces.empty());
+      RawMesh mesh;
+      mesh.vertices = points;
+      for (const FaceKey& f : run.faces) mesh.faces.push_back({f[0], f[1], f[2]});
+      const verify::Certificate cert = verify::certify(mesh, nullptr, verify::CheckOptions{});
+      for (const verify::Violation& v : cert.violations) {
+        RC_LOG() << v.check << '\n';
+        // Holes and vertex fans are not yet guaranteed (mesh_properties.cpp); a
+        // set without a surface has no face.
+        RC_ASSERT(v.check == "non_manifold_vertex" || v.check == "empty_mesh");
+      }
+    } catch (const InputError& e) {
+      RC_ASSERT(distinct_points(points).size() < 3);
       RC_ASSERT(std::string(e.what()).find("at least 3 are needed") != std::string::npos);
     }
   });
