@@ -14,5 +14,6 @@ Runner add_reconstruct_command(CLI::App& app);
 Runner add_params_command(CLI::App& app);
 Runner add_verify_command(CLI::App& app);
 Runner add_rules_command(CLI::App& app);
+Runner add_fixture_command(CLI::App& app);
 
 }  // namespace sdg::cli
