@@ -8,6 +8,7 @@
 #include "sdg/io/raw_mesh.hpp"
 #include "sdg/io/writers.hpp"
 #include "sdg/pipeline.hpp"
+#include "sdg/rules/registry.hpp"
 #include "sdg/steps/step7_mesh_topology.hpp"
 #include "verify/certify.hpp"
 
@@ -67,12 +68,20 @@ verify::CheckOptions check_options(const Params& params) {
   return options;
 }
 
-// The rules that ran. Every rule of the paper runs until the rule registry
-// (issue 11) can disable some; then this list comes from the registry.
-nlohmann::json enabled_rules() {
-  nlohmann::json rules = nlohmann::json::array();
-  for (int r = 1; r <= 14; ++r) rules.push_back(std::string(r < 10 ? "rule0" : "rule") + std::to_string(r));
+// The rule set of a bundle: the registry with its disabled entries switched off.
+RuleSet rule_set(const std::vector<std::string>& disabled) {
+  RuleSet rules;
+  for (const std::string& name : disabled) rules.disable(name);
+  rules.check();
   return rules;
+}
+
+// The rules and definitions that ran, in registry order.
+nlohmann::json enabled_rules(const RuleSet& rules) {
+  nlohmann::json names = nlohmann::json::array();
+  for (const RuleInfo& r : rule_registry())
+    if (rules.enabled(r.name)) names.push_back(r.name);
+  return names;
 }
 
 }  // namespace
@@ -86,7 +95,8 @@ bool write_bundle(const BundleSource& source, const std::string& dir) {
   const bool index_only = !source.data_dir_path.empty();
 
   Trace trace(true);
-  const PipelineResult result = run_pipeline({points, params, false}, kFinalStage, trace);
+  const RuleSet rules = rule_set(source.disabled_rules);
+  const PipelineResult result = run_pipeline({points, params, false, rules}, kFinalStage, trace);
   const MeshTopology topology = mesh_topology(points.points, result.faces);
 
   std::filesystem::create_directories(dir);
@@ -138,7 +148,8 @@ bool write_bundle(const BundleSource& source, const std::string& dir) {
   nlohmann::ordered_json param_set;
   for (const ParamDescriptor& d : param_descriptors()) param_set[d.name] = to_decimal(params.*d.member);
   manifest["params"] = param_set;
-  manifest["rules"] = enabled_rules();
+  manifest["rules"] = enabled_rules(rules);
+  manifest["rules_disabled"] = rules.disabled();
   manifest["form"] = index_only ? "index-only" : "full";
   nlohmann::ordered_json stages = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < result.stages.size(); ++k)
@@ -179,6 +190,8 @@ BundleSource bundle_source(const std::string& dir, const std::string& data_dir) 
   const nlohmann::json manifest = read_manifest(dir);
   BundleSource source;
   for (const auto& a : manifest.at("param_overrides")) source.param_overrides.push_back(a.get<std::string>());
+  if (manifest.contains("rules_disabled"))
+    for (const auto& r : manifest.at("rules_disabled")) source.disabled_rules.push_back(r.get<std::string>());
   const nlohmann::json& input = manifest.at("input");
   if (!input.contains("data_dir_path")) {
     source.points_path = dir + "/" + input.at("file").get<std::string>();

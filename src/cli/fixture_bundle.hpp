@@ -16,6 +16,7 @@ struct BundleSource {
   std::string points_path;                   // the points file to read
   std::string data_dir_path;                 // non-empty: points_path is this path under SDG_DATA_DIR (index-only bundle)
   std::vector<std::string> param_overrides;  // "name=value", applied over the defaults
+  std::vector<std::string> disabled_rules;   // registry names (sdg rules), the rest are enabled
 };
 
 // Runs the pipeline and writes the bundle into `dir` (created; existing bundle

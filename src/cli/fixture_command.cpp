@@ -1,5 +1,6 @@
-// `sdg fixture IN -o DIR [--param k=v]... [--data-dir D]`: write a certified
-// fixture bundle (docs/spec/fixtures.md). With --data-dir, IN must lie under D
+// `sdg fixture IN -o DIR [--param k=v]... [--disable NAME]... [--enable NAME]...
+// [--data-dir D]`: write a certified fixture bundle (docs/spec/fixtures.md);
+// the rule set is recorded in the manifest and reused by --check/--regenerate. With --data-dir, IN must lie under D
 // (a real scan): the bundle references it by path and SHA-256 and is index-only.
 // `sdg fixture --check DIR [--data-dir D]`: regenerate the bundle in a scratch
 // folder and compare; exit 0 identical, 1 different (the first differing stage
@@ -9,6 +10,7 @@
 // `sdg fixture --compare EXPECTED ACTUAL`: compare two bundle folders.
 #include "cli/commands.hpp"
 #include "cli/fixture_bundle.hpp"
+#include "cli/rule_options.hpp"
 
 #include "sdg/io/input_error.hpp"
 
@@ -27,6 +29,7 @@ constexpr int kSkipped = 77;  // CTest SKIP_RETURN_CODE
 struct FixtureOptions {
   std::string input, output, check, regenerate, data_dir;
   std::vector<std::string> compare, params;
+  RuleOptions rules;
 };
 
 // `points` relative to `data_dir`, or an InputError when it does not lie under it.
@@ -69,7 +72,8 @@ int run_fixture(const FixtureOptions& o) {
     return report_difference(difference, dir);
   }
   if (o.input.empty() || o.output.empty()) throw InputError("sdg fixture needs IN -o DIR, --check, --regenerate or --compare");
-  BundleSource source{o.input, o.data_dir.empty() ? "" : path_under(o.input, o.data_dir), o.params};
+  BundleSource source{o.input, o.data_dir.empty() ? "" : path_under(o.input, o.data_dir), o.params,
+                      o.rules.resolve().disabled()};
   const bool valid = write_bundle(source, o.output);
   std::cout << o.output << ": bundle written, certificate " << (valid ? "valid" : "INVALID") << '\n';
   return 0;
@@ -85,6 +89,7 @@ Runner add_fixture_command(CLI::App& app) {
   sub->add_option("--param", o->params, "Set a parameter: name=value (recorded as an override)")->take_all();
   sub->add_option("--data-dir", o->data_dir,
                   "Folder of real scans (SDG_DATA_DIR): IN under it makes an index-only bundle");
+  o->rules.add_to(*sub);
   auto* check = sub->add_option("--check", o->check, "Regenerate the bundle DIR in a scratch folder and compare");
   auto* regenerate = sub->add_option("--regenerate", o->regenerate, "Rewrite the bundle DIR in place");
   auto* compare = sub->add_option("--compare", o->compare, "Compare bundle folders EXPECTED ACTUAL")->expected(2);

@@ -17,6 +17,12 @@ PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, cons
   if (upto < 1 || upto > kFinalStage)
     throw std::invalid_argument("--upto must lie in 1.." + std::to_string(kFinalStage));
   context.rules.check();
+  Decision rule_set;  // the first line of every trace: which rules produced this result
+  rule_set.step = 0;
+  rule_set.rule = "rule_set";
+  rule_set.accepted = true;
+  rule_set.note = context.rules.summary();
+  trace.record(std::move(rule_set));
   PipelineResult result;
   auto timed = [&](int step, auto compute) {
     if (progress) progress(step, 0);

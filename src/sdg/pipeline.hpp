@@ -40,6 +40,7 @@ using Progress = std::function<void(int step, double fraction)>;
 
 // Computes SDG(1) .. SDG(upto) with the rule set of the context; throws
 // std::invalid_argument unless 1 <= upto <= 7 and the rule set passes RuleSet::check().
+// The first decision of the trace (step 0, rule "rule_set") names the rule set.
 PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, const Progress& progress = {});
 
 }  // namespace sdg
