@@ -8,7 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -110,12 +112,27 @@ std::string describe(const std::string& file, const std::string& expected, const
   }
   if (file.rfind("mesh.", 0) == 0) {
     const auto e = mesh_faces(expected, obj), a = mesh_faces(actual, obj);
+    // Is it the face set, or only the order or orientation of the faces?
+    auto face_set = [](std::vector<std::vector<long>> faces) {
+      for (auto& f : faces) std::sort(f.begin(), f.end());
+      return std::set<std::vector<long>>(faces.begin(), faces.end());
+    };
+    const auto es = face_set(e), as = face_set(a);
+    if (es != as) {
+      std::vector<std::vector<long>> only_e, only_a;
+      std::set_difference(es.begin(), es.end(), as.begin(), as.end(), std::back_inserter(only_e));
+      std::set_difference(as.begin(), as.end(), es.begin(), es.end(), std::back_inserter(only_a));
+      const bool missing = !only_e.empty() && (only_a.empty() || only_e.front() < only_a.front());
+      return "mesh (" + file + "): first differing element: face " + face_text(missing ? only_e.front() : only_a.front()) +
+             " (input indices, sorted) " + (missing ? "expected, absent when regenerated" : "regenerated, not expected") +
+             " (" + std::to_string(only_e.size()) + " expected faces absent, " + std::to_string(only_a.size()) +
+             " new; " + std::to_string(e.size()) + " vs " + std::to_string(a.size()) + " faces)";
+    }
     for (std::size_t i = 0; i < std::max(e.size(), a.size()); ++i) {
       const std::string ef = i < e.size() ? face_text(e[i]) : "absent", af = i < a.size() ? face_text(a[i]) : "absent";
       if (ef != af)
-        return "mesh (" + file + "): first differing element: face #" + std::to_string(i) +
-               " (input indices): expected " + ef + ", regenerated " + af + " (" + std::to_string(e.size()) + " vs " +
-               std::to_string(a.size()) + " faces)";
+        return "mesh (" + file + "): same face set, but order or orientation differ: first at face #" +
+               std::to_string(i) + " (input indices): expected " + ef + ", regenerated " + af;
     }
     return first_line_difference("mesh (" + file + ")", "vertex line", expected, actual);
   }
