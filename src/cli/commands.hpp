@@ -13,5 +13,8 @@ using Runner = std::function<int()>;
 Runner add_reconstruct_command(CLI::App& app);
 Runner add_params_command(CLI::App& app);
 Runner add_verify_command(CLI::App& app);
+Runner add_explain_command(CLI::App& app);
+Runner add_diff_command(CLI::App& app);
+Runner add_render_command(CLI::App& app);
 
 }  // namespace sdg::cli

@@ -19,6 +19,9 @@ int main(int argc, char** argv) {
   remember(sdg::cli::add_reconstruct_command(app));
   remember(sdg::cli::add_params_command(app));
   remember(sdg::cli::add_verify_command(app));
+  remember(sdg::cli::add_explain_command(app));
+  remember(sdg::cli::add_diff_command(app));
+  remember(sdg::cli::add_render_command(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -25,6 +25,7 @@ void Trace::write_json_lines(const std::string& path, const PointSet& points) co
         j["witness"] = to_input(d.witness);
       }
       if (!d.note.empty()) j["note"] = d.note;
+      for (const auto& [name, value] : d.values) j["values"][name] = value;
       out << j.dump() << '\n';
     }
   });

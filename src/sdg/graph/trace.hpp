@@ -2,12 +2,15 @@
 // explained ("which rule rejected this edge?"). A decision names its step,
 // the rule (or operation) that decided, the candidate (an edge or a face as
 // canonical point indices), the verdict, and the witness that rejected it
-// (a point, an edge or a face), with an optional note of numbers.
+// (a point, an edge or a face), with an optional note and named values: the
+// numbers behind the verdict, as approximations for the reader (they are
+// computed after the exact decision and never take part in it).
 // Written as JSON Lines with input-file point indices (docs/spec/trace.md).
 #pragma once
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sdg {
@@ -22,6 +25,7 @@ struct Decision {
   std::string witness_kind;              // "", "point", "edge", "face", "cycle"
   std::vector<std::size_t> witness;
   std::string note;
+  std::vector<std::pair<std::string, double>> values;  // e.g. {"length", 0.12}; written as a JSON object
 };
 
 class Trace {

@@ -1,13 +1,47 @@
 #include "sdg/steps/step4_clustering.hpp"
 
 #include "sdg/rules/rule03_graph_clustering.hpp"
+#include "sdg/graph/trace_numbers.hpp"
 #include "sdg/rules/rule04_ring_clustering.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 
 namespace sdg {
+namespace {
+
+// The numbers of Rule 3, condition 1, at the witness end point p (trace only).
+void add_rule03_values(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& ab, std::size_t p,
+                       const Rule03& rule, const PointKdTree* index, Decision& d) {
+  const std::vector<EdgeKey> nbhd = clustering_neighbourhood(points, graph, p, ab, index);
+  double sum = 0;
+  for (const EdgeKey& e : nbhd) sum += approx_length(points[e.first] - points[e.second]);
+  const double average = nbhd.empty() ? 0 : sum / double(nbhd.size());
+  d.values = {{"length", approx_length(points[ab.first] - points[ab.second])},
+              {"nbhd_edges", double(nbhd.size())},
+              {"nbhd_average_length", average},
+              {"clustering_factormax", approx(rule.factor)},
+              {"limit", approx(rule.factor) * average}};
+}
+
+// The numbers of Rule 4 for the rings r1, r2 (trace only).
+void add_rule04_values(const std::vector<Point3>& points, const Ring& r1, const Ring& r2, const Params& params,
+                       Decision& d) {
+  const Vector3 v = r2.centroid - r1.centroid;
+  auto line_angle = [&](const Vector3& n) {
+    const double a = approx_angle_degrees(v, n);
+    return std::min(a, 180.0 - a);
+  };
+  d.values = {{"angle_to_normal1", line_angle(r1.normal)},
+              {"angle_to_normal2", line_angle(r2.normal)},
+              {"almost_perpendicular_classifier_anglemin", approx(params.almost_perpendicular_classifier_anglemin)},
+              {"centroid_distance", approx_length(v)},
+              {"smallest_ring_distance", std::sqrt(approx(smallest_squared_ring_distance(points, r1, r2)))}};
+}
+
+}  // namespace
 
 std::vector<std::size_t> component_labels(const Sdg& graph) {
   const std::size_t n = graph.vertex_count();
@@ -73,10 +107,14 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
                  std::to_string(features.rings[rings->second].vertices.size()) +
                  " points): centroid connection almost perpendicular to both normals and longer than their distance";
         clustering.separated_rings.push_back(*rings);
+        if (trace.enabled())
+          add_rule04_values(points, features.rings[rings->first], features.rings[rings->second], context.params, d);
       }
     }
     if (verdict.accepted) continue;  // only deletions are recorded per edge
     d.accepted = false;
+    if (trace.enabled() && d.rule == "rule03_graph_clustering")
+      add_rule03_values(points, graph, e, verdict.witness.front(), rule03, kd_tree ? &*kd_tree : nullptr, d);
     d.witness_kind = verdict.witness_kind;
     d.witness = verdict.witness;
     trace.record(std::move(d));

@@ -1,6 +1,7 @@
 #include "sdg/steps/step7_fill_triangles.hpp"
 
 #include "sdg/defs/def5_optimal_triangulation.hpp"
+#include "sdg/graph/trace_numbers.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/rule02_thin_triangle.hpp"
 #include "sdg/rules/rule09_triangle_incidence.hpp"
@@ -78,7 +79,7 @@ class Filler {
       const EdgePair pair = queue_.top();
       queue_.pop();
       ++result.pairs_considered;
-      consider(pair, result.verdicts);
+      consider(pair, result.pairs_considered, result.verdicts);
       if (progress && result.pairs_considered % 1000 == 0) progress(double(result.pairs_considered) / double(pushed_.size()));
     }
     result.graph = graph_;
@@ -141,11 +142,15 @@ class Filler {
     return std::nullopt;
   }
 
-  void consider(const EdgePair& e, std::map<std::string, std::size_t>& verdicts) {
+  // rank: the pair's position in the order of the queue (1 = taken first).
+  void consider(const EdgePair& e, std::size_t rank, std::map<std::string, std::size_t>& verdicts) {
     const Face t = canonical_face(e.p, e.a, e.b);
     Decision d;
     d.step = 7;
     d.candidate = {e.p, e.a, e.b};
+    if (trace_.enabled())
+      d.values = {{"angle", approx_angle_degrees(points_[e.a] - points_[e.p], points_[e.b] - points_[e.p])},
+                  {"rank", double(rank)}};
     if (faces_.contains(t)) {
       d.rule = "face_exists";
       d.note = "the triangle was inserted through another edge pair";
@@ -164,6 +169,7 @@ class Filler {
     }
     d.rule = "operation4";
     d.accepted = true;
+    if (trace_.enabled()) d.values.push_back({"face", double(faces_.faces().size())});
     ++verdicts["accepted"];
     trace_.record(std::move(d));
     insert(e, t);

@@ -1,0 +1,102 @@
+#include "cli/trace_events.hpp"
+
+#include "sdg/io/input_error.hpp"
+#include "sdg/io/raw_mesh.hpp"
+
+#include <map>
+#include <sstream>
+
+namespace sdg::cli {
+
+std::vector<TraceEvent> read_trace_file(const std::string& path) {
+  std::istringstream in(read_file_bytes(path));
+  std::vector<TraceEvent> out;
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    try {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      TraceEvent e;
+      e.line = number;
+      e.step = j.at("step").get<int>();
+      e.rule = j.at("rule").get<std::string>();
+      e.candidate = j.at("candidate").get<std::vector<std::size_t>>();
+      e.accepted = j.at("verdict").get<std::string>() == "accepted";
+      if (j.contains("witness_kind")) e.witness_kind = j["witness_kind"].get<std::string>();
+      if (j.contains("witness")) e.witness = j["witness"].get<std::vector<std::size_t>>();
+      if (j.contains("note")) e.note = j["note"].get<std::string>();
+      if (j.contains("values")) e.values = j["values"];
+      out.push_back(std::move(e));
+    } catch (const nlohmann::json::exception& x) {
+      throw InputError(path + ":" + std::to_string(number) + ": not a trace event (" + x.what() + ")");
+    }
+  }
+  return out;
+}
+
+std::vector<TraceEvent> trace_events(const Trace& trace, const PointSet& points) {
+  auto to_input = [&](const std::vector<std::size_t>& canonical) {
+    std::vector<std::size_t> out;
+    for (std::size_t c : canonical) out.push_back(points.input_index.at(c));
+    return out;
+  };
+  std::vector<TraceEvent> out;
+  for (const Decision& d : trace.decisions()) {
+    TraceEvent e;
+    e.line = out.size() + 1;
+    e.step = d.step;
+    e.rule = d.rule;
+    e.candidate = to_input(d.candidate);
+    e.accepted = d.accepted;
+    e.witness_kind = d.witness_kind;
+    e.witness = to_input(d.witness);
+    e.note = d.note;
+    for (const auto& [name, value] : d.values) e.values[name] = value;
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+nlohmann::json to_json(const TraceEvent& e) {
+  nlohmann::json j = {{"line", e.line},
+                      {"step", e.step},
+                      {"rule", e.rule},
+                      {"candidate", e.candidate},
+                      {"verdict", e.accepted ? "accepted" : "rejected"}};
+  if (!e.witness_kind.empty()) j["witness_kind"] = e.witness_kind, j["witness"] = e.witness;
+  if (!e.note.empty()) j["note"] = e.note;
+  if (!e.values.empty()) j["values"] = e.values;
+  return j;
+}
+
+std::string rule_name(const std::string& rule) {
+  static const std::map<int, std::string> names = {
+      {1, "Overlaying Edges"},   {2, "Thin Triangle"},      {3, "Graph Clustering"},
+      {4, "Ring Clustering"},    {5, "Path Connection"},    {6, "Quadrilateral"},
+      {7, "Search Space"},       {8, "Object"},             {9, "Triangle Incidence"},
+      {10, "Triangle Intersection"}, {11, "Overlaying Faces"}, {12, "Face Pair/Angle"},
+      {13, "Edge Pair/Angle"},   {14, "Smoothness"}};
+  if (rule.size() >= 6 && rule.compare(0, 4, "rule") == 0 && std::isdigit(rule[4]) && std::isdigit(rule[5])) {
+    const int n = std::stoi(rule.substr(4, 2));
+    const auto it = names.find(n);
+    if (it != names.end()) return "Rule " + std::to_string(n) + " (" + it->second + ")";
+  }
+  static const std::map<std::string, std::string> others = {
+      {"emst", "EMST"},
+      {"step2_leaf_extension", "leaf extension"},
+      {"search_cone", "search cone"},
+      {"leaf", "leaf"},
+      {"def1_ring", "Definition 1 (ring)"},
+      {"def2_path", "Definition 2 (path)"},
+      {"step5_path_connection", "path connection"},
+      {"step6_associated_edges", "associated edges"},
+      {"operation4", "Operation 4 (face inserted)"},
+      {"face_exists", "Operation 4 (face already inserted)"},
+      {"degenerate", "degenerate triangle (collinear points)"}};
+  const auto it = others.find(rule);
+  return it == others.end() ? rule : it->second;
+}
+
+}  // namespace sdg::cli
