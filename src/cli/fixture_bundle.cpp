@@ -109,7 +109,7 @@ bool write_bundle(const BundleSource& source, const std::string& dir) {
   else
     write_mesh(dir + "/" + mesh_name, points, topology.oriented);
   files.push_back(mesh_name);
-  trace.write_json_lines(dir + "/trace.jsonl", points);
+  trace.write_json_lines(dir + "/trace.jsonl", points, !index_only);  // no numbers derived from a scan
   files.push_back("trace.jsonl");
 
   // The certificate of `sdg verify MESH --points INPUT` with the parameters' bounds.

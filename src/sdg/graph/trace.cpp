@@ -7,7 +7,7 @@
 
 namespace sdg {
 
-void Trace::write_json_lines(const std::string& path, const PointSet& points) const {
+void Trace::write_json_lines(const std::string& path, const PointSet& points, bool with_values) const {
   auto to_input = [&](const std::vector<std::size_t>& canonical) {
     std::vector<std::size_t> out;
     for (std::size_t c : canonical) out.push_back(points.input_index.at(c));
@@ -25,7 +25,8 @@ void Trace::write_json_lines(const std::string& path, const PointSet& points) co
         j["witness"] = to_input(d.witness);
       }
       if (!d.note.empty()) j["note"] = d.note;
-      for (const auto& [name, value] : d.values) j["values"][name] = value;
+      if (with_values)
+        for (const auto& [name, value] : d.values) j["values"][name] = value;
       out << j.dump() << '\n';
     }
   });

@@ -38,7 +38,9 @@ class Trace {
   const std::vector<Decision>& decisions() const { return decisions_; }
 
   // One JSON object per line; candidate and witness indices are input indices.
-  void write_json_lines(const std::string& path, const PointSet& points) const;
+  // with_values = false leaves out the numbers (an index-only fixture of a
+  // real scan must carry nothing derived from its coordinates).
+  void write_json_lines(const std::string& path, const PointSet& points, bool with_values = true) const;
 
  private:
   bool enabled_;
