@@ -19,7 +19,8 @@ target_compile_options(sdg PRIVATE -Wall -Wextra)
 target_include_directories(sdg PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sdg PRIVATE sdg_core sdg_verify CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(sdg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_compile_definitions(sdg PRIVATE SDG_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(sdg PRIVATE SDG_VERSION="${PROJECT_VERSION}"
+  SDG_VIEWER_TEMPLATE="${PROJECT_BINARY_DIR}/viewer/viewer_template.html")  # built by tools/CMakeLists.txt
 
 # Unit tests sit beside their sources (name.test.cpp); one binary for all of them.
 file(GLOB SDG_UNIT_TEST_SOURCES CONFIGURE_DEPENDS

@@ -17,3 +17,29 @@ set_tests_properties("cli: bad input and invariance" PROPERTIES LABELS cli)
 add_executable(sdg_check_example examples/check_example.cpp)
 target_link_libraries(sdg_check_example PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(sdg_check_example PROPERTIES OUTPUT_NAME sdg-check-example RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The stage viewer (sdg view): its npm libraries are installed at build time
+# (pinned in tools/viewer/package-lock.json) and inlined into one template file.
+find_program(SDG_NODE node)
+find_program(SDG_NPM npm)
+set(SDG_VIEWER_DIR ${PROJECT_BINARY_DIR}/viewer)
+if(SDG_NODE AND SDG_NPM)
+  file(GLOB SDG_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*)
+  add_custom_command(OUTPUT ${SDG_VIEWER_DIR}/viewer_template.html
+                     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/assemble.sh ${SDG_VIEWER_DIR}
+                     DEPENDS ${SDG_VIEWER_SOURCES}
+                     COMMENT "Viewer: npm ci (pinned) and inlining into viewer_template.html")
+  add_custom_target(sdg_viewer ALL DEPENDS ${SDG_VIEWER_DIR}/viewer_template.html)
+else()
+  message(WARNING "node/npm not found: sdg view will be unavailable (tools/setup installs nodejs and npm)")
+endif()
+
+# sdg explain, diff, render on small generated and hand-made point sets.
+add_test(NAME "cli: explain, diff, render" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/explain_test.sh
+         $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample> $<TARGET_FILE:sdg_afsr>)
+set_tests_properties("cli: explain, diff, render" PROPERTIES LABELS explain)
+
+# sdg view in headless Chromium: stages change what is drawn, no console errors.
+add_test(NAME "browser: sdg view" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.sh
+         $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
+set_tests_properties("browser: sdg view" PROPERTIES LABELS browser SKIP_RETURN_CODE 77)

@@ -16,6 +16,7 @@ Runner add_verify_command(CLI::App& app);
 Runner add_explain_command(CLI::App& app);
 Runner add_diff_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
+Runner add_view_command(CLI::App& app);
 Runner add_fixture_command(CLI::App& app);
 
 }  // namespace sdg::cli

@@ -74,8 +74,12 @@ TraceIndex::TraceIndex(std::vector<TraceEvent> events) : events_(std::move(event
     const TraceEvent& e = events_[i];
     for (std::size_t v : e.candidate) max_index_ = std::max(max_index_, v);
     if (e.candidate.size() == 2) by_edge_[make_edge(e.candidate[0], e.candidate[1])].push_back(i);
-    if (e.step == 7 && e.candidate.size() == 3)
-      by_triangle_[make_triangle(e.candidate[0], e.candidate[1], e.candidate[2])].push_back(i);
+    if (e.step == 7 && e.candidate.size() == 3) {
+      const Triangle t = make_triangle(e.candidate[0], e.candidate[1], e.candidate[2]);
+      by_triangle_[t].push_back(i);
+      for (const Edge& side : {make_edge(t[0], t[1]), make_edge(t[0], t[2]), make_edge(t[1], t[2])})
+        by_triangle_edge_[side].push_back(i);
+    }
     if (e.witness_kind == "edge" && e.witness.size() == 2) by_witness_edge_[make_edge(e.witness[0], e.witness[1])].push_back(i);
     if (e.step <= 6 && e.candidate.size() <= 2)
       for (std::size_t v : e.candidate) by_point_[v].push_back(i);
@@ -95,6 +99,10 @@ std::vector<std::size_t> TraceIndex::events_of_triangle(const Triangle& t) const
 std::vector<std::size_t> TraceIndex::events_with_witness_edge(const Edge& e) const {
   const auto it = by_witness_edge_.find(e);
   return it == by_witness_edge_.end() ? std::vector<std::size_t>{} : it->second;
+}
+std::vector<std::size_t> TraceIndex::step7_events_at_edge(const Edge& e) const {
+  const auto it = by_triangle_edge_.find(e);
+  return it == by_triangle_edge_.end() ? std::vector<std::size_t>{} : it->second;
 }
 std::vector<std::size_t> TraceIndex::events_of_point(std::size_t p) const {
   const auto it = by_point_.find(p);
@@ -180,12 +188,8 @@ nlohmann::json edge_story(const TraceIndex& index, const Edge& e) {
   story["step7"] = nlohmann::json::array();
   std::size_t faces = 0, refused = 0;
   std::map<std::string, std::size_t> refusals;
-  for (std::size_t i = 0; i < events.size(); ++i) {
+  for (std::size_t i : index.step7_events_at_edge(e)) {
     const TraceEvent& x = events[i];
-    if (x.step != 7 || x.candidate.size() != 3) continue;
-    const auto& c = x.candidate;
-    const bool contains = std::count(c.begin(), c.end(), e.first) && std::count(c.begin(), c.end(), e.second);
-    if (!contains) continue;
     if (x.accepted) ++faces; else ++refused, ++refusals[x.rule];
     if (story["step7"].size() < 40) story["step7"].push_back(with_sentence(x));
   }

@@ -40,6 +40,7 @@ class TraceIndex {
   std::vector<std::size_t> events_of_triangle(const Triangle& t) const;  // Step 7 pairs of t
   std::vector<std::size_t> events_with_witness_edge(const Edge& e) const;
   std::vector<std::size_t> events_of_point(std::size_t p) const;      // candidate contains p (Steps 1-6)
+  std::vector<std::size_t> step7_events_at_edge(const Edge& e) const; // Step 7 pairs whose triangle has e
   const std::vector<std::size_t>& rings() const { return rings_; }    // accepted def1_ring events
   const std::vector<std::size_t>& paths() const { return paths_; }    // accepted def2_path events
   std::size_t point_count_hint() const { return max_index_ + 1; }
@@ -50,6 +51,7 @@ class TraceIndex {
   std::map<Triangle, std::size_t> inserted_;
   std::map<Edge, std::vector<std::size_t>> by_edge_, by_witness_edge_;
   std::map<Triangle, std::vector<std::size_t>> by_triangle_;
+  std::map<Edge, std::vector<std::size_t>> by_triangle_edge_;
   std::map<std::size_t, std::vector<std::size_t>> by_point_;
   std::vector<std::size_t> rings_, paths_;
   std::size_t max_index_ = 0;

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   remember(sdg::cli::add_explain_command(app));
   remember(sdg::cli::add_diff_command(app));
   remember(sdg::cli::add_render_command(app));
+  remember(sdg::cli::add_view_command(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,133 @@
+// `sdg view IN_OR_STAGES -o viewer.html [--trace T]`: one self-contained HTML
+// file (works from file://, no network) that steps through the point set,
+// SDG(1) .. SDG(6) and the triangle filling in insertion order, and explains
+// a clicked point, edge or face with the texts of `sdg explain`. The page is
+// tools/viewer/ assembled at build time with its pinned npm libraries
+// (build/viewer/viewer_template.html; SDG_VIEWER_TEMPLATE overrides the path);
+// this command fills in the data. IN_OR_STAGES: a point file (reconstructed
+// here, with the trace) or a `--stages-dir` folder (with --trace for the
+// explanations).
+#include "cli/commands.hpp"
+#include "cli/explain_story.hpp"
+#include "cli/pipeline_run.hpp"
+#include "cli/stage_scene.hpp"
+#include "cli/svg_picture.hpp"
+
+#include "sdg/io/atomic_file.hpp"
+#include "sdg/io/raw_mesh.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+namespace sdg::cli {
+namespace {
+
+struct ViewOptions {
+  std::string source, output, trace;
+  AlgorithmOptions algorithm;
+};
+
+std::string template_path() {
+  if (const char* env = std::getenv("SDG_VIEWER_TEMPLATE")) return env;
+  return SDG_VIEWER_TEMPLATE;
+}
+
+void replace_once(std::string& text, const std::string& marker, const std::string& by) {
+  const auto at = text.find(marker);
+  if (at == std::string::npos) throw std::runtime_error("viewer template without " + marker);
+  text.replace(at, marker.size(), by);
+}
+
+nlohmann::json scene_data(const StageScene& scene) {
+  nlohmann::json data;
+  std::vector<double> points;
+  for (const auto& p : scene.points) points.insert(points.end(), p.begin(), p.end());
+  data["points"] = points;
+  std::map<std::pair<std::size_t, std::size_t>, std::array<unsigned, 3>> edges;  // step, features, stage mask
+  for (std::size_t k = 0; k < scene.stages.size(); ++k)
+    for (const SceneEdge& e : scene.stages[k]) {
+      auto [it, fresh] = edges.try_emplace({e.a, e.b}, std::array<unsigned, 3>{unsigned(e.step), 0u, 0u});
+      it->second[1] |= e.features;
+      it->second[2] |= 1u << k;
+    }
+  std::vector<std::size_t> flat;
+  for (const auto& [e, info] : edges) flat.insert(flat.end(), {e.first, e.second, info[0], info[1], info[2]});
+  data["edges"] = flat;
+  std::vector<std::size_t> faces;
+  for (const auto& f : scene.faces) faces.insert(faces.end(), f.begin(), f.end());
+  data["faces"] = faces;
+  data["stages"] = scene.stages.size();
+  data["has_mesh"] = scene.has_mesh;
+  data["colours"] = {{"ring", kRingColour}, {"path", kPathColour}, {"deleted", kDeletedColour}, {"border", kBorderColour}};
+  for (int s = 0; s <= 7; ++s) {
+    data["colours"]["steps"][std::to_string(s)] = step_colour(s);
+    data["titles"].push_back(stage_title(s));
+    data["captions"].push_back(stage_caption(s));
+  }
+  return data;
+}
+
+// The texts of `sdg explain` for every point, every edge of a stage and every face.
+nlohmann::json explanations(const StageScene& scene, const TraceIndex& index) {
+  nlohmann::json out = {{"point", nlohmann::json::object()}, {"edge", nlohmann::json::object()},
+                        {"face", nlohmann::json::object()}};
+  for (std::size_t p = 0; p < scene.points.size(); ++p)
+    out["point"][std::to_string(p)] = story_text(point_story(index, p, &scene.points));
+  std::set<Edge> edges;
+  for (const auto& stage : scene.stages)
+    for (const SceneEdge& e : stage) edges.insert({e.a, e.b});
+  for (const Edge& e : edges)
+    out["edge"][std::to_string(e.first) + " " + std::to_string(e.second)] = story_text(edge_story(index, e));
+  for (const auto& f : scene.faces) {
+    const Triangle t = make_triangle(f[0], f[1], f[2]);
+    out["face"][std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2])] =
+        story_text(face_story(index, t));
+  }
+  return out;
+}
+
+int run_view(const ViewOptions& o) {
+  const std::string path = template_path();
+  if (!std::filesystem::exists(path))
+    throw std::runtime_error("the viewer page " + path + " is missing: the build installs its npm libraries " +
+                             "(tools/viewer, npm ci); rebuild with the npm registry reachable (see build/viewer/npm.log)");
+  StageScene scene;
+  std::unique_ptr<TraceIndex> index;
+  if (std::filesystem::is_directory(o.source)) {
+    scene = scene_from_stages_dir(o.source);
+    if (!o.trace.empty()) index = std::make_unique<TraceIndex>(read_trace_file(o.trace));
+  } else {
+    const PipelineRun run = run_on_input(o.source, o.algorithm, true);
+    scene = scene_from_pipeline(run.points, run.result);
+    index = std::make_unique<TraceIndex>(trace_events(run.trace, run.points));
+  }
+  nlohmann::json data = scene_data(scene);
+  data["source"] = o.source;
+  if (index) data["explain"] = explanations(scene, *index);
+  std::string json = data.dump();
+  for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3) json.replace(at, 2, "<\\/");
+  std::string page = read_file_bytes(path);
+  replace_once(page, "/*SDG_VIEWER_DATA*/", json);
+  write_file_atomically(o.output, [&](std::ostream& out) { out << page; });
+  std::cout << o.output << ": " << scene.points.size() << " points, " << scene.stages.size() << " stages, "
+            << scene.faces.size() << " faces" << (index ? ", explanations from the trace" : "") << '\n';
+  return 0;
+}
+
+}  // namespace
+
+Runner add_view_command(CLI::App& app) {
+  auto* sub = app.add_subcommand("view", "Write a self-contained HTML viewer of the stages and the triangle filling");
+  auto o = std::make_shared<ViewOptions>();
+  sub->add_option("source", o->source, "A point file, or the folder of reconstruct --stages-dir")->required();
+  sub->add_option("-o,--output", o->output, "The HTML file")->required();
+  sub->add_option("--trace", o->trace, "With a stages folder: the trace, for the explanations");
+  o->algorithm.add_to(*sub);
+  return [o] { return run_view(*o); };
+}
+
+}  // namespace sdg::cli

@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# End-to-end checks of sdg explain, diff and render (issue 8, item 5):
+#  - explain on a hand-made set of two unit squares 9 apart: the EMST edge
+#    joining them is deleted in Step 4 by Rule 3 with |ab| = 9, and its
+#    numbers are those of the trace; a face and a point are told;
+#  - diff of sdg's mesh with itself renumbered (equal, status 0), with a
+#    face dropped and one added (status 1, both listed, with the trace's
+#    reasons), and with CGAL's Advancing Front mesh of the same points;
+#  - render writes non-empty PNGs whose pixel statistics differ between stages.
+set -u
+sdg=$1 sample=$2 afsr=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+ok() { echo "ok: $*"; }
+expect() {  # name file pattern (grep -E)
+  if grep -qE -- "$3" "$2"; then ok "$1"; else fail "$1: no match for '$3' in:"; head -20 "$2"; fi
+}
+
+# --- explain: two squares, input order as written ---------------------------
+printf '0 0 0\n1 0 0\n0 1 0\n1 1 0\n10 0 0\n11 0 0\n10 1 0\n11 1 0\n' >"$work/squares.xyz"
+"$sdg" reconstruct "$work/squares.xyz" -o "$work/squares.off" --trace "$work/squares.jsonl" >/dev/null ||
+  fail "reconstruct squares"
+deleted=$(grep '"step":4' "$work/squares.jsonl" | grep -c '"verdict":"rejected"')
+[ "$deleted" -eq 1 ] && ok "Step 4 deletes one edge" || fail "Step 4 deleted $deleted edges, expected 1"
+"$sdg" explain "$work/squares.jsonl" --edge 4 1 >"$work/edge.txt" || fail "explain --edge exit status"
+expect "edge story names the EMST" "$work/edge.txt" "Step 1, EMST: added edge 1–4"
+expect "edge story names Rule 3 and its witness" "$work/edge.txt" \
+  "Step 4, Rule 3 \(Graph Clustering\): deleted edge 1–4; witness point (1|4); \|ab\| = 9 > 3 × "
+expect "edge story: stages" "$work/edge.txt" "SDG\(3\) yes SDG\(4\) no SDG\(5\) no SDG\(6\) no"
+# The same from the point file (pipeline run here) and as JSON.
+"$sdg" explain "$work/squares.xyz" --edge 1 4 --json >"$work/edge.json" || fail "explain from input"
+expect "JSON: the deletion with its values" "$work/edge.json" '"rule": "rule03_graph_clustering"'
+expect "JSON: length 9" "$work/edge.json" '"length": 9(\.0)?,'
+"$sdg" explain "$work/squares.jsonl" --point 1 --points "$work/squares.xyz" >"$work/point.txt" || fail "explain --point"
+expect "point story: EMST degree" "$work/point.txt" "^point 1: EMST degree [1-3]"
+expect "point story: Definition 5 sum" "$work/point.txt" "Definition 5 sum [0-9.]+°"
+face=$(awk 'NR == 2 { n = $1 } NR == 3 + n { print $2, $3, $4 }' "$work/squares.off")
+if [ -n "$face" ]; then
+  "$sdg" explain "$work/squares.jsonl" --face $face >"$work/face.txt" || fail "explain --face"
+  expect "face story: inserted, with angle and rank" "$work/face.txt" "inserted by sdg: Step 7, .*angle [0-9.]+° at [0-9]+, rank [0-9]+"
+else
+  fail "the squares have no face"
+fi
+"$sdg" explain "$work/squares.jsonl" --point 99 >/dev/null 2>"$work/err.txt"
+[ $? -eq 2 ] && ok "index out of range: status 2" || fail "index out of range: not status 2"
+
+# --- diff ---------------------------------------------------------------------
+"$sample" even-torus 2000 -o "$work/torus.xyz" >/dev/null
+"$sdg" reconstruct "$work/torus.xyz" -o "$work/torus.off" --trace "$work/torus.jsonl" >/dev/null || fail "reconstruct torus"
+# B: the same mesh with the vertices in reverse order.
+awk 'NR == 2 { n = $1; f = $2 } NR > 2 && NR <= 2 + n { v[NR - 3] = $0 }
+     NR > 2 + n { print "3", n - 1 - $2, n - 1 - $3, n - 1 - $4 > "/dev/stderr" }
+     END { print "OFF"; print n, f, 0; for (i = n - 1; i >= 0; --i) print v[i] }' \
+  "$work/torus.off" >"$work/reversed.off" 2>"$work/reversed.faces"
+cat "$work/reversed.faces" >>"$work/reversed.off"
+"$sdg" diff "$work/torus.off" "$work/reversed.off" >"$work/diff0.txt"
+[ $? -eq 0 ] && ok "diff of a renumbered copy: status 0" || fail "diff of a renumbered copy: $(head -1 "$work/diff0.txt")"
+# C: first face dropped, the face 0 1 2 (not sdg's) added.
+dropped=$(awk 'NR == 2 { n = $1 } NR == 3 + n { print $2, $3, $4 }' "$work/torus.off" | tr ' ' '\n' | sort -n | tr '\n' ' ' | sed 's/ $//')
+awk 'NR == 2 { n = $1; print; next } NR == 3 + n { print "3 0 1 2"; next } { print }' "$work/torus.off" >"$work/changed.off"
+"$sdg" diff "$work/torus.off" "$work/changed.off" --trace "$work/torus.jsonl" >"$work/diff1.txt"
+[ $? -eq 1 ] && ok "diff with a changed face: status 1" || fail "diff with a changed face: not status 1"
+expect "diff counts" "$work/diff1.txt" "4000 faces; B .*: 4000 faces; 3999 common, 1 only in A, 1 only in B"
+expect "the dropped face, inserted by sdg" "$work/diff1.txt" "^  $dropped: inserted by sdg: Step 7"
+expect "the added face, with sdg's reason" "$work/diff1.txt" "^  0 1 2: (pair at|never considered)"
+# Against CGAL's Advancing Front Surface Reconstruction of the same points.
+"$afsr" "$work/torus.xyz" "$work/afsr.off" >/dev/null 2>&1 || fail "sdg-afsr"
+"$sdg" diff "$work/torus.off" "$work/afsr.off" --points "$work/torus.xyz" --trace "$work/torus.jsonl" >"$work/diff2.txt"
+status=$?
+[ $status -le 1 ] && ok "diff against AFSR: status $status, $(head -1 "$work/diff2.txt")" || fail "diff against AFSR: status $status"
+if [ $status -eq 1 ]; then
+  lines=$(grep -c '^  [0-9]* [0-9]* [0-9]*: ' "$work/diff2.txt")
+  listed=$(head -1 "$work/diff2.txt" | sed -E 's/.* ([0-9]+) only in A, ([0-9]+) only in B/\1 \2/' | awk '{ print $1 + $2 }')
+  [ "$lines" -eq "$listed" ] && ok "every differing face listed with a reason ($lines)" || fail "listed $lines faces, expected $listed"
+fi
+
+# --- render -------------------------------------------------------------------
+"$sample" even-two-spheres 600 -o "$work/two.xyz" >/dev/null
+"$sdg" render "$work/two.xyz" -o "$work/png" --fill 1 >"$work/render.txt" || fail "render"
+expected="points sdg1 sdg2 sdg3 sdg4 sdg5 sdg6 fill1 mesh"
+for name in $expected; do [ -s "$work/png/$name.png" ] || fail "render: $name.png missing or empty"; done
+node - "$work/png" $expected <<'JS' || fail "render: pixel statistics"
+// Decodes each PNG (8-bit RGB/RGBA, as rsvg-convert writes) and compares the stages' pixel statistics.
+const fs = require('fs'), zlib = require('zlib');
+const [dir, ...names] = process.argv.slice(2);
+function stats(file) {
+  const b = fs.readFileSync(file);
+  let pos = 8, w = 0, h = 0, type = 0, idat = [];
+  while (pos < b.length) {
+    const len = b.readUInt32BE(pos), kind = b.toString('ascii', pos + 4, pos + 8), body = b.subarray(pos + 8, pos + 8 + len);
+    if (kind === 'IHDR') { w = body.readUInt32BE(0); h = body.readUInt32BE(4); type = body[9]; if (body[8] !== 8 || body[12]) throw new Error('unsupported PNG'); }
+    if (kind === 'IDAT') idat.push(body);
+    pos += 12 + len;
+  }
+  const bpp = type === 6 ? 4 : 3, raw = zlib.inflateSync(Buffer.concat(idat)), stride = w * bpp;
+  const px = Buffer.alloc(h * stride);
+  for (let y = 0; y < h; y++) {
+    const f = raw[y * (stride + 1)], line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let x = 0; x < stride; x++) {
+      const a = x >= bpp ? px[y * stride + x - bpp] : 0, up = y ? px[(y - 1) * stride + x] : 0, c = x >= bpp && y ? px[(y - 1) * stride + x - bpp] : 0;
+      const p = a + up - c, pa = Math.abs(p - a), pb = Math.abs(p - up), pc = Math.abs(p - c);
+      const pred = [0, a, up, (a + up) >> 1, pa <= pb && pa <= pc ? a : pb <= pc ? up : c][f];
+      px[y * stride + x] = (line[x] + pred) & 255;
+    }
+  }
+  let ink = 0, colour = 0;
+  for (let i = 0; i < px.length; i += bpp) {
+    const [r, g, bl] = [px[i], px[i + 1], px[i + 2]];
+    if (r + g + bl < 720) ink++;
+    if (Math.max(r, g, bl) - Math.min(r, g, bl) > 60) colour++;
+  }
+  return { w, h, ink, colour };
+}
+const all = names.map((n) => [n, stats(`${dir}/${n}.png`)]);
+let bad = 0;
+for (const [n, s] of all) { console.log(`${n}.png: ${s.w}x${s.h}, ${s.ink} inked, ${s.colour} coloured pixels`); if (s.ink < 1000) bad++; }
+const keys = all.map(([, s]) => s.ink + ' ' + s.colour);
+if (new Set(keys).size !== keys.length) { console.log('two pictures have the same statistics'); bad++; }
+const by = Object.fromEntries(all);
+if (!(by.sdg1.colour < by.sdg2.colour)) { console.log('SDG(2) adds no coloured (blue) edges'); bad++; }
+if (!(by.fill1.ink < by.mesh.ink)) { console.log('fill1 is not a part of the mesh'); bad++; }
+process.exit(bad ? 1 : 0);
+JS
+
+echo "$failures failure(s)"
+[ $failures -eq 0 ]
