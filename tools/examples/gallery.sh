@@ -11,7 +11,7 @@ build="${1:-build}" out="${2:-out/gallery}"
 shift $(( $# < 2 ? $# : 2 ))
 names=("$@")
 [ ${#names[@]} -gt 0 ] || mapfile -t names < <(awk -F'\t' '!/^#/ {print $1}' tools/examples/examples.tsv)
-cmake --build "$build" --target sdg sdg_sample sdg_check_example sdg_afsr >/dev/null
+[ ! -f "$build/CMakeCache.txt" ] || cmake --build "$build" --target sdg sdg_sample sdg_check_example sdg_afsr >/dev/null
 summary() {  # the check's line without the verdict word and the name
   sed -E 's/^(CERTIFIED|FAILED) +[^:]+: //; s/ \([0-9]+ points, [0-9.]+ s\)$//' <<<"$1"
 }
