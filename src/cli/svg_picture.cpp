@@ -114,11 +114,9 @@ void draw_strokes(std::ostringstream& svg, const StageScene& scene, const Camera
   }
 }
 
-void draw_points(std::ostringstream& svg, const StageScene& scene, const Camera& camera, double radius,
-                 const std::vector<bool>* only) {
+void draw_points(std::ostringstream& svg, const StageScene& scene, const Camera& camera, double radius) {
   svg << "<g fill='#303030'>\n";
   for (std::size_t i = 0; i < scene.points.size(); ++i) {
-    if (only && !(*only)[i]) continue;
     const Projected p = camera(scene.points[i]);
     svg << "<circle cx='" << num(p.x) << "' cy='" << num(p.y) << "' r='" << num(radius) << "' fill-opacity='"
         << num(0.4 + 0.6 * camera.nearness(p.depth)) << "'/>\n";
@@ -126,20 +124,16 @@ void draw_points(std::ostringstream& svg, const StageScene& scene, const Camera&
   svg << "</g>\n";
 }
 
+// The shaded faces, their border edges and the points in no face, all in one
+// painter's order (far first), so that the far side's borders stay hidden.
 void draw_mesh(std::ostringstream& svg, const StageScene& scene, const Camera& camera, std::size_t count) {
   const auto& f = scene.faces;
   count = std::min(count, f.size());
-  std::vector<std::array<std::size_t, 3>> faces(f.begin(), f.begin() + long(count));
-  std::vector<std::pair<double, std::size_t>> order;
-  for (std::size_t i = 0; i < faces.size(); ++i) {
-    double depth = 0;
-    for (std::size_t v : faces[i]) depth += camera(scene.points[v]).depth;
-    order.push_back({depth / 3, i});
-  }
-  std::sort(order.begin(), order.end());
+  const std::vector<std::array<std::size_t, 3>> faces(f.begin(), f.begin() + long(count));
+  std::vector<std::pair<double, std::string>> items;
   const double light[3] = {0.35, 0.45, 0.82};  // in camera space (right, up, towards)
-  for (const auto& [depth, i] : order) {
-    const auto& p0 = scene.points[faces[i][0]], &p1 = scene.points[faces[i][1]], &p2 = scene.points[faces[i][2]];
+  for (const auto& t : faces) {
+    const auto &p0 = scene.points[t[0]], &p1 = scene.points[t[1]], &p2 = scene.points[t[2]];
     const double u[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]}, v[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
     const std::array<double, 3> n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
     const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
@@ -152,17 +146,34 @@ void draw_mesh(std::ostringstream& svg, const StageScene& scene, const Camera& c
     char fill[16];
     std::snprintf(fill, sizeof fill, "#%02x%02x%02x", int(120 + 120 * shade), int(135 + 115 * shade),
                   int(160 + 95 * shade));
-    svg << "<polygon points='";
-    for (std::size_t v : faces[i]) {
-      const Projected p = camera(scene.points[v]);
-      svg << num(p.x) << ',' << num(p.y) << ' ';
+    std::string item = "<polygon points='";
+    double depth = 0;
+    for (std::size_t i : t) {
+      const Projected p = camera(scene.points[i]);
+      item += num(p.x) + ',' + num(p.y) + ' ';
+      depth += p.depth / 3;
     }
-    svg << "' fill='" << fill << "' stroke='#46505a' stroke-width='0.4' stroke-opacity='0.5'/>\n";
+    items.push_back({depth, item + "' fill='" + fill + "' stroke='#46505a' stroke-width='0.4' stroke-opacity='0.5'/>"});
   }
-  std::vector<Stroke> strokes;
-  for (const auto& e : border_edges(faces)) strokes.push_back({e[0], e[1], kBorderColour, 2.2, false});
-  for (const auto& e : border_edges(faces, true)) strokes.push_back({e[0], e[1], "#d000d0", 2.2, false});
-  draw_strokes(svg, scene, camera, std::move(strokes));
+  auto edge_item = [&](const std::array<std::size_t, 2>& e, const char* colour) {
+    const Projected p = camera(scene.points[e[0]]), q = camera(scene.points[e[1]]);
+    // A little nearer than the faces at the edge, so that it lies on top of them.
+    const double depth = (p.depth + q.depth) / 2 + 1e-9 * (camera.dmax - camera.dmin);
+    items.push_back({depth, "<line x1='" + num(p.x) + "' y1='" + num(p.y) + "' x2='" + num(q.x) + "' y2='" + num(q.y) +
+                                "' stroke='" + colour + "' stroke-width='2.2' stroke-linecap='round'/>"});
+  };
+  for (const auto& e : border_edges(faces)) edge_item(e, kBorderColour);
+  for (const auto& e : border_edges(faces, true)) edge_item(e, "#d000d0");
+  std::vector<bool> used(scene.points.size(), false);
+  for (const auto& t : faces)
+    for (std::size_t v : t) used[v] = true;
+  for (std::size_t i = 0; i < used.size(); ++i)
+    if (!used[i]) {
+      const Projected p = camera(scene.points[i]);
+      items.push_back({p.depth, "<circle cx='" + num(p.x) + "' cy='" + num(p.y) + "' r='1.4' fill='#303030'/>"});
+    }
+  std::stable_sort(items.begin(), items.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [depth, item] : items) svg << item << '\n';
 }
 
 struct LegendLine {
@@ -184,7 +195,7 @@ std::string stage_picture_svg(const StageScene& scene, const PictureRequest& req
   std::vector<LegendLine> legend;
   std::string counts;
   if (k == 0) {
-    draw_points(svg, scene, camera, 1.8, nullptr);
+    draw_points(svg, scene, camera, 1.8);
     legend.push_back({"#303030", "point", false, true});
     counts = std::to_string(scene.points.size()) + " points";
   } else if (k <= 6) {
@@ -201,8 +212,8 @@ std::string stage_picture_svg(const StageScene& scene, const PictureRequest& req
       strokes.push_back({e.a, e.b, colour, fresh && k > 1 ? 1.7 : 1.0, false});
     }
     const auto deleted = deleted_edges(scene, k);
-    for (const SceneEdge& e : deleted) strokes.push_back({e.a, e.b, kDeletedColour, 1.4, true});
-    draw_points(svg, scene, camera, 1.1, nullptr);
+    for (const SceneEdge& e : deleted) strokes.push_back({e.a, e.b, kDeletedColour, 2.6, true});
+    draw_points(svg, scene, camera, 1.1);
     draw_strokes(svg, scene, camera, std::move(strokes));
     static const char* names[] = {"", "SDG(1): EMST edge", "Step 2: leaf extension", "", "", "Step 5: path connection",
                                   "Step 6: associated edge", ""};
@@ -217,11 +228,6 @@ std::string stage_picture_svg(const StageScene& scene, const PictureRequest& req
     draw_mesh(svg, scene, camera, request.faces);
     const std::size_t shown = std::min(request.faces, scene.faces.size());
     std::vector<std::array<std::size_t, 3>> faces(scene.faces.begin(), scene.faces.begin() + long(shown));
-    std::vector<bool> used(scene.points.size(), false);
-    for (const auto& f : faces)
-      for (std::size_t v : f) used[v] = true;
-    for (std::size_t v = 0; v < used.size(); ++v) used[v] = !used[v];
-    draw_points(svg, scene, camera, 1.4, &used);  // points in no face yet
     legend.push_back({"#b4c3d7", "face (shaded)", false, false, true});
     legend.push_back({kBorderColour, "border edge (one face)"});
     if (!border_edges(faces, true).empty()) legend.push_back({"#d000d0", "edge of 3 or more faces"});

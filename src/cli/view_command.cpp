@@ -71,21 +71,31 @@ nlohmann::json scene_data(const StageScene& scene) {
   return data;
 }
 
+// At most this many characters of a story go into the page (the file stays small).
+constexpr std::size_t kStoryChars = 1200;
+
+std::string brief(std::string text) {
+  if (text.size() <= kStoryChars) return text;
+  std::size_t cut = text.rfind('\n', kStoryChars);
+  if (cut == std::string::npos) cut = kStoryChars;
+  return text.substr(0, cut) + "\n… (sdg explain tells the whole story)\n";
+}
+
 // The texts of `sdg explain` for every point, every edge of a stage and every face.
 nlohmann::json explanations(const StageScene& scene, const TraceIndex& index) {
   nlohmann::json out = {{"point", nlohmann::json::object()}, {"edge", nlohmann::json::object()},
                         {"face", nlohmann::json::object()}};
   for (std::size_t p = 0; p < scene.points.size(); ++p)
-    out["point"][std::to_string(p)] = story_text(point_story(index, p, &scene.points));
+    out["point"][std::to_string(p)] = brief(story_text(point_story(index, p, &scene.points)));
   std::set<Edge> edges;
   for (const auto& stage : scene.stages)
     for (const SceneEdge& e : stage) edges.insert({e.a, e.b});
   for (const Edge& e : edges)
-    out["edge"][std::to_string(e.first) + " " + std::to_string(e.second)] = story_text(edge_story(index, e));
+    out["edge"][std::to_string(e.first) + " " + std::to_string(e.second)] = brief(story_text(edge_story(index, e)));
   for (const auto& f : scene.faces) {
     const Triangle t = make_triangle(f[0], f[1], f[2]);
     out["face"][std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2])] =
-        story_text(face_story(index, t));
+        brief(story_text(face_story(index, t)));
   }
   return out;
 }
