@@ -3,6 +3,9 @@
 #  - explain on a hand-made set of two unit squares 9 apart: the EMST edge
 #    joining them is deleted in Step 4 by Rule 3 with |ab| = 9, and its
 #    numbers are those of the trace; a face and a point are told;
+#  - on two coplanar regular 12-gons of radius 1 with centres 3 apart (two
+#    rings): the edge between them is deleted by Rule 4, the centroid
+#    connection at 90° to both normals and 3 long, the rings 1 apart;
 #  - diff of sdg's mesh with itself renumbered (equal, status 0), with a
 #    face dropped and one added (status 1, both listed, with the trace's
 #    reasons), and with CGAL's Advancing Front mesh of the same points;
@@ -45,6 +48,13 @@ else
 fi
 "$sdg" explain "$work/squares.jsonl" --point 99 >/dev/null 2>"$work/err.txt"
 [ $? -eq 2 ] && ok "index out of range: status 2" || fail "index out of range: not status 2"
+
+# --- explain: Rule 4 on two rings ----------------------------------------------
+awk 'BEGIN { for (c = 0; c < 2; c++) for (i = 0; i < 12; i++) { a = 2 * 3.14159265358979 * i / 12
+             printf "%.6f %.6f 0\n", 3 * c + cos(a), sin(a) } }' >"$work/rings.xyz"
+"$sdg" explain "$work/rings.xyz" --edge 0 18 >"$work/rings.txt" || fail "explain on the rings"
+expect "Rule 4 with its numbers" "$work/rings.txt" \
+  "Step 4, Rule 4 \(Ring Clustering\): deleted edge 0–18; witness rings \(24 points\); the centroid connection makes 90° and 90° with the ring normals \(both > 60°, Definition 3\) and its length 3 exceeds the smallest ring distance 1$"
 
 # --- diff ---------------------------------------------------------------------
 "$sample" even-torus 2000 -o "$work/torus.xyz" >/dev/null
