@@ -17,3 +17,22 @@ set_tests_properties("cli: bad input and invariance" PROPERTIES LABELS cli)
 add_executable(sdg_check_example examples/check_example.cpp)
 target_link_libraries(sdg_check_example PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(sdg_check_example PROPERTIES OUTPUT_NAME sdg-check-example RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Rule ablation on the paper's figures (docs/spec/rules.md): Fig. 11 without
+# Rule 13, Fig. 12 without Rule 14 (end to end), two crossing triangles
+# without Rule 10 (Step 7 and the checker).
+add_test(NAME "ablation: Fig. 11 without Rule 13, Fig. 12 without Rule 14"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ablation/ablation_test.sh $<TARGET_FILE:sdg>
+                 ${PROJECT_SOURCE_DIR}/fixtures/ablation)
+set_tests_properties("ablation: Fig. 11 without Rule 13, Fig. 12 without Rule 14" PROPERTIES LABELS ablation)
+add_executable(sdg_ablation_tests ablation/rule10_intersection.test.cpp catch_main.cpp)
+target_link_libraries(sdg_ablation_tests PRIVATE sdg_verify Catch2::Catch2)
+catch_discover_tests(sdg_ablation_tests TEST_PREFIX "ablation: " PROPERTIES LABELS ablation)
+
+# The extension example (a user-defined maximum edge length rule) built
+# against the installed package; it must keep Fig. 11's hole open without Rule 13.
+add_test(NAME "install: extension example (maximum edge length rule) changes the result where it should"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extension/test.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/extension ${PROJECT_SOURCE_DIR}/fixtures/ablation/fig11_plane_with_hole.xyz)
+set_tests_properties("install: extension example (maximum edge length rule) changes the result where it should"
+                     PROPERTIES LABELS install)
