@@ -1,9 +1,11 @@
 // A full run of the algorithm on a point file for the commands that explain
 // or draw it (explain, render, view): the points, every stage and, when
-// asked, the trace. --param/--params/--brute as for `sdg reconstruct`.
+// asked, the trace. --param/--params/--brute/--disable/--enable as for
+// `sdg reconstruct`.
 #pragma once
 
 #include "cli/param_options.hpp"
+#include "cli/rule_options.hpp"
 
 #include "sdg/graph/trace.hpp"
 #include "sdg/io/point_set.hpp"
@@ -18,9 +20,11 @@ namespace sdg::cli {
 struct AlgorithmOptions {
   bool brute = false;
   ParamOptions params;
+  RuleOptions rules;
   void add_to(CLI::App& sub) {
     sub.add_flag("--brute", brute, "Run the literal brute-force form of every rule (when IN is a point file)");
     params.add_to(sub);
+    rules.add_to(sub);
   }
 };
 

@@ -1,4 +1,4 @@
-// `sdg view IN_OR_STAGES -o viewer.html [--trace T]`: one self-contained HTML
+// `sdg view IN_OR_STAGES -o viewer.html [--trace T] [--disable NAME]...`: one self-contained HTML
 // file (works from file://, no network) that steps through the point set,
 // SDG(1) .. SDG(6) and the triangle filling in insertion order, and explains
 // a clicked point, edge or face with the texts of `sdg explain`. The page is
@@ -6,7 +6,8 @@
 // (build/viewer/viewer_template.html; SDG_VIEWER_TEMPLATE overrides the path);
 // this command fills in the data. IN_OR_STAGES: a point file (reconstructed
 // here, with the trace) or a `--stages-dir` folder (with --trace for the
-// explanations).
+// explanations). The page names the rule set (--disable/--enable, recorded in
+// the trace's first line; docs/spec/rules.md).
 #include "cli/commands.hpp"
 #include "cli/explain_story.hpp"
 #include "cli/pipeline_run.hpp"
@@ -97,16 +98,22 @@ int run_view(const ViewOptions& o) {
                              "(tools/viewer, npm ci); rebuild with the npm registry reachable (see build/viewer/npm.log)");
   StageScene scene;
   std::unique_ptr<TraceIndex> index;
+  std::vector<TraceEvent> events;
   if (std::filesystem::is_directory(o.source)) {
     scene = scene_from_stages_dir(o.source);
-    if (!o.trace.empty()) index = std::make_unique<TraceIndex>(read_trace_file(o.trace));
+    if (!o.trace.empty()) events = read_trace_file(o.trace);
   } else {
     const PipelineRun run = run_on_input(o.source, o.algorithm, true);
     scene = scene_from_pipeline(run.points, run.result);
-    index = std::make_unique<TraceIndex>(trace_events(run.trace, run.points));
+    events = trace_events(run.trace, run.points);
   }
   nlohmann::json data = scene_data(scene);
   data["source"] = o.source;
+  // The rule set that produced the stages: the trace's first line (docs/spec/rules.md).
+  for (const TraceEvent& e : events)
+    if (e.step == 0 && e.rule == "rule_set") data["rules"] = e.note;
+  if (!std::filesystem::is_directory(o.source) || !o.trace.empty())
+    index = std::make_unique<TraceIndex>(std::move(events));
   if (index) data["explain"] = explanations(scene, *index);
   std::string json = data.dump();
   for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3) json.replace(at, 2, "<\\/");

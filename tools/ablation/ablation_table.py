@@ -29,7 +29,7 @@ def summary(cert, truth):
     """'ok' when valid with the true topology, else what differs."""
     topo = cert["topology"]
     comps = topo["per_component"]
-    genera = sorted(str(c["genus"]) if c["orientable"] else "-" for c in comps)
+    genera = sorted("-" if not c["orientable"] else "?" if c["genus"] is None else str(c["genus"]) for c in comps)
     parts = []
     if topo["components"] != truth["components"]:
         parts.append("%d objects" % topo["components"])
@@ -39,7 +39,8 @@ def summary(cert, truth):
         parts.append("genus " + ",".join(genera))
     for v in cert["violations"]:
         name = {"interpolation_missing_point": "points left out", "face_intersection": "intersections",
-                "non_manifold_edge": "non-manifold edges", "non_manifold_vertex": "non-manifold vertices"}.get(
+                "non_manifold_edge": "non-manifold edges", "non_manifold_vertex": "non-manifold vertices",
+                "thin_triangle": "thin triangles", "overlaying_face": "overlaying faces"}.get(
                     v["check"], v["check"].replace("_", " "))
         parts.append("%d %s" % (v["count"], name))
     return "ok" if not parts else ", ".join(parts)

@@ -2,7 +2,7 @@
 // pass through each other like chain links, far enough from each other's
 // vertices that no other rule objects. The default inserts the first (the
 // smaller angle) and refuses the second by the Triangle Intersection Rule,
-// with the first as witness; with Rule 10 disabled both are inserted and the
+// with the first as witness (and nothing else refuses anything); with Rule 10 disabled both are inserted and the
 // independent checker (`sdg verify`'s certify) reports their intersection —
 // the checker and the rule agree. On the pipeline's own graphs Rules 11 and 14
 // refuse such triangles first (the ablation table), hence a hand-made SDG(6).
@@ -19,8 +19,11 @@ using namespace sdg;
 namespace {
 
 struct Crossing {
-  // T1 in the plane z = 0, T2 in the plane x = 2: they meet along x = 2, z = 0, 1 <= y <= 2.
-  std::vector<Point3> points = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {2, 1, -2}, {2, 1, 2}, {2, 5, 0}};
+  // T1 = 0 1 2 in the plane z = 0, T2 = 3 4 5 in the plane x = 2: they meet along
+  // x = 2, z = 0, 0 <= y <= 2/3 (T1's edge 01 passes through T2, T2's edge 35
+  // through T1). No vertex projects into the other triangle closer than Rule
+  // 11 allows (T1's 0 and 1 are 3 away from T2's plane, at most 2 from its edges).
+  std::vector<Point3> points = {{-1, 0, 0}, {5, 0, 0}, {2, 3, 0}, {2, -1, -1}, {2, -1, 2}, {2, 4, 2}};
   PointSet set = make_point_set(points, "crossing");
   Params params;
 
@@ -57,13 +60,16 @@ TEST_CASE("Rule 10 refuses the second of two crossing triangles and without it s
   for (bool brute : {false, true}) {
     Trace trace(true);
     const Step7Result kept = crossing.fill(RuleSet(), brute, trace);
-    CHECK(kept.faces == std::vector<Face>{crossing.face(0, 1, 2)});
+    // T2 first: its pair at 5 encloses 31°, T1's smallest 45°.
+    CHECK(kept.faces == std::vector<Face>{crossing.face(3, 4, 5)});
     const auto refusal = std::find_if(trace.decisions().begin(), trace.decisions().end(),
                                       [](const Decision& d) { return d.rule == "rule10"; });
     REQUIRE(refusal != trace.decisions().end());
-    CHECK(canonical_face(refusal->candidate[0], refusal->candidate[1], refusal->candidate[2]) == crossing.face(3, 4, 5));
+    for (const Decision& d : trace.decisions())
+      if (d.step == 7 && !d.accepted) CHECK((d.rule == "rule10" || d.rule == "face_exists"));
+    CHECK(canonical_face(refusal->candidate[0], refusal->candidate[1], refusal->candidate[2]) == crossing.face(0, 1, 2));
     CHECK(refusal->witness_kind == "face");
-    CHECK(canonical_face(refusal->witness[0], refusal->witness[1], refusal->witness[2]) == crossing.face(0, 1, 2));
+    CHECK(canonical_face(refusal->witness[0], refusal->witness[1], refusal->witness[2]) == crossing.face(3, 4, 5));
     CHECK(intersection(crossing.certificate(kept.faces)) == nullptr);
 
     Trace ablated_trace;

@@ -58,7 +58,7 @@ TEST_CASE("Registry: the parameters an entry reads are those that name it in the
   }
 }
 
-TEST_CASE("RuleSet: disable and enable by name; what a step needs cannot be disabled", "[registry]") {
+TEST_CASE("RuleSet: disable and enable by name, and what a step needs cannot be disabled", "[registry]") {
   RuleSet rules;
   CHECK(rules.is_default());
   CHECK(rules.summary() == "all 14 rules and 5 definitions of the paper");

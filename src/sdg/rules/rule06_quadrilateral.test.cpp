@@ -4,7 +4,7 @@
 
 using namespace sdg;
 
-TEST_CASE("Rule 6: no edge at an end point closer than quadri_edge_anglemin; existing edges valid", "[rule06]") {
+TEST_CASE("Rule 6: no edge at an end point closer than quadri_edge_anglemin, existing edges valid", "[rule06]") {
   Params params;
   params.quadri_edge_anglemin = 45;  // a rational cos² for an exact boundary test
   const Rule06 rule(params);
