@@ -69,7 +69,12 @@ TraceIndex::TraceIndex(std::vector<TraceEvent> events) : events_(std::move(event
       }
     }
     stages_.push_back(current);
+    std::map<std::size_t, std::size_t> degree;
+    for (const Edge& e : current) ++degree[e.first], ++degree[e.second];
+    degrees_.push_back(std::move(degree));
   }
+  for (const auto& [t, i] : inserted_)
+    for (std::size_t v : t) faces_at_[v].push_back(t);
   for (std::size_t i = 0; i < events_.size(); ++i) {
     const TraceEvent& e = events_[i];
     for (std::size_t v : e.candidate) max_index_ = std::max(max_index_, v);
@@ -99,6 +104,15 @@ std::vector<std::size_t> TraceIndex::events_of_triangle(const Triangle& t) const
 std::vector<std::size_t> TraceIndex::events_with_witness_edge(const Edge& e) const {
   const auto it = by_witness_edge_.find(e);
   return it == by_witness_edge_.end() ? std::vector<std::size_t>{} : it->second;
+}
+std::size_t TraceIndex::degree(int k, std::size_t p) const {
+  const auto& d = degrees_.at(k - 1);
+  const auto it = d.find(p);
+  return it == d.end() ? 0 : it->second;
+}
+std::vector<Triangle> TraceIndex::inserted_faces_at(std::size_t p) const {
+  const auto it = faces_at_.find(p);
+  return it == faces_at_.end() ? std::vector<Triangle>{} : it->second;
 }
 std::vector<std::size_t> TraceIndex::step7_events_at_edge(const Edge& e) const {
   const auto it = by_triangle_edge_.find(e);
@@ -293,15 +307,10 @@ double def5_sum_degrees(const std::vector<std::array<double, 3>>& points, std::s
 
 nlohmann::json point_story(const TraceIndex& index, std::size_t p, const std::vector<std::array<double, 3>>* points) {
   nlohmann::json story = {{"kind", "point"}, {"point", p}};
-  std::size_t emst = 0;
-  for (const Edge& e : index.stage_edges(1)) emst += (e.first == p) + (e.second == p);
+  const std::size_t emst = index.degree(1, p);
   story["emst_degree"] = emst;
   story["leaf"] = emst == 1;
-  for (int k = 1; k <= 7; ++k) {
-    std::size_t d = 0;
-    for (const Edge& e : index.stage_edges(k)) d += (e.first == p) + (e.second == p);
-    story["degree"][k == 7 ? "after_step7" : "SDG(" + std::to_string(k) + ")"] = d;
-  }
+  for (int k = 1; k <= 7; ++k) story["degree"][k == 7 ? "after_step7" : "SDG(" + std::to_string(k) + ")"] = index.degree(k, p);
   const auto& events = index.events();
   story["events"] = nlohmann::json::array();
   for (std::size_t i : index.events_of_point(p)) {
@@ -315,14 +324,12 @@ nlohmann::json point_story(const TraceIndex& index, std::size_t p, const std::ve
     if (std::count(events[i].candidate.begin(), events[i].candidate.end(), p)) story["rings"].push_back(events[i].candidate);
   for (std::size_t i : index.paths())
     if (std::count(events[i].candidate.begin(), events[i].candidate.end(), p)) story["paths"].push_back(events[i].candidate);
-  std::vector<Triangle> faces;
+  const std::vector<Triangle> faces = index.inserted_faces_at(p);
   story["faces"] = nlohmann::json::array();
-  for (const auto& [t, i] : index.inserted_faces())
-    if (std::count(t.begin(), t.end(), p)) {
-      faces.push_back(t);
-      story["faces"].push_back({{"face", t}, {"number", events[i].values.value("face", -1.0)},
-                                {"rank", events[i].values.value("rank", -1.0)}});
-    }
+  for (const Triangle& t : faces) {
+    const TraceEvent& e = events[index.inserted_faces().at(t)];
+    story["faces"].push_back({{"face", t}, {"number", e.values.value("face", -1.0)}, {"rank", e.values.value("rank", -1.0)}});
+  }
   if (points && p < points->size())
     story["def5_sum_degrees"] = def5_sum_degrees(*points, p, faces);
   std::string summary = "EMST degree " + std::to_string(emst) + (emst == 1 ? " (a leaf)" : "") + "; " +

@@ -36,6 +36,9 @@ class TraceIndex {
   const std::set<Edge>& stage_edges(int k) const { return stages_.at(k - 1); }
   // The faces Step 7 inserted, with the event that inserted each.
   const std::map<Triangle, std::size_t>& inserted_faces() const { return inserted_; }
+  // The degree of p in stage k (as stage_edges) and the inserted faces at p.
+  std::size_t degree(int k, std::size_t p) const;
+  std::vector<Triangle> inserted_faces_at(std::size_t p) const;
   std::vector<std::size_t> events_of_edge(const Edge& e) const;       // candidate == e
   std::vector<std::size_t> events_of_triangle(const Triangle& t) const;  // Step 7 pairs of t
   std::vector<std::size_t> events_with_witness_edge(const Edge& e) const;
@@ -49,6 +52,8 @@ class TraceIndex {
   std::vector<TraceEvent> events_;
   std::vector<std::set<Edge>> stages_;
   std::map<Triangle, std::size_t> inserted_;
+  std::vector<std::map<std::size_t, std::size_t>> degrees_;     // per stage: point -> degree
+  std::map<std::size_t, std::vector<Triangle>> faces_at_;
   std::map<Edge, std::vector<std::size_t>> by_edge_, by_witness_edge_;
   std::map<Triangle, std::vector<std::size_t>> by_triangle_;
   std::map<Edge, std::vector<std::size_t>> by_triangle_edge_;
