@@ -24,7 +24,7 @@ struct Params {
   Rational ring_classifier_percentagemax{20};     // calibrated
   Rational path_classifier_anglemin{170};         // paper
   // Step 4: Rules 3, 4, Definition 3
-  Rational clustering_factormax{2};               // calibrated
+  Rational clustering_factormax{3};               // calibrated
   Rational almost_perpendicular_classifier_anglemin{60};  // paper
   // Step 5: Rule 5
   Rational path_conn_factormax{2};                // calibrated
