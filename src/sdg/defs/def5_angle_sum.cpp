@@ -2,9 +2,11 @@
 
 #include <CGAL/CORE_Expr.h>
 #include <CGAL/Interval_nt.h>
+#include <CGAL/mpq_class.h>
 #include <mpfr.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace sdg {
@@ -56,6 +58,44 @@ int mpfr_sign(const std::vector<const ExactAngle*>& a, const std::vector<const E
   return s;
 }
 
+using Interval = CGAL::Interval_nt<true>;
+
+// A certified enclosure of cos y for a double y in [0, π + 2^-50], in interval
+// arithmetic (docs/spec/def5.md): cos y = −sin x with x = y − π/2, |x| < 1.6, and
+// sin x = x·Σ_{k<=10} (−x²)^k/(2k+1)! (Horner, outward rounding) plus the
+// alternating series' remainder, at most |x|^23/23! < 2·10^-18 < 10^-17.
+Interval cos_enclosure(double y) {
+  const Interval half_pi = Interval(3.141592653589793, 3.1415926535897936) / 2;  // π's double neighbours
+  const Interval x = Interval(y) - half_pi, x2 = CGAL::square(x);
+  Interval s(1);
+  for (int k = 10; k >= 1; --k) s = Interval(1) - x2 * s / double((2 * k) * (2 * k + 1));
+  return -(x * s + Interval(-1e-17, 1e-17));
+}
+
+// The first enclosure of an angle, in doubles: cos ∈ c = d/√N (intervals),
+// candidate end points from the C library's acos moved outward by δ, and each
+// candidate certified through cos_enclosure (cos is decreasing on [0, π]:
+// lo <= acos(c.sup) iff cos(lo) >= c.sup; hi >= acos(c.inf) iff cos(hi) <= c.inf).
+// The library's accuracy is never trusted; false when no δ certifies both ends.
+bool enclose_angle_in_doubles(const ExactAngle& a, double& lo, double& hi) {
+  constexpr double kPiUp = 3.1415926535897936;  // the double just above π
+  const Interval c = Interval(CGAL::to_interval(a.dot)) / CGAL::sqrt(Interval(CGAL::to_interval(a.norms)));
+  const double c_hi = std::min(c.sup(), 1.0), c_lo = std::max(c.inf(), -1.0);
+  bool lo_ok = false, hi_ok = false;
+  for (const double delta : {0x1p-46, 0x1p-38, 0x1p-28}) {
+    if (!lo_ok) {
+      lo = std::acos(c_hi) - delta;
+      lo_ok = lo <= 0 ? (lo = 0, true) : cos_enclosure(lo).inf() >= c_hi;
+    }
+    if (!hi_ok) {
+      hi = std::acos(c_lo) + delta;
+      hi_ok = hi >= kPiUp ? (hi = kPiUp, true) : cos_enclosure(hi).sup() <= c_lo;
+    }
+    if (lo_ok && hi_ok) return true;
+  }
+  return false;
+}
+
 CORE::Expr expr(const Rational& q) { return CORE::Expr(CORE::BigRat(q.get_mpq_t())); }
 
 // Sign of Im(Π_A z · Π_B conj z), z = d + i·sqrt(N − d²).
@@ -87,6 +127,7 @@ ExactAngle make_exact_angle(const Rational& d, const Rational& norms) {
   a.norms = norms;
   a.key = a.dot * a.dot / a.norms;
   if (sgn(a.dot) < 0) a.key = -a.key;
+  if (enclose_angle_in_doubles(a, a.lo, a.hi)) return a;
   mpfr_t lo, hi;
   mpfr_inits2(64, lo, hi, static_cast<mpfr_ptr>(nullptr));
   enclose_angle(a, 64, lo, hi);

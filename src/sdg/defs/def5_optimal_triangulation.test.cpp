@@ -3,6 +3,7 @@
 #include "sdg/testing/random_points.hpp"
 
 #include <catch2/catch.hpp>
+#include <mpfr.h>
 
 #include <cmath>
 #include <map>
@@ -191,4 +192,28 @@ TEST_CASE("Definition 5: sums of angles compare exactly, ties included", "[def5]
   CHECK(compare_angle_sums({&a45_plus}, {&half, &third}) == CGAL::LARGER);
   CHECK(compare_angle_sums({&a90}, {&a45}) == CGAL::LARGER);
   CHECK(compare_angle_sums({}, {}) == CGAL::EQUAL);
+}
+
+TEST_CASE("Definition 5: the double enclosure of an angle contains it (MPFR at 256 bits)", "[def5]") {
+  // Angles near 0, near 180° (flat fans), right and generic, with large and small vectors.
+  const std::vector<std::pair<Vector3, Vector3>> cases = {
+      {{1, 0, 0}, {1, Rational(1, 1000000000), 0}},  {{1, 0, 0}, {-1, Rational(1, 1000000000), 0}},
+      {{1, 0, 0}, {-1, Rational(1, 1000), 0}},       {{1, 0, 0}, {0, 1, 0}},
+      {{1, 0, 0}, {-1, 0, 0}},                       {{1, 0, 0}, {3, 0, 0}},
+      {{3, 1, 2}, {-1, 5, Rational(1, 3)}},           {{Rational(7, 10), 2, 9}, {1000000, -3, 2}},
+      {{1, 2, 3}, {-1, -2, Rational(-2999999, 1000000)}}};
+  for (const auto& [u, v] : cases) {
+    const ExactAngle a = make_exact_angle(u, v);
+    mpfr_t c, t;
+    mpfr_inits2(256, c, t, static_cast<mpfr_ptr>(nullptr));
+    mpfr_set_q(c, Rational(a.dot * a.dot / a.norms).get_mpq_t(), MPFR_RNDN);
+    mpfr_sqrt(c, c, MPFR_RNDN);
+    if (sgn(a.dot) < 0) mpfr_neg(c, c, MPFR_RNDN);
+    mpfr_acos(t, c, MPFR_RNDN);
+    CHECK(a.lo <= a.hi);
+    CHECK(mpfr_cmp_d(t, a.lo) >= 0);
+    CHECK(mpfr_cmp_d(t, a.hi) <= 0);
+    CHECK(a.hi - a.lo < 1e-6);
+    mpfr_clears(c, t, static_cast<mpfr_ptr>(nullptr));
+  }
 }
