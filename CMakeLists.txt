@@ -23,6 +23,7 @@ set(SDG_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of re
 
 # All dependencies are Debian packages (see tools/setup).
 find_package(CGAL 5.5 REQUIRED)
+find_package(TBB REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -23,6 +23,7 @@ file(WRITE ${PROJECT_BINARY_DIR}/sdgConfig.cmake.in [=[
 include(CMakeFindDependencyMacro)
 find_dependency(CGAL 5.5)
 find_dependency(Boost 1.74 COMPONENTS graph)
+find_dependency(TBB)
 find_dependency(nlohmann_json 3)
 include("${CMAKE_CURRENT_LIST_DIR}/sdgTargets.cmake")
 ]=])

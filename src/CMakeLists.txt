@@ -9,7 +9,7 @@ add_library(sdg_core STATIC ${SDG_CORE_SOURCES})
 target_include_directories(sdg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sdg_core PRIVATE -Wall -Wextra)
 target_link_libraries(sdg_core
-  PUBLIC ${GMPXX_LIBRARY} CGAL::CGAL Boost::graph
+  PUBLIC ${GMPXX_LIBRARY} CGAL::CGAL Boost::graph TBB::tbb
   PRIVATE ${MPFR_LIBRARY} nlohmann_json::nlohmann_json)
 
 # The command line tool, built as build/sdg.

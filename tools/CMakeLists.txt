@@ -12,3 +12,8 @@ set_target_properties(sdg_bench_step1 PROPERTIES OUTPUT_NAME sdg-bench-step1 RUN
 add_test(NAME "cli: bad input and invariance" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
 set_tests_properties("cli: bad input and invariance" PROPERTIES LABELS cli)
+
+# The output is the same on 1 and 2 threads and between runs (issue 10).
+add_test(NAME "threads: identical output on 1 and 2 threads and between runs"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
+set_tests_properties("threads: identical output on 1 and 2 threads and between runs" PROPERTIES LABELS cli TIMEOUT 120)

@@ -1,5 +1,5 @@
 // `sdg reconstruct IN -o OUT [--upto K] [--stages-dir DIR] [--trace FILE]
-//  [--report FILE.json] [--param k=v]... [--params FILE] [--brute]`
+//  [--report FILE.json] [--param k=v]... [--params FILE] [--brute] [--threads N]`
 // With stage 7 computed, OUT is the mesh (.off/.ply/.obj), faces oriented
 // consistently per orientable component (steps/step7_mesh_topology.hpp).
 #include "cli/commands.hpp"
@@ -17,9 +17,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 namespace sdg::cli {
 namespace {
@@ -28,6 +30,7 @@ struct ReconstructOptions {
   std::string input, output, stages_dir, trace, report;
   int upto = kFinalStage;
   bool brute = false;
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   ParamOptions params;
 };
 
@@ -38,7 +41,7 @@ int run_reconstruct(const ReconstructOptions& o) {
   if (points.duplicates_merged > 0)
     std::cerr << "sdg: warning: " << points.duplicates_merged << " exact duplicate point(s) merged\n";
   Trace trace(!o.trace.empty());
-  const Context context{points, params, o.brute};
+  const Context context{points, params, o.brute, o.threads};
   // A progress line on stderr (stage and percentage), only when stderr is a terminal.
   Progress progress;
   if (isatty(STDERR_FILENO))
@@ -126,6 +129,10 @@ Runner add_reconstruct_command(CLI::App& app) {
   sub->add_option("--trace", o->trace, "Write every decision as JSON Lines");
   sub->add_option("--report", o->report, "Write the summary as JSON");
   sub->add_flag("--brute", o->brute, "Use the literal brute-force form of every rule");
+  sub->add_option("--threads", o->threads,
+                  "Threads for the parallel candidate evaluations (default: the hardware's concurrency); "
+                  "the output is identical for every value")
+      ->check(CLI::Range(1u, 1024u));
   o->params.add_to(*sub);
   return [o] { return run_reconstruct(*o); };
 }

@@ -1,5 +1,7 @@
 #include "sdg/defs/def5_optimal_triangulation.hpp"
 
+#include "sdg/exact/interval.hpp"
+
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
@@ -78,11 +80,17 @@ void TriangulationAroundPoint::set_kept(const std::vector<EdgeKey>& kept) {
   optimum_known_ = false;
   admissible_.clear();
   const Point3& p = points_[p_];
+  // Non-degeneracy: the interval cross product decides it unless it straddles 0.
+  const IntervalVector3 ip = interval_of(p);
+  std::vector<IntervalVector3> offsets(d);
+  for (std::size_t i = 0; i < d; ++i) offsets[i] = interval_of(points_[neighbours_[i]]) - ip;
   for (int i = 0; i < int(d); ++i)
     for (int j = i + 1; j < int(d); ++j) {
       if (degree[std::size_t(i)] >= 2 || degree[std::size_t(j)] >= 2) continue;
       if (std::binary_search(kept_.begin(), kept_.end(), std::pair<int, int>{i, j})) continue;
-      if (is_zero(cross(points_[neighbours_[std::size_t(i)]] - p, points_[neighbours_[std::size_t(j)]] - p))) continue;
+      if (!certainly_nonzero(cross(offsets[std::size_t(i)], offsets[std::size_t(j)])) &&
+          is_zero(cross(points_[neighbours_[std::size_t(i)]] - p, points_[neighbours_[std::size_t(j)]] - p)))
+        continue;
       const Face f = canonical_face(p_, neighbours_[std::size_t(i)], neighbours_[std::size_t(j)]);
       bool ok = true;
       for (const auto& [a, b] : kept_)

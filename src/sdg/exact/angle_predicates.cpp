@@ -1,7 +1,11 @@
 // Certified angle predicates; see angle_predicates.hpp for the mathematics.
 #include "sdg/exact/angle_predicates.hpp"
 
+#include "sdg/exact/interval.hpp"
+
 #include <mpfr.h>
+
+#include <optional>
 
 #include <stdexcept>
 #include <string>
@@ -88,6 +92,10 @@ AngleThreshold::AngleThreshold(const Rational& degrees) : degrees_(degrees) {
   cos_sign_ = degrees_ < 90 ? 1 : (degrees_ == 90 ? 0 : -1);
   rational_cos_squared_ = rational_cos_squared_of(degrees_, cos_squared_);
   if (!rational_cos_squared_) first_bounds_.reset(enclose_cos_squared(degrees_, kFirstPrecision));
+  const Interval lo = interval_of(rational_cos_squared_ ? cos_squared_ : first_bounds_->lo);
+  const Interval hi = interval_of(rational_cos_squared_ ? cos_squared_ : first_bounds_->hi);
+  cos_squared_lo_ = lo.inf();
+  cos_squared_hi_ = hi.sup();
 }
 
 AngleThreshold::~AngleThreshold() = default;
@@ -97,6 +105,8 @@ AngleThreshold::AngleThreshold(const AngleThreshold& other)
       cos_sign_(other.cos_sign_),
       rational_cos_squared_(other.rational_cos_squared_),
       cos_squared_(other.cos_squared_),
+      cos_squared_lo_(other.cos_squared_lo_),
+      cos_squared_hi_(other.cos_squared_hi_),
       first_bounds_(other.first_bounds_ ? new Bounds(*other.first_bounds_) : nullptr) {}
 
 AngleThreshold& AngleThreshold::operator=(const AngleThreshold& other) {
@@ -106,6 +116,8 @@ AngleThreshold& AngleThreshold::operator=(const AngleThreshold& other) {
     std::swap(cos_sign_, copy.cos_sign_);
     std::swap(rational_cos_squared_, copy.rational_cos_squared_);
     std::swap(cos_squared_, copy.cos_squared_);
+    std::swap(cos_squared_lo_, copy.cos_squared_lo_);
+    std::swap(cos_squared_hi_, copy.cos_squared_hi_);
     std::swap(first_bounds_, copy.first_bounds_);
   }
   return *this;
@@ -124,8 +136,35 @@ Comparison AngleThreshold::compare_with_cos_squared(const Rational& r) const {
   throw std::logic_error("angle comparison undecided at 2^24 bits (threshold " + degrees_.get_str() + ")");
 }
 
+namespace {
+
+// Sign of an interval when certain, else kUnknown.
+constexpr int kUnknown = 2;
+int certain_sign(const Interval& x) { return x.inf() > 0 ? 1 : (x.sup() < 0 ? -1 : (x.inf() == 0 && x.sup() == 0 ? 0 : kUnknown)); }
+
+// The filter of compare_angle: the same decision on enclosures of u and v;
+// nullopt when the intervals do not decide it.
+std::optional<Comparison> filtered_compare_angle(const IntervalVector3& u, const IntervalVector3& v,
+                                                 const AngleThreshold& theta) {
+  const Interval d = dot(u, v);
+  const int sd = certain_sign(d);
+  if (sd == kUnknown) return std::nullopt;
+  const int sc = theta.cos_sign();
+  if (sd != sc) return reversed(from_sign(sd - sc));
+  if (sd == 0) return CGAL::EQUAL;
+  const Interval r = CGAL::square(d) / (dot(u, u) * dot(v, v));
+  Comparison squares;
+  if (r.sup() < theta.cos_squared_lo()) squares = CGAL::SMALLER;
+  else if (r.inf() > theta.cos_squared_hi()) squares = CGAL::LARGER;
+  else return std::nullopt;
+  return reversed(sd > 0 ? squares : reversed(squares));
+}
+
+}  // namespace
+
 // cos(angle(u, v)) = d / sqrt(n) compared with cos θ; the angle compares the other way.
 Comparison compare_angle(const Vector3& u, const Vector3& v, const AngleThreshold& theta) {
+  if (const auto filtered = filtered_compare_angle(interval_of(u), interval_of(v), theta)) return *filtered;
   const Rational d = dot(u, v);
   const int sd = sgn(d);
   const int sc = theta.cos_sign();
@@ -142,7 +181,25 @@ Comparison compare_angle(const Vector3& u, const Vector3& v, const AngleThreshol
   return reversed(cos_cmp);
 }
 
+Comparison compare_angle_at(const Point3& p, const Point3& a, const Point3& b, const AngleThreshold& theta) {
+  const IntervalVector3 ip = interval_of(p);
+  if (const auto filtered = filtered_compare_angle(interval_of(a) - ip, interval_of(b) - ip, theta)) return *filtered;
+  return compare_angle(a - p, b - p, theta);
+}
+
 Comparison compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u2, const Vector3& v2) {
+  {  // the filter: the same decision in intervals
+    const IntervalVector3 iu1 = interval_of(u1), iv1 = interval_of(v1), iu2 = interval_of(u2), iv2 = interval_of(v2);
+    const Interval d1 = dot(iu1, iv1), d2 = dot(iu2, iv2);
+    const int s1 = certain_sign(d1), s2 = certain_sign(d2);
+    if (s1 != kUnknown && s2 != kUnknown) {
+      if (s1 != s2) return reversed(from_sign(s1 - s2));
+      if (s1 == 0) return CGAL::EQUAL;
+      const int s = certain_sign(CGAL::square(d1) * dot(iu2, iu2) * dot(iv2, iv2) -
+                                 CGAL::square(d2) * dot(iu1, iu1) * dot(iv1, iv1));
+      if (s == 1 || s == -1) return reversed(s1 > 0 ? from_sign(s) : reversed(from_sign(s)));
+    }
+  }
   const Rational d1 = dot(u1, v1), d2 = dot(u2, v2);
   const int s1 = sgn(d1), s2 = sgn(d2);
   Comparison cos_cmp;  // cos(angle1) vs cos(angle2)
@@ -161,6 +218,11 @@ Comparison compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u
 
 Comparison compare_dihedral_angle(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                                   const AngleThreshold& theta) {
+  {
+    const IntervalVector3 ia = interval_of(a), iab = interval_of(b) - ia;
+    if (const auto filtered = filtered_compare_angle(cross(iab, interval_of(c) - ia), cross(iab, interval_of(d) - ia), theta))
+      return *filtered;
+  }
   const Vector3 ab = b - a;
   return compare_angle(cross(ab, c - a), cross(ab, d - a), theta);
 }

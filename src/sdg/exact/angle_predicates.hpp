@@ -41,17 +41,30 @@ class AngleThreshold {
 
   // Compare the rational r with cos²θ.
   Comparison compare_with_cos_squared(const Rational& r) const;
+  // A certified double enclosure of cos²θ (the interval filters).
+  double cos_squared_lo() const { return cos_squared_lo_; }
+  double cos_squared_hi() const { return cos_squared_hi_; }
 
  private:
   Rational degrees_;
   int cos_sign_ = 0;
   bool rational_cos_squared_ = false;
   Rational cos_squared_;  // valid when rational_cos_squared_
+  double cos_squared_lo_ = 0, cos_squared_hi_ = 1;
   std::unique_ptr<Bounds> first_bounds_;
 };
 
+// Each comparison below first runs an interval filter (sdg/exact/interval.hpp) on
+// the same formula and returns its answer when the intervals decide it; the
+// exact rational computation runs only when they do not (docs/spec/exact.md).
+
 // angle(u, v) compared with θ. Precondition: u and v are non-zero.
 Comparison compare_angle(const Vector3& u, const Vector3& v, const AngleThreshold& theta);
+
+// The angle at p between a − p and b − p compared with θ (compare_angle, with
+// the filter run on the points, before any exact subtraction).
+// Precondition: a != p, b != p.
+Comparison compare_angle_at(const Point3& p, const Point3& a, const Point3& b, const AngleThreshold& theta);
 
 // angle(u1, v1) compared with angle(u2, v2). Precondition: all non-zero.
 Comparison compare_angles(const Vector3& u1, const Vector3& v1,

@@ -1,5 +1,7 @@
 #include "sdg/steps/step6_associated_edges.hpp"
 
+#include "sdg/parallel.hpp"
+
 #include "sdg/rules/feature_connection.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/rule02_thin_triangle.hpp"
@@ -144,12 +146,19 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
     overlay_index = rule01_index(points, graph, rule01);
   }
   const MidpointIndex partners(points, graph.edges());
+  // The nearest associated edge of every e reads only the fixed SDG(5) index:
+  // computed for all edges first (in parallel, one slot per edge), then used in order.
+  std::vector<std::optional<EdgeKey>> nearest(partners.edges.size());
+  for_each_index(context.threads, nearest.size(), [&](std::size_t k) {
+    nearest[k] = nearest_associated_edge(points, partners, partners.edges[k], search, context.brute);
+  });
 
-  for (const EdgeKey& e : partners.edges) {
+  for (std::size_t k = 0; k < partners.edges.size(); ++k) {
+    const EdgeKey& e = partners.edges[k];
     Decision d;
     d.step = 6;
     d.candidate = {e.first, e.second};
-    const auto e1 = nearest_associated_edge(points, partners, e, search, context.brute);
+    const std::optional<EdgeKey>& e1 = nearest[k];
     if (!e1) {
       d.rule = "rule07_search_space";
       d.note = "no almost parallel edge (Definition 4) without a common point in the search space of e";

@@ -1,6 +1,7 @@
 #include "sdg/steps/step7_fill_triangles.hpp"
 
 #include "sdg/defs/def5_optimal_triangulation.hpp"
+#include "sdg/exact/interval.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/rule02_thin_triangle.hpp"
 #include "sdg/rules/rule09_triangle_incidence.hpp"
@@ -13,6 +14,7 @@
 #include "sdg/spatial/point_kd_tree.hpp"
 #include "sdg/steps/step7_face_set.hpp"
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <queue>
@@ -22,27 +24,59 @@
 namespace sdg {
 namespace {
 
+// An edge pair at p, ordered by its key sign(d)·d²/N (larger key = smaller
+// angle). The queue compares certified interval enclosures of the keys and
+// computes the exact rational key (once per pair, kept in ExactKeys) only when
+// they overlap: the order is the exact one (docs/spec/step7.md).
 struct EdgePair {
-  Rational key;  // sign(d)·d²/N of the angle at p: larger key = smaller angle
+  Interval key;
+  std::size_t id;  // index into ExactKeys
   std::size_t p, a, b;
+};
+
+class ExactKeys {
+ public:
+  explicit ExactKeys(const std::vector<Point3>& points) : points_(points) {}
+  std::size_t add() {
+    keys_.emplace_back();
+    return keys_.size() - 1;
+  }
+  const Rational& key(const EdgePair& e) const {
+    auto& k = keys_[e.id];
+    if (!k) {
+      const Vector3 u = points_[e.a] - points_[e.p], v = points_[e.b] - points_[e.p];
+      const Rational d = dot(u, v);
+      k = std::make_unique<Rational>(d * d / (squared_length(u) * squared_length(v)));
+      if (sgn(d) < 0) *k = -*k;
+    }
+    return *k;
+  }
+
+ private:
+  const std::vector<Point3>& points_;
+  mutable std::deque<std::unique_ptr<Rational>> keys_;
 };
 
 // The priority queue's "less": lower priority = larger angle, then larger (p, a, b).
 struct LaterPair {
+  const ExactKeys* keys;
   bool operator()(const EdgePair& x, const EdgePair& y) const {
-    const int c = cmp(x.key, y.key);
+    int c;
+    if (x.key.sup() < y.key.inf()) c = -1;
+    else if (x.key.inf() > y.key.sup()) c = 1;
+    else c = cmp(keys->key(x), keys->key(y));
     if (c != 0) return c < 0;
     return std::tie(x.p, x.a, x.b) > std::tie(y.p, y.a, y.b);
   }
 };
 
-EdgePair make_pair_at(const std::vector<Point3>& points, std::size_t p, std::size_t a, std::size_t b) {
+EdgePair make_pair_at(const std::vector<Point3>& points, ExactKeys& keys, std::size_t p, std::size_t a,
+                      std::size_t b) {
   if (a > b) std::swap(a, b);
-  const Vector3 u = points[a] - points[p], v = points[b] - points[p];
-  const Rational d = dot(u, v);
-  Rational key = d * d / (squared_length(u) * squared_length(v));
-  if (sgn(d) < 0) key = -key;
-  return {key, p, a, b};
+  const IntervalVector3 ip = interval_of(points[p]);
+  const IntervalVector3 u = interval_of(points[a]) - ip, v = interval_of(points[b]) - ip;
+  const Interval d = dot(u, v);
+  return {d * CGAL::abs(d) / (dot(u, u) * dot(v, v)), keys.add(), p, a, b};
 }
 
 class Filler {
@@ -60,7 +94,9 @@ class Filler {
         edgepair_(context.params.edgepair_anglemax),
         intersection_(points_),
         fans_(points_.size()),
-        fan_faces_(points_.size(), std::size_t(-1)) {
+        fan_faces_(points_.size(), std::size_t(-1)),
+        keys_(points_),
+        queue_(LaterPair{&keys_}) {
     if (!context.brute) {
       segments_.emplace(rule01_index(points_, graph_, rule01_));
       kd_.emplace(points_);
@@ -90,7 +126,7 @@ class Filler {
   void push(std::size_t p, std::size_t a, std::size_t b) {
     if (a > b) std::swap(a, b);
     if (!pushed_.insert({p, a, b}).second) return;
-    queue_.push(make_pair_at(points_, p, a, b));
+    queue_.push(make_pair_at(points_, keys_, p, a, b));
   }
 
   TriangulationAroundPoint& fan(std::size_t p) {
@@ -193,10 +229,11 @@ class Filler {
   std::optional<SegmentGrid> segments_;
   std::optional<PointKdTree> kd_;
   FaceGrid face_grid_;
-  std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair> queue_;
   std::set<std::tuple<std::size_t, std::size_t, std::size_t>> pushed_;
   std::vector<std::unique_ptr<TriangulationAroundPoint>> fans_;
   std::vector<std::size_t> fan_faces_;  // faces at p when fans_[p] was last given its kept set
+  ExactKeys keys_;
+  std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair> queue_;
 };
 
 }  // namespace

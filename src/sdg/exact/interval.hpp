@@ -1,0 +1,57 @@
+// Certified double enclosures of exact rationals, for the interval filters in
+// front of the exact predicates (docs/spec/exact.md, "Filters").
+//
+// interval_of(q) returns [lo, hi] with lo <= q <= hi, lo and hi adjacent or
+// equal doubles. Fast path, when numerator and denominator fit in 53 bits (every
+// decimal coordinate with up to 15 significant digits): both convert to doubles
+// exactly, x = n/d is one IEEE division, and the sign of the residual x·d − n,
+// computed exactly by one fused multiply-add (the remainder of a correctly
+// rounded division is a representable double), tells on which side of q the
+// double x lies. Otherwise CGAL's MPFR-based conversion.
+#pragma once
+
+#include "sdg/exact/rational.hpp"
+
+#include <CGAL/Interval_nt.h>
+#include <CGAL/mpq_class.h>
+
+#include <cmath>
+#include <limits>
+
+namespace sdg {
+
+using Interval = CGAL::Interval_nt<true>;
+
+inline Interval interval_of(const Rational& q) {
+  const mpz_srcptr n = q.get_num_mpz_t(), d = q.get_den_mpz_t();
+  if (mpz_sizeinbase(n, 2) <= 53 && mpz_sizeinbase(d, 2) <= 53) {
+    const double nd = mpz_get_d(n), dd = mpz_get_d(d);  // exact: at most 53 bits; dd >= 1
+    const double x = nd / dd;
+    const double r = std::fma(x, dd, -nd);  // = x·d − n exactly
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    if (r == 0) return Interval(x);
+    return r > 0 ? Interval(std::nextafter(x, -inf), x) : Interval(x, std::nextafter(x, inf));
+  }
+  return Interval(CGAL::to_interval(q));
+}
+
+struct IntervalVector3 {
+  Interval x, y, z;
+};
+
+inline IntervalVector3 interval_of(const Point3& p) { return {interval_of(p.x), interval_of(p.y), interval_of(p.z)}; }
+inline IntervalVector3 interval_of(const Vector3& v) { return {interval_of(v.x), interval_of(v.y), interval_of(v.z)}; }
+
+inline IntervalVector3 operator-(const IntervalVector3& a, const IntervalVector3& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+inline Interval dot(const IntervalVector3& a, const IntervalVector3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline IntervalVector3 cross(const IntervalVector3& a, const IntervalVector3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+// True when some component certainly differs from 0 (then the exact vector is non-zero).
+inline bool certainly_nonzero(const IntervalVector3& v) {
+  return v.x.inf() > 0 || v.x.sup() < 0 || v.y.inf() > 0 || v.y.sup() < 0 || v.z.inf() > 0 || v.z.sup() < 0;
+}
+
+}  // namespace sdg
