@@ -1,10 +1,12 @@
 // What every step reads: the canonical points, the parameters, whether the
-// rules run in their literal brute-force form (--brute) or indexed, and how
-// many threads may evaluate candidates.
+// rules run in their literal brute-force form (--brute) or indexed, the rule
+// set (which rules are enabled, user-defined rules; rules/rule_set.hpp), and
+// how many threads may evaluate candidates.
 #pragma once
 
 #include "sdg/io/point_set.hpp"
 #include "sdg/params.hpp"
+#include "sdg/rules/rule_set.hpp"
 
 namespace sdg {
 
@@ -12,6 +14,7 @@ struct Context {
   const PointSet& points;
   const Params& params;
   bool brute = false;
+  RuleSet rules = {};
   // Worker threads for the parallel candidate evaluations (sdg/parallel.hpp);
   // the output is the same for every value.
   unsigned threads = 1;
