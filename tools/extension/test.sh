@@ -2,7 +2,7 @@
 # Installs the build tree BUILD into a scratch prefix, builds the extension
 # example against it, and shows that the user-defined rule changes the result
 # where it should: on the plane with a hole (Fig. 11) without border detection
-# (Rule 13 disabled) the hole is closed by edges of 0.77 and more; a maximum
+# (Rule 13 disabled) the hole is closed by edges of 0.76 and more; a maximum
 # edge length of 0.6 (the mesh's own edges are at most 0.52) keeps it open.
 # Usage: test.sh BUILD EXTENSION_SOURCE POINTS
 set -euo pipefail
