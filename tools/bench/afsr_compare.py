@@ -147,6 +147,7 @@ def main():
     ap.add_argument("--timeout", type=int, default=3600, help="seconds per run before it counts as not finished")
     ap.add_argument("--varying", type=int, default=10000, help="points of the varying-density sample (0: none)")
     ap.add_argument("--data", default=os.path.join(ROOT, "..", "shared", "data"))
+    ap.add_argument("--max-scan-points", type=int, default=0, help="skip real scans larger than this (0: none skipped)")
     ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "performance.md"))
     args = ap.parse_args()
 
@@ -165,7 +166,11 @@ def main():
         if os.path.isdir(scans):
             for f in sorted(os.listdir(scans)):
                 path = os.path.join(scans, f)
-                inputs.append(("scan " + f, sum(1 for line in open(path) if line.strip()), path))
+                n = sum(1 for line in open(path) if line.strip())
+                if args.max_scan_points and n > args.max_scan_points:
+                    print("afsr_compare: %s (%d points) skipped (--max-scan-points)" % (f, n))
+                    continue
+                inputs.append(("scan " + f, n, path))
         else:
             print("afsr_compare: %s absent, real scans skipped" % scans)
         rows = []
