@@ -11,7 +11,7 @@ set(SDG_PROPTEST_SOURCES
 
 add_executable(sdg_proptests ${SDG_PROPTEST_SOURCES} ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp)
 target_link_libraries(sdg_proptests PRIVATE sdg_core sdg_verify rapidcheck Catch2::Catch2)
-catch_discover_tests(sdg_proptests TEST_PREFIX "proptest: "
+catch_discover_tests(sdg_proptests TEST_PREFIX "proptest: " EXTRA_ARGS -w NoTests
   PROPERTIES LABELS proptest ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100")
 
 add_test(NAME "proptest (long): all properties, 1000 cases, fresh seed" COMMAND sdg_proptests)

@@ -75,7 +75,7 @@ TEST_CASE("a bow-tie: two faces sharing only a vertex is a non-manifold vertex")
   CHECK_FALSE(c.topology.components[1].manifold);
 }
 
-TEST_CASE("a fold-over at 10 degrees violates Rule 12; the bound is exact") {
+TEST_CASE("a fold-over at 10 degrees violates Rule 12, the bound is exact") {
   // dihedral angle at edge 0-1: atan(0.173648178 / 0.984807753) = 10.0000000189...°
   const auto mesh = off("OFF\n4 2 0\n0 0 0\n1 0 0\n0.5 1 0\n0.5 0.984807753 0.173648178\n3 0 1 2\n3 1 0 3\n");
   const auto c = check(mesh);
@@ -126,7 +126,7 @@ TEST_CASE("structure: repeated index, collinear corners, duplicate face, polygon
   CHECK(c.violations[2].witnesses == std::vector<json>{{{"faces", {0, 3}}}});
 }
 
-TEST_CASE("structure: an index out of range (a mesh built in memory; the readers refuse it)") {
+TEST_CASE("structure: an index out of range (a mesh built in memory, the readers refuse it)") {
   sdg::RawMesh mesh = off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   mesh.faces.push_back({0, 1, 7});
   require_only(check(mesh), "index_out_of_range", {{{"face", 1}}});

@@ -58,7 +58,7 @@ TEST_CASE("Definition 1: the equiangular octagon (all angles exactly 135°) is a
   CHECK(failed(octagon(), stricter) == 1);
 }
 
-TEST_CASE("Definition 1: a regular 16-gon is a ring; normal and centroid are exact", "[def1]") {
+TEST_CASE("Definition 1: a regular 16-gon is a ring, normal and centroid are exact", "[def1]") {
   const auto points = polygon(16, 1);
   CHECK(failed(points) == 0);
   std::vector<std::size_t> cycle(16);

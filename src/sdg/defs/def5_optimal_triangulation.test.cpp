@@ -123,7 +123,7 @@ TEST_CASE("Definition 5: the paper's Fig. 12 (a, b, c collinear, a sharp edge)",
   CHECK_FALSE(fan.in_optimal_triangulation(3, 4));
 }
 
-TEST_CASE("Definition 5: a flat fan ties exactly; every closing triangle is optimal", "[def5]") {
+TEST_CASE("Definition 5: a flat fan ties exactly, every closing triangle is optimal", "[def5]") {
   // A square fan in z = 0: p = 0 and its four neighbours; the optimum closes the fan (4 × 180°).
   const std::vector<Point3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
   const TriangleIntersection test(pts);

@@ -61,7 +61,7 @@ std::vector<Point3> circle(int n, double radius = 1, double z = 0) {
 
 }  // namespace
 
-TEST_CASE("Step 3: a 16-gon cycle is one ring; SDG(3) keeps the edges of SDG(2)", "[step3]") {
+TEST_CASE("Step 3: a 16-gon cycle is one ring, SDG(3) keeps the edges of SDG(2)", "[step3]") {
   const Scene s = scene(circle(16), chain(16, true));
   Sdg sdg3;
   const Features f = features_of(s, &sdg3);

@@ -241,7 +241,7 @@ TEST_CASE("Step 4 scenario (Fig. 5, cup): rim ring and inner ring in one plane s
   CHECK(clustering.objects.objects() == 1);
 }
 
-TEST_CASE("Step 4: every rule sees SDG(3); brute equals indexed; result independent of order", "[step4]") {
+TEST_CASE("Step 4: every rule sees SDG(3), brute equals indexed, result independent of order", "[step4]") {
   for (int shape = 0; shape < 3; ++shape) {
     testing::RandomPoints random(100 + shape);
     const auto pts = shape == 0 ? random.sphere(350) : shape == 1 ? random.plane(350) : random.blobs(350);

@@ -34,7 +34,7 @@ TEST_CASE("Step 5: path ends of Step 3's paths cut by Step 4's deletions", "[ste
   CHECK(path_ends(ring, c) == std::vector<PathEnd>{{2, 1}, {3, 4}});
 }
 
-TEST_CASE("Step 5 scenario (Fig. 7): collinear scan line pieces are joined; too far or thin are not",
+TEST_CASE("Step 5 scenario (Fig. 7): collinear scan line pieces are joined, too far or thin are not",
           "[step5][scenario]") {
   // Line y = 0: x = 0..4 and x = 11/2..19/2 (gap 3/2 <= 2·1): joined.
   // Line y = 10: x = 0..4 and x = 13/2..21/2 (gap 5/2 > 2·1): not joined.
