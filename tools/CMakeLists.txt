@@ -13,6 +13,11 @@ add_test(NAME "cli: bad input and invariance" COMMAND bash ${CMAKE_CURRENT_SOURC
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
 set_tests_properties("cli: bad input and invariance" PROPERTIES LABELS cli)
 
+# The output is the same on 1 and 2 threads and between runs (issue 10).
+add_test(NAME "threads: identical output on 1 and 2 threads and between runs"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
+set_tests_properties("threads: identical output on 1 and 2 threads and between runs" PROPERTIES LABELS cli TIMEOUT 120)
+
 # The paper's examples (issue 9): the certificate checker of tools/examples/run_example.sh.
 add_executable(sdg_check_example examples/check_example.cpp)
 target_link_libraries(sdg_check_example PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -53,7 +58,7 @@ add_test(NAME "ablation: Fig. 11 without Rule 13, Fig. 12 without Rule 14"
 set_tests_properties("ablation: Fig. 11 without Rule 13, Fig. 12 without Rule 14" PROPERTIES LABELS ablation)
 add_executable(sdg_ablation_tests ablation/rule10_intersection.test.cpp catch_main.cpp)
 target_link_libraries(sdg_ablation_tests PRIVATE sdg_verify Catch2::Catch2)
-catch_discover_tests(sdg_ablation_tests TEST_PREFIX "ablation: " PROPERTIES LABELS ablation)
+catch_discover_tests(sdg_ablation_tests TEST_PREFIX "ablation: " EXTRA_ARGS -w NoTests PROPERTIES LABELS ablation)
 
 # The extension example (a user-defined maximum edge length rule) built
 # against the installed package; it must keep Fig. 11's hole open without Rule 13.
