@@ -30,7 +30,7 @@ deleted=$(grep '"step":4' "$work/squares.jsonl" | grep -c '"verdict":"rejected"'
 "$sdg" explain "$work/squares.jsonl" --edge 4 1 >"$work/edge.txt" || fail "explain --edge exit status"
 expect "edge story names the EMST" "$work/edge.txt" "Step 1, EMST: added edge 1–4"
 expect "edge story names Rule 3 and its witness" "$work/edge.txt" \
-  "Step 4, Rule 3 \(Graph Clustering\): deleted edge 1–4; witness point (1|4); \|ab\| = 9 > 2 × "
+  "Step 4, Rule 3 \(Graph Clustering\): deleted edge 1–4; witness point (1|4); \|ab\| = 9 > 3 × "
 expect "edge story: stages" "$work/edge.txt" "SDG\(3\) yes SDG\(4\) no SDG\(5\) no SDG\(6\) no"
 # The same from the point file (pipeline run here) and as JSON.
 "$sdg" explain "$work/squares.xyz" --edge 1 4 --json >"$work/edge.json" || fail "explain from input"
