@@ -8,6 +8,7 @@
 
 #include <rapidcheck/catch.h>
 
+#include <algorithm>
 #include <numeric>
 #include <random>
 
@@ -22,6 +23,15 @@ bool subset(const Stage& a, const Stage& b) {
 
 bool same_edges(const Stage& a, const Stage& b) {
   return a.size() == b.size() && subset(a, b);
+}
+
+// True when no two point pairs have the same exact squared distance.
+bool distinct_squared_distances(const std::vector<Point3>& points) {
+  std::vector<Rational> lengths;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t j = i + 1; j < points.size(); ++j) lengths.push_back(squared_distance(points[i], points[j]));
+  std::sort(lengths.begin(), lengths.end());
+  return std::adjacent_find(lengths.begin(), lengths.end()) == lengths.end();
 }
 
 // A generic shape: random samples with no exact ties between lengths or angles
@@ -120,31 +130,26 @@ TEST_CASE("Steps 1-7: invariance", "[proptest][invariance]") {
     RC_ASSERT(grown.faces == base.faces);
   });
 
-  // Weakened, with the reason: Steps 2 and 6 visit leaves and edges in
-  // increasing canonical index (the lexicographic order of the exact
-  // coordinates, docs/spec/step2.md, step6.md), and an earlier insertion can
-  // block a later one, so their result depends on that order even without any
-  // tie; no rotation keeps the lexicographic order. Steps 1, 3, 4, 5 and 7 order
-  // by geometry only (lengths, angles; indices break exact ties only). So on
-  // tie-free samples the first stage that differs after a rotation, if any, is
-  // SDG(2) or SDG(6); the tag shows how often that happens.
-  rc::prop("exact rotations of tie-free samples: the first differing stage, if any, is SDG(2) or SDG(6)", [] {
+  // Steps 1-7 order by geometry only: Step 1 by edge length, Step 2 visits the
+  // leaves by the length of their edge, Step 3 seeds paths shortest edge first,
+  // Step 5 joins pairs by length, Step 6 visits edges by length, Step 7 by
+  // angle; canonical indices break exact ties only (docs/spec/step2.md,
+  // step6.md). Ties are excluded by a check: all squared distances between
+  // the points are distinct (every length order above then has no tie). Ties
+  // of midpoint distances (Step 6's nearest partner) or of angles (Step 7) are
+  // not checked; on random six-decimal samples they do not occur.
+  rc::prop("exact rotations of tie-free samples give every stage and the face set", [] {
     const PointSetCase c = *generic_case(150);
     RC_PRE(distinct_points(c.points).size() == c.points.size() && c.points.size() >= 3);
+    RC_PRE(distinct_squared_distances(c.points));
     const Rational w = *small_rational(), a = *small_rational(), b = *small_rational(), d = *small_rational();
     RC_PRE(w != 0 || a != 0 || b != 0 || d != 0);
     const Run base = run_by_input_index(c.points);
     const Run turned = run_by_input_index(rotated(c.points, rotation_from_quaternion(w, a, b, d)));
-    std::size_t first_difference = 0;  // 0: none; else the stage k of SDG(k)
-    for (std::size_t k = 0; k < base.stages.size() && !first_difference; ++k)
-      if (!(turned.stages[k] == base.stages[k])) first_difference = k + 1;
-    if (!first_difference) {
-      RC_ASSERT(turned.face_set() == base.face_set());  // Step 7 orders by exact angle
-      RC_TAG(std::string("all stages and faces equal"));
-    } else {
-      RC_LOG() << "first differing stage SDG(" << first_difference << ")\n";
-      RC_ASSERT(first_difference == 2u || first_difference == 6u);
-      RC_TAG("first difference at SDG(" + std::to_string(first_difference) + ")");
+    for (std::size_t k = 0; k < base.stages.size(); ++k) {
+      RC_LOG() << "SDG(" << k + 1 << ")\n";
+      RC_ASSERT(turned.stages[k] == base.stages[k]);
     }
+    RC_ASSERT(turned.face_set() == base.face_set());
   });
 }

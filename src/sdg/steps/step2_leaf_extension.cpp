@@ -8,6 +8,9 @@
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
 
+#include <algorithm>
+#include <utility>
+
 namespace sdg {
 
 LeafSearch::LeafSearch(const Params& params, const std::vector<Point3>& points)
@@ -52,6 +55,19 @@ std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& poi
 
 namespace {
 
+// The leaves of SDG(1) in increasing exact squared length of their edge, ties
+// by the smaller canonical index: an order that rotations keep (step2.md).
+std::vector<std::size_t> leaves_by_edge_length(const std::vector<Point3>& points, const Sdg& graph) {
+  std::vector<std::pair<Rational, std::size_t>> leaves;
+  for (std::size_t v = 0; v < graph.vertex_count(); ++v)
+    if (graph.degree(v) == 1) leaves.emplace_back(squared_distance(points[v], points[graph.neighbours(v).front()]), v);
+  std::sort(leaves.begin(), leaves.end());
+  std::vector<std::size_t> out;
+  out.reserve(leaves.size());
+  for (const auto& l : leaves) out.push_back(l.second);
+  return out;
+}
+
 Decision leaf_decision(std::size_t leaf) {
   Decision d;
   d.step = 2;
@@ -75,11 +91,7 @@ Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
       bind_step_rules(context, 2, rules01_02(context, rule01, overlay_index ? &*overlay_index : nullptr, rule02, points_index),
                       context.rules.edge_rules());
 
-  std::vector<std::size_t> leaves;
-  for (std::size_t v = 0; v < graph.vertex_count(); ++v)
-    if (graph.degree(v) == 1) leaves.push_back(v);
-
-  for (std::size_t leaf : leaves) {
+  for (std::size_t leaf : leaves_by_edge_length(points, graph)) {
     Decision d = leaf_decision(leaf);
     if (graph.degree(leaf) != 1) {
       d.rule = "leaf";

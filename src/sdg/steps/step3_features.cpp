@@ -3,6 +3,7 @@
 #include "sdg/defs/def1_ring.hpp"
 #include "sdg/defs/def2_path.hpp"
 #include "sdg/spatial/angle_filter.hpp"
+#include "sdg/spatial/edge_length_order.hpp"
 
 #include <CGAL/Interval_nt.h>
 
@@ -369,10 +370,14 @@ std::vector<Path> find_paths(const Context& context, const Sdg& graph, std::size
     return !straight.after(a, b).empty() || !straight.after(b, a).empty();
   };
   // Seeds: free ends first (no straight continuation behind a), then uncovered path edges.
+  // A covered edge is skipped, so which paths are found depends on the seed
+  // order: shortest edge first, ties by index, an order that rotations keep.
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b : straight.nb[a])
       if (straight.after(b, a).empty() && !straight.after(a, b).empty()) grow(a, b);
-  for (const EdgeKey& e : graph.edges())
+  std::vector<EdgeKey> seeds = graph.edges();
+  sort_by_length(points, seeds);
+  for (const EdgeKey& e : seeds)
     if (is_path_edge(e.first, e.second) && !covered.count(e)) grow(e.first, e.second);
 
   std::vector<Path> paths;

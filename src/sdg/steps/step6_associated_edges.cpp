@@ -4,6 +4,7 @@
 #include "sdg/rules/new_edge_rules.hpp"
 #include "sdg/rules/rule06_quadrilateral.hpp"
 #include "sdg/rules/rule08_object.hpp"
+#include "sdg/spatial/edge_length_order.hpp"
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
@@ -153,7 +154,11 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
     builtins.push_back(std::move(r));
   const StepRules<EdgeCandidate> rules = bind_step_rules(context, 6, std::move(builtins), context.rules.edge_rules());
 
-  for (const EdgeKey& e : partners.edges) {
+  // e in increasing exact squared length, ties by (smaller, larger) index: an
+  // order that rotations keep (step6.md).
+  std::vector<EdgeKey> visiting_order = partners.edges;
+  sort_by_length(points, visiting_order);
+  for (const EdgeKey& e : visiting_order) {
     Decision d;
     d.step = 6;
     d.candidate = {e.first, e.second};
