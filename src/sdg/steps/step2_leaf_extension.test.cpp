@@ -116,6 +116,31 @@ TEST_CASE("Step 2: a cone point that fails Rule 2 is not replaced by the next on
   }
 }
 
+TEST_CASE("Step 2: leaves are visited by the length of their edge, shortest first", "[step2]") {
+  // Two leaves that are each other's closest cone point: 1 = (0,0,0) with its
+  // neighbour 0 at distance 1, and 2 = (3/2,0,0) with its neighbour 3 at
+  // distance 4/5. The leaf with the shorter edge (2) is visited first, although
+  // its canonical index is larger; its edge to 1 makes 1 no longer a leaf. The
+  // ends 0 and 3 are leaves too: each after the other end of its edge (tie in
+  // length, smaller index first), with nothing in its cone.
+  const std::vector<Point3> pts = {{-1, 0, 0}, {0, 0, 0}, {q(3, 2), 0, 0}, {q(23, 10), 0, 0}};
+  const Scene s = scene(pts);
+  REQUIRE(s[1] < s[2]);
+  Sdg sdg1(s.set.size());
+  sdg1.add_edge(s[0], s[1], 1);
+  sdg1.add_edge(s[2], s[3], 1);
+  for (bool brute : {false, true}) {
+    const Params params;
+    Trace trace(true);
+    const Sdg sdg2 = step2_leaf_extension({s.set, params, brute}, sdg1, trace);
+    CHECK(sdg2.has_edge(s[1], s[2]));
+    std::vector<std::vector<std::size_t>> visited;
+    for (const Decision& d : trace.decisions())
+      if (d.step == 2) visited.push_back(d.candidate);
+    CHECK(visited == std::vector<std::vector<std::size_t>>{{s[2], s[1]}, {s[3]}, {s[0]}, {s[1]}});
+  }
+}
+
 TEST_CASE("Step 2 does not depend on the input order", "[step2]") {
   testing::RandomPoints random(5);
   std::vector<Point3> points = random.sphere(500);
