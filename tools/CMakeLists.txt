@@ -13,6 +13,11 @@ add_test(NAME "cli: bad input and invariance" COMMAND bash ${CMAKE_CURRENT_SOURC
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
 set_tests_properties("cli: bad input and invariance" PROPERTIES LABELS cli)
 
+# The output is the same on 1 and 2 threads and between runs (issue 10).
+add_test(NAME "threads: identical output on 1 and 2 threads and between runs"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
+set_tests_properties("threads: identical output on 1 and 2 threads and between runs" PROPERTIES LABELS cli TIMEOUT 120)
+
 # The paper's examples (issue 9): the certificate checker of tools/examples/run_example.sh.
 add_executable(sdg_check_example examples/check_example.cpp)
 target_link_libraries(sdg_check_example PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)

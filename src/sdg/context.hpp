@@ -1,6 +1,7 @@
 // What every step reads: the canonical points, the parameters, whether the
-// rules run in their literal brute-force form (--brute) or indexed, and the
-// rule set (which rules are enabled, user-defined rules; rules/rule_set.hpp).
+// rules run in their literal brute-force form (--brute) or indexed, the rule
+// set (which rules are enabled, user-defined rules; rules/rule_set.hpp), and
+// how many threads may evaluate candidates.
 #pragma once
 
 #include "sdg/io/point_set.hpp"
@@ -14,6 +15,9 @@ struct Context {
   const Params& params;
   bool brute = false;
   RuleSet rules = {};
+  // Worker threads for the parallel candidate evaluations (sdg/parallel.hpp);
+  // the output is the same for every value.
+  unsigned threads = 1;
 };
 
 }  // namespace sdg
