@@ -6,6 +6,7 @@
 #include "sdg/rules/new_edge_rules.hpp"
 #include "sdg/rules/rule06_quadrilateral.hpp"
 #include "sdg/rules/rule08_object.hpp"
+#include "sdg/spatial/edge_length_order.hpp"
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
@@ -161,8 +162,13 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
     builtins.push_back(std::move(r));
   const StepRules<EdgeCandidate> rules = bind_step_rules(context, 6, std::move(builtins), context.rules.edge_rules());
 
-  for (std::size_t k = 0; k < partners.edges.size(); ++k) {
-    const EdgeKey& e = partners.edges[k];
+  // e in increasing exact squared length, ties by (smaller, larger) index: an
+  // order that rotations keep (step6.md). partners.edges is sorted by key.
+  std::vector<EdgeKey> visiting_order = partners.edges;
+  sort_by_length(points, visiting_order);
+  for (const EdgeKey& e : visiting_order) {
+    const std::size_t k = std::size_t(
+        std::lower_bound(partners.edges.begin(), partners.edges.end(), e) - partners.edges.begin());
     Decision d;
     d.step = 6;
     d.candidate = {e.first, e.second};
