@@ -39,16 +39,6 @@ std::vector<Rational> sorted_squared_lengths(const std::vector<Point3>& points, 
   return out;
 }
 
-// True when no two input pairs have the same length (then the EMST is unique
-// without any tie-break, and invariant under every similarity).
-bool all_pair_lengths_distinct(const std::vector<Point3>& points) {
-  std::vector<Rational> lengths;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    for (std::size_t j = i + 1; j < points.size(); ++j) lengths.push_back(squared_distance(points[i], points[j]));
-  std::sort(lengths.begin(), lengths.end());
-  return std::adjacent_find(lengths.begin(), lengths.end()) == lengths.end();
-}
-
 std::vector<Point3> distinct(std::vector<Point3> points) {
   std::sort(points.begin(), points.end(), lexicographically_less);
   points.erase(std::unique(points.begin(), points.end()), points.end());

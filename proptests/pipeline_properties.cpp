@@ -25,15 +25,6 @@ bool same_edges(const Stage& a, const Stage& b) {
   return a.size() == b.size() && subset(a, b);
 }
 
-// True when no two point pairs have the same exact squared distance.
-bool distinct_squared_distances(const std::vector<Point3>& points) {
-  std::vector<Rational> lengths;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    for (std::size_t j = i + 1; j < points.size(); ++j) lengths.push_back(squared_distance(points[i], points[j]));
-  std::sort(lengths.begin(), lengths.end());
-  return std::adjacent_find(lengths.begin(), lengths.end()) == lengths.end();
-}
-
 // A generic shape: random samples with no exact ties between lengths or angles
 // (with probability 1), unlike grids, collinear and cospherical sets.
 rc::Gen<PointSetCase> generic_case(std::size_t max_size) {
@@ -141,7 +132,7 @@ TEST_CASE("Steps 1-7: invariance", "[proptest][invariance]") {
   rc::prop("exact rotations of tie-free samples give every stage and the face set", [] {
     const PointSetCase c = *generic_case(150);
     RC_PRE(distinct_points(c.points).size() == c.points.size() && c.points.size() >= 3);
-    RC_PRE(distinct_squared_distances(c.points));
+    RC_PRE(all_pair_lengths_distinct(c.points));
     const Rational w = *small_rational(), a = *small_rational(), b = *small_rational(), d = *small_rational();
     RC_PRE(w != 0 || a != 0 || b != 0 || d != 0);
     const Run base = run_by_input_index(c.points);

@@ -6,6 +6,7 @@
 
 #include "sdg/exact/rational.hpp"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -42,6 +43,17 @@ inline std::vector<Point3> scaled(std::vector<Point3> points, const Rational& s)
 inline std::vector<Point3> rotated(std::vector<Point3> points, const Rotation& r) {
   for (Point3& p : points) p = rotate(r, p);
   return points;
+}
+
+// True when no two point pairs have the same exact squared distance: then no
+// length order of the pipeline needs its index tie-break, so an exact rotation
+// must give the same result up to the relabelling.
+inline bool all_pair_lengths_distinct(const std::vector<Point3>& points) {
+  std::vector<Rational> lengths;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t j = i + 1; j < points.size(); ++j) lengths.push_back(squared_distance(points[i], points[j]));
+  std::sort(lengths.begin(), lengths.end());
+  return std::adjacent_find(lengths.begin(), lengths.end()) == lengths.end();
 }
 
 }  // namespace sdg::proptest
