@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <random>
+
 using namespace sdg;
 
 namespace {
@@ -27,4 +29,28 @@ TEST_CASE("Definition 4: the smaller angle must be below 30 degrees, strictly", 
   CHECK_FALSE(almost_parallel({1, 1, 0}, {1, 0, 1}, def60));     // exactly 60°: not "below"
   CHECK_FALSE(almost_parallel({1, 1, 0}, {-1, 0, -1}, def60));   // exactly 120°
   CHECK(almost_parallel({1, 1, 0}, {1, kHair, 1}, def60));       // a hair below 60°
+}
+
+TEST_CASE("Definition 4 filtered: whenever the intervals decide, they agree with the exact test", "[def4]") {
+  const Params params;
+  const Def4 def(params);
+  std::mt19937_64 engine(4);
+  auto coordinate = [&] { return Rational(long(engine() % 2001) - 1000, 100); };
+  std::size_t decided = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vector3 u{coordinate(), coordinate(), coordinate()};
+    // v near u (or -u) half of the time, so that both answers occur often.
+    Vector3 v{coordinate(), coordinate(), coordinate()};
+    if (i % 2 == 0) v = {u.x * 3 + v.x / 8, u.y * 3 + v.y / 8, u.z * 3 + v.z / 8};
+    const std::optional<bool> filtered = almost_parallel_filtered(interval_of(u), interval_of(v), def);
+    if (!filtered) continue;
+    ++decided;
+    CHECK(*filtered == almost_parallel(u, v, def));
+  }
+  CHECK(decided > 2900);
+  // A zero vector, and an enclosure of the exact 60° boundary, stay undecided.
+  CHECK_FALSE(almost_parallel_filtered(interval_of(Vector3{0, 0, 0}), interval_of(Vector3{1, 0, 0}), def));
+  Params sixty;
+  sixty.almost_parallel_classifier_anglemax = 60;
+  CHECK_FALSE(almost_parallel_filtered(interval_of(Vector3{1, 1, 0}), interval_of(Vector3{1, 0, 1}), Def4(sixty)));
 }

@@ -162,6 +162,11 @@ std::optional<Comparison> filtered_compare_angle(const IntervalVector3& u, const
 
 }  // namespace
 
+std::optional<Comparison> compare_angle_filtered(const IntervalVector3& u, const IntervalVector3& v,
+                                                 const AngleThreshold& theta) {
+  return filtered_compare_angle(u, v, theta);
+}
+
 // cos(angle(u, v)) = d / sqrt(n) compared with cos θ; the angle compares the other way.
 Comparison compare_angle(const Vector3& u, const Vector3& v, const AngleThreshold& theta) {
   if (const auto filtered = filtered_compare_angle(interval_of(u), interval_of(v), theta)) return *filtered;

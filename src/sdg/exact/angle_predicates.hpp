@@ -18,6 +18,7 @@
 #include <CGAL/enum.h>
 
 #include <memory>
+#include <optional>
 
 namespace sdg {
 
@@ -65,6 +66,15 @@ Comparison compare_angle(const Vector3& u, const Vector3& v, const AngleThreshol
 // the filter run on the points, before any exact subtraction).
 // Precondition: a != p, b != p.
 Comparison compare_angle_at(const Point3& p, const Point3& a, const Point3& b, const AngleThreshold& theta);
+
+struct IntervalVector3;  // sdg/exact/interval.hpp
+
+// The interval filter of compare_angle alone, on any enclosures u ∋ u*, v ∋ v*
+// of two non-zero exact vectors: compare_angle(u*, v*, θ) when the intervals
+// decide it, else nullopt (then the caller runs the exact predicate). It lets a
+// caller that keeps enclosures of its points skip every exact subtraction.
+std::optional<Comparison> compare_angle_filtered(const IntervalVector3& u, const IntervalVector3& v,
+                                                 const AngleThreshold& theta);
 
 // angle(u1, v1) compared with angle(u2, v2). Precondition: all non-zero.
 Comparison compare_angles(const Vector3& u1, const Vector3& v1,

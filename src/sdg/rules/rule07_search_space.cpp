@@ -14,4 +14,15 @@ bool in_search_space(const std::vector<Point3>& points, const EdgeKey& e, const 
          compare_angle(v, along, rule.angle_min_supp) != CGAL::LARGER;
 }
 
+std::optional<bool> in_search_space_filtered(const IntervalVector3& v, const IntervalVector3& along,
+                                             const Rule07& rule) {
+  if (!certainly_nonzero(v) || !certainly_nonzero(along)) return std::nullopt;
+  const std::optional<Comparison> low = compare_angle_filtered(v, along, rule.angle_min);
+  if (low == CGAL::SMALLER) return false;
+  const std::optional<Comparison> high = compare_angle_filtered(v, along, rule.angle_min_supp);
+  if (high == CGAL::LARGER) return false;
+  if (low && high) return true;
+  return std::nullopt;
+}
+
 }  // namespace sdg

@@ -1,6 +1,10 @@
 #include "sdg/spatial/point_kd_tree.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <tuple>
 
 namespace sdg {
 namespace {
@@ -68,6 +72,47 @@ void PointKdTree::points_in_box(const Box& query, std::vector<std::size_t>& out)
     }
   }
   std::sort(out.begin() + std::ptrdiff_t(first), out.end());
+}
+
+void PointKdTree::visit_nearest_first(const Box& query, const std::function<double(std::size_t)>& visit) const {
+  if (nodes_.empty()) return;
+  // (bound, is_node, id): a point is visited before a node of the same bound
+  // only matters for the order, never for what is visited before the cut-off.
+  using Item = std::tuple<double, bool, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  queue.emplace(squared_distance_lower_bound(nodes_[0].bounds, query), true, 0);
+  double cutoff = std::numeric_limits<double>::infinity();
+  while (!queue.empty()) {
+    const auto [bound, is_node, id] = queue.top();
+    if (bound > cutoff) return;
+    queue.pop();
+    if (!is_node) {
+      cutoff = visit(id);
+      continue;
+    }
+    const Node& node = nodes_[id];
+    if (node.left == 0) {
+      for (std::size_t i = node.begin; i < node.end; ++i)
+        queue.emplace(squared_distance_lower_bound(boxes_[order_[i]], query), false, order_[i]);
+    } else {
+      queue.emplace(squared_distance_lower_bound(nodes_[node.left].bounds, query), true, node.left);
+      queue.emplace(squared_distance_lower_bound(nodes_[node.right].bounds, query), true, node.right);
+    }
+  }
+}
+
+double squared_distance_lower_bound(const Box& a, const Box& b) {
+  // In round-to-nearest: each of the at most 5 operations on the gaps (all
+  // >= 0) errs by a factor of at most 1 + 2^-53, so s <= exact·(1 + 2^-53)^5,
+  // and s·(1 − 2^-50) is below the exact value. Results near the subnormal
+  // range or not finite (where relative bounds fail) give the bound 0.
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double gap = std::max({0.0, b.lo[k] - a.hi[k], a.lo[k] - b.hi[k]});
+    s += gap * gap;
+  }
+  if (!(s >= 0x1p-900) || !std::isfinite(s)) return 0;
+  return s * (1 - 0x1p-50);
 }
 
 }  // namespace sdg

@@ -1,15 +1,24 @@
-// A static kd-tree over the canonical points for box queries (Rules 2, Step 2).
+// A static kd-tree over the canonical points for box queries (Rules 2, Step 2)
+// and nearest-first visits (Step 6's nearest associated edge).
 //
 // Each point is represented by its conservative box (spatial/box.hpp), so a
 // query returns EVERY point whose exact position lies in the query box (and
 // possibly a few more that lie just outside it); callers then decide exactly.
 // Build O(n log n), query O(log n + reported).
+//
+// Nearest first: points come out of a priority queue of nodes and points keyed
+// by a certified lower bound of the squared distance between their box and the
+// query box (spatial/box.hpp boxes enclose the exact points, and the bound is
+// rounded downward), so every point whose exact position lies within squared
+// distance r of the query's exact point is visited before the search ends at
+// cut-off r.
 #pragma once
 
 #include "sdg/exact/rational.hpp"
 #include "sdg/spatial/box.hpp"
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace sdg {
@@ -20,6 +29,12 @@ class PointKdTree {
 
   // Appends to out every point index whose box meets `query`, in increasing order.
   void points_in_box(const Box& query, std::vector<std::size_t>& out) const;
+
+  // Calls visit(i) for the points in increasing order of the lower bound of
+  // their squared distance to `query` (equal bounds: smaller i first); visit
+  // returns the cut-off, and the search ends once every point not yet visited
+  // has a bound greater than the cut-off last returned (+inf: go on).
+  void visit_nearest_first(const Box& query, const std::function<double(std::size_t)>& visit) const;
 
  private:
   struct Node {
@@ -33,5 +48,8 @@ class PointKdTree {
   std::vector<std::size_t> order_;
   std::vector<Node> nodes_;
 };
+
+// A certified lower bound of the squared distance between any point of a and any point of b.
+double squared_distance_lower_bound(const Box& a, const Box& b);
 
 }  // namespace sdg

@@ -12,6 +12,7 @@
 #include <CGAL/mpq_class.h>
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 namespace sdg {
@@ -25,20 +26,6 @@ std::vector<Point3> midpoints_of(const std::vector<Point3>& points, const std::v
   for (const EdgeKey& e : edges) out.push_back(midpoint(points[e.first], points[e.second]));
   return out;
 }
-
-Box bounds_of(const std::vector<Point3>& points) {
-  Box b{{0, 0, 0}, {0, 0, 0}};
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Box p = point_box(points[i]);
-    for (int k = 0; k < 3; ++k) {
-      b.lo[k] = i == 0 ? p.lo[k] : std::min(b.lo[k], p.lo[k]);
-      b.hi[k] = i == 0 ? p.hi[k] : std::max(b.hi[k], p.hi[k]);
-    }
-  }
-  return b;
-}
-
-using Interval = CGAL::Interval_nt<true>;
 
 // An interval containing the squared distance of any two points of the boxes p and q.
 Interval squared_distance_enclosure(const Box& p, const Box& q) {
@@ -54,10 +41,32 @@ std::vector<Box> boxes_of(const std::vector<Point3>& points) {
   return out;
 }
 
-bool covers(const Box& outer, const Box& inner) {
-  for (int k = 0; k < 3; ++k)
-    if (outer.lo[k] > inner.lo[k] || outer.hi[k] < inner.hi[k]) return false;
-  return true;
+IntervalVector3 operator+(const IntervalVector3& a, const IntervalVector3& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+
+// Enclosures of b − a and a + b for an edge ab.
+struct EdgeEnclosure {
+  IntervalVector3 direction, sum;
+};
+
+EdgeEnclosure enclosure_of(const std::vector<Point3>& points, const EdgeKey& e) {
+  const IntervalVector3 a = interval_of(points[e.first]), b = interval_of(points[e.second]);
+  return {b - a, a + b};
+}
+
+// is_associated, with Definition 4 and Rule 7 first decided on the enclosures
+// of the two edges; the exact predicates run only when a filter is undecided.
+bool associated(const std::vector<Point3>& points, const EdgeKey& e, const EdgeEnclosure& ie, const EdgeKey& e1,
+                const EdgeEnclosure& ie1, const AssociatedEdgeSearch& search) {
+  if (e1.first == e.first || e1.first == e.second || e1.second == e.first || e1.second == e.second) return false;
+  const std::optional<bool> parallel = almost_parallel_filtered(ie.direction, ie1.direction, search.def4);
+  if (parallel ? !*parallel
+               : !almost_parallel(points[e.second] - points[e.first], points[e1.second] - points[e1.first], search.def4))
+    return false;
+  if (!search.search_space) return true;
+  const std::optional<bool> beside = in_search_space_filtered(ie1.sum - ie.sum, ie.direction, search.rule07);
+  return beside ? *beside : in_search_space(points, e, e1, search.rule07);
 }
 
 // An edge in the trace's numbering (input indices, docs/spec/trace.md).
@@ -71,52 +80,56 @@ MidpointIndex::MidpointIndex(const std::vector<Point3>& points, std::vector<Edge
     : edges(std::move(edge_list)),
       midpoints(midpoints_of(points, edges)),
       boxes(boxes_of(midpoints)),
-      tree(midpoints),
-      bounds(bounds_of(midpoints)) {}
+      tree(midpoints) {
+  directions.reserve(edges.size());
+  sums.reserve(edges.size());
+  for (const EdgeKey& e : edges) {
+    const EdgeEnclosure ie = enclosure_of(points, e);
+    directions.push_back(ie.direction);
+    sums.push_back(ie.sum);
+  }
+}
 
 bool is_associated(const std::vector<Point3>& points, const EdgeKey& e, const EdgeKey& e1,
                    const AssociatedEdgeSearch& search) {
-  if (e1.first == e.first || e1.first == e.second || e1.second == e.first || e1.second == e.second) return false;
-  return almost_parallel(points[e.second] - points[e.first], points[e1.second] - points[e1.first], search.def4) &&
-         (!search.search_space || in_search_space(points, e, e1, search.rule07));
+  return associated(points, e, enclosure_of(points, e), e1, enclosure_of(points, e1), search);
 }
 
 std::optional<EdgeKey> nearest_associated_edge(const std::vector<Point3>& points, const MidpointIndex& index,
-                                               const EdgeKey& e, const AssociatedEdgeSearch& search, bool brute) {
+                                               const EdgeKey& e, const AssociatedEdgeSearch& search, bool brute,
+                                               std::size_t* visited) {
   const Point3 m = midpoint(points[e.first], points[e.second]);
   const Box m_box = point_box(m);
+  const EdgeEnclosure ie = enclosure_of(points, e);
+  // The best qualifying candidate so far: its index, an enclosure of its
+  // squared midpoint distance and, once needed, the exact value.
   std::optional<std::size_t> best;
-  Rational best_squared;
-  double best_sup = 0;  // upper bound of best_squared
-  // Candidates j with squared midpoint distance <= limit (no limit when limit < 0).
-  // limit_sup: an upper bound of limit.
-  auto consider = [&](std::size_t j, const Rational& limit, double limit_sup) {
+  Interval best_enclosure;
+  std::optional<Rational> best_squared;
+  auto exact_distance = [&](std::size_t j) { return squared_distance(index.midpoints[j], m); };
+  auto consider = [&](std::size_t j) {
+    if (visited) ++*visited;
     const Interval enclosure = squared_distance_enclosure(index.boxes[j], m_box);
-    if (sgn(limit) >= 0 && enclosure.inf() > limit_sup) return;  // certainly beyond
-    if (best && enclosure.inf() > best_sup) return;                                    // certainly farther
-    const Rational d = squared_distance(index.midpoints[j], m);
-    if (sgn(limit) >= 0 && d > limit) return;
-    if (best && (d > best_squared || (d == best_squared && index.edges[j] > index.edges[*best]))) return;
-    if (!is_associated(points, e, index.edges[j], search)) return;
+    if (best && enclosure.inf() > best_enclosure.sup()) return;  // certainly farther
+    if (!associated(points, e, ie, index.edges[j], {index.directions[j], index.sums[j]}, search)) return;
+    std::optional<Rational> d;
+    if (best && !(enclosure.sup() < best_enclosure.inf())) {  // not certainly nearer: decide exactly
+      d = exact_distance(j);
+      if (!best_squared) best_squared = exact_distance(*best);
+      const int c = cmp(*d, *best_squared);
+      if (c > 0 || (c == 0 && index.edges[j] > index.edges[*best])) return;
+    }
     best = j;
-    best_squared = d;
-    best_sup = enclosure.sup();
+    best_enclosure = enclosure;
+    best_squared = std::move(d);
   };
   if (brute) {
-    for (std::size_t j = 0; j < index.edges.size(); ++j) consider(j, Rational(-1), 0);
+    for (std::size_t j = 0; j < index.edges.size(); ++j) consider(j);
   } else {
-    const Rational length_squared = squared_distance(points[e.first], points[e.second]);
-    std::vector<std::size_t> near;
-    for (Rational factor = 1;; factor *= 2) {
-      const Box box = ball_box(m, points[e.first], points[e.second], factor);
-      const bool exhaustive = covers(box, index.bounds);
-      near.clear();
-      index.tree.points_in_box(box, near);
-      const Rational limit = exhaustive ? Rational(-1) : Rational(factor * factor * length_squared);
-      const double limit_sup = CGAL::to_interval(limit).second;
-      for (std::size_t j : near) consider(j, limit, limit_sup);
-      if (best || exhaustive) break;
-    }
+    index.tree.visit_nearest_first(m_box, [&](std::size_t j) {
+      consider(j);
+      return best ? best_enclosure.sup() : std::numeric_limits<double>::infinity();
+    });
   }
   if (!best) return std::nullopt;
   return index.edges[*best];

@@ -24,14 +24,17 @@
 // - ea and eb are inserted together or not at all; an edge already in the
 //   graph is valid by default (Rule 6) and not inserted again. For two new
 //   edges, Rule 1 also holds between ea and eb.
-// - Indexed nearest search: a kd-tree over the midpoints queried with the box
-//   of the ball of radius 2^k·|e| around e's midpoint, k = 0, 1, 2, …; the
-//   first ball holding a qualifying midpoint holds the nearest one (every
-//   qualifying edge at least as near is in the ball, hence in the box); when
-//   the box covers every midpoint the search is exhaustive. Brute: all edges.
-//   Distances are compared exactly; an interval enclosure of each distance
-//   only skips candidates that are certainly farther than the ball or than the
-//   best one so far (both forms).
+// - Indexed nearest search: a kd-tree over the midpoints visited nearest
+//   first (by a certified lower bound of the squared distance to e's
+//   midpoint); it stops when every midpoint not yet visited is certainly
+//   farther than the best qualifying one so far, so every qualifying edge at
+//   least as near has been examined. Brute: all edges. Both forms examine a
+//   candidate the same way: skipped when its distance enclosure is certainly
+//   beyond the best's; qualification decided by the interval filters of
+//   Definition 4 and Rule 7 (exact predicates when undecided); distances
+//   compared exactly unless the enclosures already separate them; ties by the
+//   smaller edge. The result is the minimum of (exact squared distance, edge)
+//   over the qualifying edges, whatever the visiting order.
 #pragma once
 
 #include "sdg/context.hpp"
@@ -56,8 +59,9 @@ struct MidpointIndex {
   std::vector<EdgeKey> edges;     // sorted
   std::vector<Point3> midpoints;  // exact
   std::vector<Box> boxes;         // point_box of each midpoint (interval filter of the distances)
+  std::vector<IntervalVector3> directions;  // enclosures of b − a (the filters of Definition 4, Rule 7)
+  std::vector<IntervalVector3> sums;        // enclosures of a + b (twice the midpoint, Rule 7's v)
   PointKdTree tree;
-  Box bounds;                     // contains every midpoint's box
 };
 
 struct AssociatedEdgeSearch {
@@ -73,9 +77,11 @@ bool is_associated(const std::vector<Point3>& points, const EdgeKey& e, const Ed
                    const AssociatedEdgeSearch& search);
 
 // The nearest qualifying edge of index.edges (by midpoint distance, ties: smaller edge).
-// brute: every edge is examined; otherwise the expanding kd-tree search.
+// brute: every edge is examined; otherwise the kd-tree's nearest-first visit.
+// visited (optional): incremented once per candidate examined.
 std::optional<EdgeKey> nearest_associated_edge(const std::vector<Point3>& points, const MidpointIndex& index,
-                                               const EdgeKey& e, const AssociatedEdgeSearch& search, bool brute);
+                                               const EdgeKey& e, const AssociatedEdgeSearch& search, bool brute,
+                                               std::size_t* visited = nullptr);
 
 // The two connecting edges (ea, eb) of the not self-crossing quadrilateral of e and e1.
 std::pair<EdgeKey, EdgeKey> quadrilateral_sides(const std::vector<Point3>& points, const EdgeKey& e,

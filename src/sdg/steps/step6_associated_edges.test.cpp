@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -204,4 +205,42 @@ TEST_CASE("Step 6 on a randomly sampled open cylinder: every remaining leaf was 
   INFO("degree-1 vertices: SDG(5) " << leaves5 << ", SDG(6) " << leaves6);
   CHECK(explained == leaves6);
   CHECK(4 * leaves6 < 3 * leaves5);  // measured: 143 -> 75
+}
+
+TEST_CASE("Step 6: nearest-first and brute nearest associated edge agree, ties included", "[step6]") {
+  // A lattice with every axis edge and some diagonals: many midpoints at exactly
+  // equal distances, so the tie-break by the smaller edge decides often.
+  std::vector<Point3> pts;
+  const int n = 6;
+  auto at = [&](int x, int y, int z) { return std::size_t((x * n + y) * 3 + z); };
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      for (int z = 0; z < 3; ++z) pts.push_back({x, y, Rational(z, 2)});
+  std::vector<EdgeKey> edges;
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      for (int z = 0; z < 3; ++z) {
+        if (x + 1 < n) edges.push_back(edge_key(at(x, y, z), at(x + 1, y, z)));
+        if (y + 1 < n) edges.push_back(edge_key(at(x, y, z), at(x, y + 1, z)));
+        if (z + 1 < 3) edges.push_back(edge_key(at(x, y, z), at(x, y, z + 1)));
+        if (x + 1 < n && y + 1 < n && (x + y) % 3 == 0) edges.push_back(edge_key(at(x, y, z), at(x + 1, y + 1, z)));
+      }
+  std::sort(edges.begin(), edges.end());
+  const MidpointIndex index(pts, edges);
+  const Params params;
+  std::size_t visited_indexed = 0, visited_brute = 0, found = 0;
+  for (bool search_space : {true, false}) {
+    const AssociatedEdgeSearch search(params, search_space);
+    for (const EdgeKey& e : edges) {
+      const auto indexed = nearest_associated_edge(pts, index, e, search, false, &visited_indexed);
+      const auto brute = nearest_associated_edge(pts, index, e, search, true, &visited_brute);
+      INFO("e = " << e.first << "-" << e.second);
+      CHECK(indexed == brute);
+      found += indexed.has_value();
+    }
+  }
+  INFO("visited: nearest first " << visited_indexed << ", brute " << visited_brute);
+  CHECK(found > edges.size());
+  CHECK(visited_brute == 2 * edges.size() * edges.size());
+  CHECK(10 * visited_indexed < visited_brute);
 }
