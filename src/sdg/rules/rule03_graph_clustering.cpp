@@ -1,5 +1,6 @@
 #include "sdg/rules/rule03_graph_clustering.hpp"
 
+#include "sdg/exact/interval.hpp"
 #include "sdg/spatial/box.hpp"
 
 #include <CGAL/CORE_Expr.h>
@@ -7,13 +8,18 @@
 #include <CGAL/mpq_class.h>
 
 #include <algorithm>
+#include <optional>
 
 namespace sdg {
 namespace {
 
-using Interval = CGAL::Interval_nt<true>;
-
 CORE::Expr exact(const Rational& r) { return CORE::Expr(CORE::BigRat(r.get_mpq_t())); }
+
+// An enclosure of |pq|², from enclosures of the points (no exact subtraction).
+Interval squared_distance_enclosure(const Point3& p, const Point3& q) {
+  const IntervalVector3 d = interval_of(p) - interval_of(q);
+  return CGAL::square(d.x) + CGAL::square(d.y) + CGAL::square(d.z);
+}
 
 }  // namespace
 
@@ -22,8 +28,16 @@ Rule03::Rule03(const Params& params) : factor(params.clustering_factormax) {}
 std::vector<EdgeKey> clustering_neighbourhood(const std::vector<Point3>& points, const Sdg& graph, std::size_t p,
                                               const EdgeKey& ab, const PointKdTree* index) {
   const Point3& centre = points[p];
-  const Rational radius_squared = squared_distance(points[ab.first], points[ab.second]);
-  auto inside = [&](std::size_t q) { return squared_distance(points[q], centre) <= radius_squared; };
+  const Interval radius_enclosure = squared_distance_enclosure(points[ab.first], points[ab.second]);
+  std::optional<Rational> radius_squared;  // exact, once a filter is undecided
+  // dist(q, p)² <= |ab|²: decided on the enclosures when they are apart, else exactly.
+  auto inside = [&](std::size_t q) {
+    const Interval d = squared_distance_enclosure(points[q], centre);
+    if (d.sup() <= radius_enclosure.inf()) return true;
+    if (d.inf() > radius_enclosure.sup()) return false;
+    if (!radius_squared) radius_squared = squared_distance(points[ab.first], points[ab.second]);
+    return squared_distance(points[q], centre) <= *radius_squared;
+  };
   std::vector<EdgeKey> out;
   if (index == nullptr) {
     for (const EdgeKey& e : graph.edges())
@@ -44,11 +58,12 @@ Comparison compare_with_average_length(const std::vector<Point3>& points, const 
                                        const std::vector<EdgeKey>& nbhd, const Rational& factor) {
   auto squared = [&](const EdgeKey& e) { return squared_distance(points[e.first], points[e.second]); };
   const Rational k(static_cast<unsigned long>(nbhd.size()));
-  {
-    const Interval lhs = Interval(CGAL::to_interval(k)) * CGAL::sqrt(Interval(CGAL::to_interval(squared(ab))));
+  {  // the filter, on enclosures of the points: no exact arithmetic
+    auto length = [&](const EdgeKey& e) { return CGAL::sqrt(squared_distance_enclosure(points[e.first], points[e.second])); };
+    const Interval lhs = interval_of(k) * length(ab);
     Interval sum(0);
-    for (const EdgeKey& e : nbhd) sum += CGAL::sqrt(Interval(CGAL::to_interval(squared(e))));
-    const Interval rhs = Interval(CGAL::to_interval(factor)) * sum;
+    for (const EdgeKey& e : nbhd) sum += length(e);
+    const Interval rhs = interval_of(factor) * sum;
     if (lhs.sup() < rhs.inf()) return CGAL::SMALLER;
     if (lhs.inf() > rhs.sup()) return CGAL::LARGER;
   }
