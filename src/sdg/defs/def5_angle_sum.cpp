@@ -1,5 +1,7 @@
 #include "sdg/defs/def5_angle_sum.hpp"
 
+#include "sdg/exact/interval.hpp"
+
 #include <CGAL/CORE_Expr.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
@@ -14,7 +16,7 @@ namespace {
 
 // The enclosure of one angle at `prec` bits: cos = sign(d)·sqrt(d²/N), acos decreasing.
 void enclose_angle(const ExactAngle& a, mpfr_prec_t prec, mpfr_t lo, mpfr_t hi) {
-  const Rational r = a.dot * a.dot / a.norms;
+  const Rational r = a.dot() * a.dot() / a.norms();
   mpfr_t s_lo, s_hi;
   mpfr_inits2(prec, s_lo, s_hi, static_cast<mpfr_ptr>(nullptr));
   mpfr_set_q(s_lo, r.get_mpq_t(), MPFR_RNDD);
@@ -22,7 +24,7 @@ void enclose_angle(const ExactAngle& a, mpfr_prec_t prec, mpfr_t lo, mpfr_t hi) 
   mpfr_set_q(s_hi, r.get_mpq_t(), MPFR_RNDU);
   mpfr_sqrt(s_hi, s_hi, MPFR_RNDU);
   if (mpfr_cmp_ui(s_hi, 1) > 0) mpfr_set_ui(s_hi, 1, MPFR_RNDU);
-  if (sgn(a.dot) >= 0) {  // cos in [s_lo, s_hi]
+  if (sgn(a.dot()) >= 0) {  // cos in [s_lo, s_hi]
     mpfr_acos(lo, s_hi, MPFR_RNDD);
     mpfr_acos(hi, s_lo, MPFR_RNDU);
   } else {  // cos in [−s_hi, −s_lo]
@@ -58,8 +60,6 @@ int mpfr_sign(const std::vector<const ExactAngle*>& a, const std::vector<const E
   return s;
 }
 
-using Interval = CGAL::Interval_nt<true>;
-
 // A certified enclosure of cos y for a double y in [0, π + 2^-50], in interval
 // arithmetic (docs/spec/def5.md): cos y = −sin x with x = y − π/2, |x| < 1.6, and
 // sin x = x·Σ_{k<=10} (−x²)^k/(2k+1)! (Horner, outward rounding) plus the
@@ -72,14 +72,14 @@ Interval cos_enclosure(double y) {
   return -(x * s + Interval(-1e-17, 1e-17));
 }
 
-// The first enclosure of an angle, in doubles: cos ∈ c = d/√N (intervals),
+// The first enclosure of an angle, in doubles, from an interval c that contains
+// its cosine (d/√N in interval arithmetic, from d and N or from the points):
 // candidate end points from the C library's acos moved outward by δ, and each
 // candidate certified through cos_enclosure (cos is decreasing on [0, π]:
 // lo <= acos(c.sup) iff cos(lo) >= c.sup; hi >= acos(c.inf) iff cos(hi) <= c.inf).
 // The library's accuracy is never trusted; false when no δ certifies both ends.
-bool enclose_angle_in_doubles(const ExactAngle& a, double& lo, double& hi) {
+bool enclose_angle_in_doubles(const Interval& c, double& lo, double& hi) {
   constexpr double kPiUp = 3.1415926535897936;  // the double just above π
-  const Interval c = Interval(CGAL::to_interval(a.dot)) / CGAL::sqrt(Interval(CGAL::to_interval(a.norms)));
   const double c_hi = std::min(c.sup(), 1.0), c_lo = std::max(c.inf(), -1.0);
   bool lo_ok = false, hi_ok = false;
   for (const double delta : {0x1p-46, 0x1p-38, 0x1p-28}) {
@@ -102,8 +102,8 @@ CORE::Expr expr(const Rational& q) { return CORE::Expr(CORE::BigRat(q.get_mpq_t(
 int exact_sign(const std::vector<const ExactAngle*>& a, const std::vector<const ExactAngle*>& b) {
   CORE::Expr re(1), im(0);
   auto multiply = [&](const ExactAngle& x, int conj) {
-    const CORE::Expr d = expr(x.dot);
-    const CORE::Expr s = CORE::sqrt(expr(x.norms - x.dot * x.dot)) * conj;
+    const CORE::Expr d = expr(x.dot());
+    const CORE::Expr s = CORE::sqrt(expr(x.norms() - x.dot() * x.dot())) * conj;
     const CORE::Expr r2 = re * d - im * s;
     im = re * s + im * d;
     re = r2;
@@ -117,24 +117,47 @@ Comparison from_sign(int s) { return s < 0 ? CGAL::SMALLER : (s > 0 ? CGAL::LARG
 
 }  // namespace
 
-ExactAngle make_exact_angle(const Vector3& u, const Vector3& v) {
-  return make_exact_angle(dot(u, v), squared_length(u) * squared_length(v));
+ExactAngle::ExactAngle(const Vector3& u, const Vector3& v) {
+  const Rational d = sdg::dot(u, v), n = squared_length(u) * squared_length(v);
+  Rational key = d * d / n;
+  if (sgn(d) < 0) key = -key;
+  exact_.reset(new Exact{d, n, key});
+  enclose_from_exact();
 }
 
-ExactAngle make_exact_angle(const Rational& d, const Rational& norms) {
-  ExactAngle a;
-  a.dot = d;
-  a.norms = norms;
-  a.key = a.dot * a.dot / a.norms;
-  if (sgn(a.dot) < 0) a.key = -a.key;
-  if (enclose_angle_in_doubles(a, a.lo, a.hi)) return a;
-  mpfr_t lo, hi;
-  mpfr_inits2(64, lo, hi, static_cast<mpfr_ptr>(nullptr));
-  enclose_angle(a, 64, lo, hi);
-  a.lo = mpfr_get_d(lo, MPFR_RNDD);
-  a.hi = mpfr_get_d(hi, MPFR_RNDU);
-  mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
-  return a;
+ExactAngle::ExactAngle(const Point3& p, const Point3& x, const Point3& a, const Point3& b)
+    : corners_{&p, &x, &a, &b} {
+  // cos ∈ (na·nb)/√(|na|²|nb|²) in interval arithmetic on the coordinates'
+  // enclosures: every operation rounds outward, so c contains the exact cosine.
+  const IntervalVector3 ip = interval_of(p), px = interval_of(x) - ip;
+  const IntervalVector3 na = cross(px, interval_of(a) - ip), nb = cross(px, interval_of(b) - ip);
+  auto squared = [](const IntervalVector3& n) { return CGAL::square(n.x) + CGAL::square(n.y) + CGAL::square(n.z); };
+  const Interval norms = squared(na) * squared(nb);
+  if (norms.inf() > 0 && enclose_angle_in_doubles(sdg::dot(na, nb) / CGAL::sqrt(norms), lo, hi)) return;
+  enclose_from_exact();  // near 0 or π, or tiny normals: from the exact d and N
+}
+
+const ExactAngle::Exact& ExactAngle::exact() const {
+  if (!exact_) {
+    const Point3 &p = *corners_[0], &x = *corners_[1];
+    const Vector3 px = x - p, na = cross(px, *corners_[2] - p), nb = cross(px, *corners_[3] - p);
+    const Rational d = sdg::dot(na, nb), n = squared_length(na) * squared_length(nb);
+    Rational key = d * d / n;
+    if (sgn(d) < 0) key = -key;
+    exact_.reset(new Exact{d, n, key});
+  }
+  return *exact_;
+}
+
+// The enclosure from the exact d and N: doubles, else MPFR at 64 bits.
+void ExactAngle::enclose_from_exact() {
+  if (enclose_angle_in_doubles(interval_of(dot()) / CGAL::sqrt(interval_of(norms())), lo, hi)) return;
+  mpfr_t l, h;
+  mpfr_inits2(64, l, h, static_cast<mpfr_ptr>(nullptr));
+  enclose_angle(*this, 64, l, h);
+  lo = mpfr_get_d(l, MPFR_RNDD);
+  hi = mpfr_get_d(h, MPFR_RNDU);
+  mpfr_clears(l, h, static_cast<mpfr_ptr>(nullptr));
 }
 
 void enclose_angle_sum(const std::vector<const ExactAngle*>& a, double& lo, double& hi) {
@@ -148,16 +171,28 @@ Comparison compare_angle_sums(std::vector<const ExactAngle*> a, std::vector<cons
                               AngleSumStats* stats) {
   AngleSumStats ignored;
   AngleSumStats& count = stats ? *stats : ignored;
-  auto by_key = [](const ExactAngle* x, const ExactAngle* y) { return x->key < y->key; };
-  std::sort(a.begin(), a.end(), by_key);
-  std::sort(b.begin(), b.end(), by_key);
-  std::vector<const ExactAngle*> ra, rb;
+  double alo, ahi, blo, bhi;
+  enclose_angle_sum(a, alo, ahi);
+  enclose_angle_sum(b, blo, bhi);
+  if (alo > bhi) return ++count.doubles, CGAL::LARGER;
+  if (ahi < blo) return ++count.doubles, CGAL::SMALLER;
+  // Cancellation. Equal angles have overlapping enclosures (both contain the
+  // value), so only such angles are made exact and cancelled by key.
+  auto overlaps_any = [](const ExactAngle* x, const std::vector<const ExactAngle*>& others) {
+    return std::any_of(others.begin(), others.end(), [x](const ExactAngle* y) { return x->lo <= y->hi && y->lo <= x->hi; });
+  };
+  std::vector<const ExactAngle*> ra, rb, ca, cb;
+  for (const ExactAngle* x : a) (overlaps_any(x, b) ? ca : ra).push_back(x);
+  for (const ExactAngle* x : b) (overlaps_any(x, a) ? cb : rb).push_back(x);
+  auto by_key = [](const ExactAngle* x, const ExactAngle* y) { return x->key() < y->key(); };
+  std::sort(ca.begin(), ca.end(), by_key);
+  std::sort(cb.begin(), cb.end(), by_key);
   std::size_t i = 0, j = 0;
-  while (i < a.size() || j < b.size()) {
-    if (j == b.size() || (i < a.size() && a[i]->key < b[j]->key)) {
-      ra.push_back(a[i++]);
-    } else if (i == a.size() || b[j]->key < a[i]->key) {
-      rb.push_back(b[j++]);
+  while (i < ca.size() || j < cb.size()) {
+    if (j == cb.size() || (i < ca.size() && ca[i]->key() < cb[j]->key())) {
+      ra.push_back(ca[i++]);
+    } else if (i == ca.size() || cb[j]->key() < ca[i]->key()) {
+      rb.push_back(cb[j++]);
     } else {
       ++i, ++j;  // equal angles cancel
     }
@@ -166,11 +201,12 @@ Comparison compare_angle_sums(std::vector<const ExactAngle*> a, std::vector<cons
     ++count.cancelled;
     return CGAL::EQUAL;
   }
-  double alo, ahi, blo, bhi;
-  enclose_angle_sum(ra, alo, ahi);
-  enclose_angle_sum(rb, blo, bhi);
-  if (alo > bhi) return ++count.doubles, CGAL::LARGER;
-  if (ahi < blo) return ++count.doubles, CGAL::SMALLER;
+  if (ra.size() + rb.size() < a.size() + b.size()) {  // the cancelled widths are gone: doubles again
+    enclose_angle_sum(ra, alo, ahi);
+    enclose_angle_sum(rb, blo, bhi);
+    if (alo > bhi) return ++count.doubles, CGAL::LARGER;
+    if (ahi < blo) return ++count.doubles, CGAL::SMALLER;
+  }
   bool width_ok = false;
   for (mpfr_prec_t prec = 128; prec <= 1024; prec *= 2) {
     const int s = mpfr_sign(ra, rb, prec, width_ok);

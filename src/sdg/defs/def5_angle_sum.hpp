@@ -1,16 +1,22 @@
 // Exact sums of angles, for Definition 5's "sum of all angles between the
-// incident triangles" (DESIGN §3).
+// incident triangles" (DESIGN §3), exact on demand (docs/spec/def5.md).
 //
-// An angle between two rational vectors u, v is kept exactly as d = u·v and
-// N = |u|²|v|²; key = sign(d)·d²/N is a strictly decreasing function of the
-// angle, so two angles are equal iff their keys are (exact). It also carries a
-// certified double enclosure of its value in radians (MPFR, directed rounding).
+// An angle between two rational vectors u, v carries a certified double
+// enclosure [lo, hi] of its value in radians, and, computed only when a
+// comparison needs it, its exact form d = u·v, N = |u|²|v|² and
+// key = sign(d)·d²/N, a strictly decreasing function of the angle (two angles
+// are equal iff their keys are). A dihedral angle is built from its four
+// points: the enclosure comes from interval arithmetic on their coordinates
+// (no GMP), the exact form from the points when first asked for.
 //
 // compare_angle_sums(A, B) decides Σ A ⋚ Σ B exactly and always terminates:
-//  1. equal angles on both sides cancel (equal keys);
-//  2. nothing left: EQUAL; else interval enclosures of ΣA − ΣB, in doubles and
-//     then in MPFR at 128 .. 1024 bits, decide when they exclude 0;
-//  3. otherwise |ΣA − ΣB| < 2^-1000 < π/2, and the exact fallback compares
+//  1. the interval sums of the enclosures decide when they do not overlap;
+//  2. equal angles on both sides cancel (equal exact keys; only angles whose
+//     enclosure overlaps one on the other side can be equal, only they are
+//     made exact); nothing left: EQUAL;
+//  3. enclosures of ΣA − ΣB, in doubles and then in MPFR at 128 .. 1024 bits,
+//     decide when they exclude 0;
+//  4. otherwise |ΣA − ΣB| < 2^-1000 < π/2, and the exact fallback compares
 //     arguments of products of unnormalised complex numbers: with
 //     z = d + i·sqrt(N − d²) (arg z = the angle), Z = Π_A z · Π_B conj(z) has
 //     arg Z ≡ ΣA − ΣB (mod 2π), so ΣA − ΣB has the sign of Im Z, and is 0 iff
@@ -20,21 +26,41 @@
 
 #include "sdg/exact/angle_predicates.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace sdg {
 
-struct ExactAngle {
-  Rational dot;    // d = u·v
-  Rational norms;  // N = |u|²|v|² > 0
-  Rational key;    // sign(d)·d²/N, decreasing in the angle
+class ExactAngle {
+ public:
+  // The angle between u and v, exact at once. Precondition: u, v non-zero.
+  ExactAngle(const Vector3& u, const Vector3& v);
+  // The interior dihedral angle at the edge p x between the faces p x a and
+  // p x b: the angle between the normals (x − p)×(a − p) and (x − p)×(b − p),
+  // exact on demand. The points must outlive the angle. Precondition: neither
+  // face is degenerate.
+  ExactAngle(const Point3& p, const Point3& x, const Point3& a, const Point3& b);
+
   double lo = 0, hi = 0;  // certified enclosure of the angle in radians
+
+  // The exact form, computed on first use and kept.
+  const Rational& dot() const { return exact().dot; }
+  const Rational& norms() const { return exact().norms; }
+  const Rational& key() const { return exact().key; }
+  bool has_exact() const { return exact_ != nullptr; }
+
+ private:
+  struct Exact {
+    Rational dot, norms, key;
+  };
+  const Exact& exact() const;
+  void enclose_from_exact();
+  const Point3* corners_[4] = {nullptr, nullptr, nullptr, nullptr};  // p, x, a, b of a dihedral angle
+  mutable std::unique_ptr<const Exact> exact_;
 };
 
-// Precondition: u, v non-zero.
-ExactAngle make_exact_angle(const Vector3& u, const Vector3& v);
-// The same from d = u·v and N = |u|²|v|² > 0.
-ExactAngle make_exact_angle(const Rational& dot, const Rational& norms);
+// The angle between u and v (exact at once). Precondition: u, v non-zero.
+inline ExactAngle make_exact_angle(const Vector3& u, const Vector3& v) { return ExactAngle(u, v); }
 
 // Counters of how comparisons were decided (docs and tests).
 struct AngleSumStats {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <tuple>
 
 namespace sdg {
 
@@ -48,21 +49,10 @@ const ExactAngle& TriangulationAroundPoint::weight(int v, int a, int b) const {
   const std::array<std::size_t, 3> key{neighbours_[std::size_t(v)], neighbours_[std::size_t(a)],
                                        neighbours_[std::size_t(b)]};
   auto it = weights_.find(key);
-  if (it == weights_.end()) {
-    const Normal &na = normal(v, a), &nb = normal(v, b);
-    it = weights_.emplace(key, make_exact_angle(dot(na.n, nb.n), na.squared * nb.squared)).first;
-  }
-  return it->second;
-}
-
-const TriangulationAroundPoint::Normal& TriangulationAroundPoint::normal(int v, int a) const {
-  const std::array<std::size_t, 2> key{neighbours_[std::size_t(v)], neighbours_[std::size_t(a)]};
-  auto it = normals_.find(key);
-  if (it == normals_.end()) {
-    const Point3& p = points_[p_];
-    const Vector3 n = cross(points_[neighbours_[std::size_t(v)]] - p, points_[neighbours_[std::size_t(a)]] - p);
-    it = normals_.emplace(key, Normal{n, squared_length(n)}).first;
-  }
+  if (it == weights_.end())
+    it = weights_.emplace(std::piecewise_construct, std::forward_as_tuple(key),
+                          std::forward_as_tuple(points_[p_], points_[key[0]], points_[key[1]], points_[key[2]]))
+             .first;
   return it->second;
 }
 

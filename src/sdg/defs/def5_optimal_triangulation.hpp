@@ -107,12 +107,6 @@ class TriangulationAroundPoint {
   };
   mutable std::unordered_map<std::array<std::size_t, 4>, bool, KeyHash<4>> compatible_memo_;  // (x1, y1, x2, y2)
   mutable std::unordered_map<std::array<std::size_t, 3>, ExactAngle, KeyHash<3>> weights_;      // (x, y, z), y < z
-  struct Normal {
-    Vector3 n;            // (x − p) × (y − p)
-    Rational squared;     // |n|²
-  };
-  const Normal& normal(int v, int a) const;
-  mutable std::unordered_map<std::array<std::size_t, 2>, Normal, KeyHash<2>> normals_;
   mutable std::size_t nodes_ = 0;
   // The optimum of the current kept set, computed on first use.
   mutable bool optimum_known_ = false;

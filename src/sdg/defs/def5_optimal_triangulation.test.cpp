@@ -206,9 +206,9 @@ TEST_CASE("Definition 5: the double enclosure of an angle contains it (MPFR at 2
     const ExactAngle a = make_exact_angle(u, v);
     mpfr_t c, t;
     mpfr_inits2(256, c, t, static_cast<mpfr_ptr>(nullptr));
-    mpfr_set_q(c, Rational(a.dot * a.dot / a.norms).get_mpq_t(), MPFR_RNDN);
+    mpfr_set_q(c, Rational(a.dot() * a.dot() / a.norms()).get_mpq_t(), MPFR_RNDN);
     mpfr_sqrt(c, c, MPFR_RNDN);
-    if (sgn(a.dot) < 0) mpfr_neg(c, c, MPFR_RNDN);
+    if (sgn(a.dot()) < 0) mpfr_neg(c, c, MPFR_RNDN);
     mpfr_acos(t, c, MPFR_RNDN);
     CHECK(a.lo <= a.hi);
     CHECK(mpfr_cmp_d(t, a.lo) >= 0);
