@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <mpfr.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -194,6 +195,25 @@ TEST_CASE("Definition 5: sums of angles compare exactly, ties included", "[def5]
   CHECK(compare_angle_sums({}, {}) == CGAL::EQUAL);
 }
 
+namespace {
+
+// The angle a.lo .. a.hi must contain: acos(sign(d)·sqrt(d²/N)) at 256 bits, from the exact form.
+void check_encloses(const ExactAngle& a) {
+  mpfr_t c, t;
+  mpfr_inits2(256, c, t, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_q(c, Rational(a.dot() * a.dot() / a.norms()).get_mpq_t(), MPFR_RNDN);
+  mpfr_sqrt(c, c, MPFR_RNDN);
+  if (sgn(a.dot()) < 0) mpfr_neg(c, c, MPFR_RNDN);
+  mpfr_acos(t, c, MPFR_RNDN);
+  CHECK(a.lo <= a.hi);
+  CHECK(mpfr_cmp_d(t, a.lo) >= 0);
+  CHECK(mpfr_cmp_d(t, a.hi) <= 0);
+  CHECK(a.hi - a.lo < 1e-6);
+  mpfr_clears(c, t, static_cast<mpfr_ptr>(nullptr));
+}
+
+}  // namespace
+
 TEST_CASE("Definition 5: the double enclosure of an angle contains it (MPFR at 256 bits)", "[def5]") {
   // Angles near 0, near 180° (flat fans), right and generic, with large and small vectors.
   const std::vector<std::pair<Vector3, Vector3>> cases = {
@@ -202,18 +222,55 @@ TEST_CASE("Definition 5: the double enclosure of an angle contains it (MPFR at 2
       {{1, 0, 0}, {-1, 0, 0}},                       {{1, 0, 0}, {3, 0, 0}},
       {{3, 1, 2}, {-1, 5, Rational(1, 3)}},           {{Rational(7, 10), 2, 9}, {1000000, -3, 2}},
       {{1, 2, 3}, {-1, -2, Rational(-2999999, 1000000)}}};
-  for (const auto& [u, v] : cases) {
-    const ExactAngle a = make_exact_angle(u, v);
-    mpfr_t c, t;
-    mpfr_inits2(256, c, t, static_cast<mpfr_ptr>(nullptr));
-    mpfr_set_q(c, Rational(a.dot() * a.dot() / a.norms()).get_mpq_t(), MPFR_RNDN);
-    mpfr_sqrt(c, c, MPFR_RNDN);
-    if (sgn(a.dot()) < 0) mpfr_neg(c, c, MPFR_RNDN);
-    mpfr_acos(t, c, MPFR_RNDN);
-    CHECK(a.lo <= a.hi);
-    CHECK(mpfr_cmp_d(t, a.lo) >= 0);
-    CHECK(mpfr_cmp_d(t, a.hi) <= 0);
-    CHECK(a.hi - a.lo < 1e-6);
-    mpfr_clears(c, t, static_cast<mpfr_ptr>(nullptr));
+  for (const auto& [u, v] : cases) check_encloses(make_exact_angle(u, v));
+}
+
+TEST_CASE("Definition 5: a dihedral angle from its points is exact only on demand", "[def5]") {
+  // The edge p x along z: the dihedral angle between p x a and p x b is the plane angle between a and b.
+  const std::vector<Point3> pts = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},
+                                   {2, 1, 0}, {3, 1, 0}, {0, 0, 2}, {-1, 1, 0}, {-5, 0, 0}};
+  auto dihedral = [&](std::size_t x, std::size_t a, std::size_t b) { return ExactAngle(pts[0], pts[x], pts[a], pts[b]); };
+  const ExactAngle a90 = dihedral(1, 2, 3), a45 = dihedral(1, 2, 4), half = dihedral(1, 2, 5), third = dihedral(1, 2, 6);
+  const ExactAngle a90_again = dihedral(7, 4, 8), a45_again = dihedral(7, 3, 4), a180 = dihedral(1, 2, 9);
+  for (const ExactAngle* a : {&a90, &a45, &half, &third, &a90_again, &a45_again}) CHECK_FALSE(a->has_exact());
+  AngleSumStats stats;
+  // Decided by the interval sums: nothing is made exact.
+  CHECK(compare_angle_sums({&a90}, {&a45}, &stats) == CGAL::LARGER);
+  CHECK(compare_angle_sums({&half, &third, &a45}, {&a90_again, &a45_again, &a45}, &stats) == CGAL::SMALLER);
+  CHECK(stats.doubles == 2);
+  for (const ExactAngle* a : {&a90, &a45, &half, &third, &a90_again, &a45_again}) CHECK_FALSE(a->has_exact());
+  // Equal angles at other points: the enclosures cannot separate them, the exact keys cancel them.
+  CHECK(compare_angle_sums({&a90, &a45}, {&a45_again, &a90_again}, &stats) == CGAL::EQUAL);
+  CHECK(stats.cancelled == 1);
+  CHECK((a90.has_exact() && a45.has_exact() && a90_again.has_exact() && a45_again.has_exact()));
+  CHECK_FALSE(half.has_exact());
+  // atan ½ + atan ⅓ = 45°: no key cancels, MPFR cannot decide, the exact step says EQUAL.
+  CHECK(compare_angle_sums({&half, &third}, {&a45}, &stats) == CGAL::EQUAL);
+  CHECK(stats.exact == 1);
+  // 90° + 90° = 180° (flat: the enclosure of a180 comes from the exact form at construction).
+  CHECK(a180.has_exact());
+  CHECK(compare_angle_sums({&a90, &a90_again}, {&a180}, &stats) == CGAL::EQUAL);
+  CHECK(stats.exact == 2);
+}
+
+TEST_CASE("Definition 5: the enclosure of a dihedral angle from its points contains it (MPFR at 256 bits)", "[def5]") {
+  // Folded nearly shut, nearly flat, exactly flat, right, generic; small, large and offset coordinates.
+  const Rational tiny(1, 1000000000), big("1000000000000");
+  const std::vector<std::array<Point3, 4>> cases = {
+      {{{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {1, tiny, 0}}},
+      {{{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {-1, tiny, 0}}},
+      {{{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {-1, Rational(1, 1000), 0}}},
+      {{{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {-3, 0, 0}}},
+      {{{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}}},
+      {{{1, 2, 3}, {Rational(7, 10), 2, 9}, {-1, 5, Rational(1, 3)}, {3, -4, Rational(22, 7)}}},
+      {{{big, big, big}, {big + 1, big, big}, {big, big + 1, big}, {big, big + 2, big + 1}}},
+      {{{tiny, 0, 0}, {2 * tiny, tiny, 0}, {0, tiny, tiny}, {tiny, -tiny, Rational(3, 1000000000)}}},
+      {{{Rational(12345, 1000), Rational(-6789, 1000), Rational(1, 3)},
+        {Rational(12355, 1000), Rational(-6788, 1000), Rational(1, 3)},
+        {Rational(12346, 1000), Rational(-6779, 1000), Rational(2, 3)},
+        {Rational(12347, 1000), Rational(-6780, 1000), Rational(-1, 3)}}}};
+  for (const auto& [p, x, a, b] : cases) {
+    const ExactAngle angle(p, x, a, b);
+    check_encloses(angle);
   }
 }
