@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <iterator>
 #include <stdexcept>
 
 namespace sdg {
@@ -65,11 +67,16 @@ int mpfr_sign(const std::vector<const ExactAngle*>& a, const std::vector<const E
 // sin x = x·Σ_{k<=10} (−x²)^k/(2k+1)! (Horner, outward rounding) plus the
 // alternating series' remainder, at most |x|^23/23! < 2·10^-18 < 10^-17.
 Interval cos_enclosure(double y) {
-  const Interval half_pi = Interval(3.141592653589793, 3.1415926535897936) / 2;  // π's double neighbours
-  const Interval x = Interval(y) - half_pi, x2 = CGAL::square(x);
-  Interval s(1);
-  for (int k = 10; k >= 1; --k) s = Interval(1) - x2 * s / double((2 * k) * (2 * k + 1));
-  return -(x * s + Interval(-1e-17, 1e-17));
+  // Interval_nt<false> under one rounding guard: the same outward-rounded
+  // operations without saving and restoring the rounding mode at each one.
+  using Fast = CGAL::Interval_nt<false>;
+  const Fast::Protector upward;
+  const Fast half_pi = Fast(3.141592653589793, 3.1415926535897936) / 2;  // π's double neighbours
+  const Fast x = Fast(y) - half_pi, x2 = CGAL::square(x);
+  Fast s(1);
+  for (int k = 10; k >= 1; --k) s = Fast(1) - x2 * s / double((2 * k) * (2 * k + 1));
+  const Fast c = -(x * s + Fast(-1e-17, 1e-17));
+  return Interval(c.inf(), c.sup());
 }
 
 // The first enclosure of an angle, in doubles, from an interval c that contains
@@ -176,14 +183,21 @@ Comparison compare_angle_sums(std::vector<const ExactAngle*> a, std::vector<cons
   enclose_angle_sum(b, blo, bhi);
   if (alo > bhi) return ++count.doubles, CGAL::LARGER;
   if (ahi < blo) return ++count.doubles, CGAL::SMALLER;
-  // Cancellation. Equal angles have overlapping enclosures (both contain the
-  // value), so only such angles are made exact and cancelled by key.
+  // Cancellation. The same angle object on both sides cancels as it is (a
+  // completion compared with itself, or sharing angles with the other). Other
+  // equal angles have overlapping enclosures (both contain the value), so only
+  // such angles are made exact and cancelled by key.
+  std::sort(a.begin(), a.end(), std::less<const ExactAngle*>());
+  std::sort(b.begin(), b.end(), std::less<const ExactAngle*>());
+  std::vector<const ExactAngle*> da, db;
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(da), std::less<const ExactAngle*>());
+  std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(db), std::less<const ExactAngle*>());
   auto overlaps_any = [](const ExactAngle* x, const std::vector<const ExactAngle*>& others) {
     return std::any_of(others.begin(), others.end(), [x](const ExactAngle* y) { return x->lo <= y->hi && y->lo <= x->hi; });
   };
   std::vector<const ExactAngle*> ra, rb, ca, cb;
-  for (const ExactAngle* x : a) (overlaps_any(x, b) ? ca : ra).push_back(x);
-  for (const ExactAngle* x : b) (overlaps_any(x, a) ? cb : rb).push_back(x);
+  for (const ExactAngle* x : da) (overlaps_any(x, db) ? ca : ra).push_back(x);
+  for (const ExactAngle* x : db) (overlaps_any(x, da) ? cb : rb).push_back(x);
   auto by_key = [](const ExactAngle* x, const ExactAngle* y) { return x->key() < y->key(); };
   std::sort(ca.begin(), ca.end(), by_key);
   std::sort(cb.begin(), cb.end(), by_key);

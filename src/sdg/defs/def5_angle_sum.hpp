@@ -11,9 +11,9 @@
 //
 // compare_angle_sums(A, B) decides Σ A ⋚ Σ B exactly and always terminates:
 //  1. the interval sums of the enclosures decide when they do not overlap;
-//  2. equal angles on both sides cancel (equal exact keys; only angles whose
-//     enclosure overlaps one on the other side can be equal, only they are
-//     made exact); nothing left: EQUAL;
+//  2. equal angles on both sides cancel: the same object as it is, others by
+//     equal exact keys (only angles whose enclosure overlaps one on the other
+//     side can be equal, only they are made exact); nothing left: EQUAL;
 //  3. enclosures of ΣA − ΣB, in doubles and then in MPFR at 128 .. 1024 bits,
 //     decide when they exclude 0;
 //  4. otherwise |ΣA − ΣB| < 2^-1000 < π/2, and the exact fallback compares
@@ -67,7 +67,8 @@ struct AngleSumStats {
   std::size_t cancelled = 0, doubles = 0, mpfr = 0, exact = 0;
 };
 
-// Σ a ⋚ Σ b, exactly. The vectors are taken by value (sorted inside).
+// Σ a ⋚ Σ b, exactly (as multisets of angles). The vectors are taken by value
+// (sorted inside).
 Comparison compare_angle_sums(std::vector<const ExactAngle*> a, std::vector<const ExactAngle*> b,
                               AngleSumStats* stats = nullptr);
 

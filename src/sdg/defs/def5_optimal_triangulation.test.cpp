@@ -238,10 +238,13 @@ TEST_CASE("Definition 5: a dihedral angle from its points is exact only on deman
   CHECK(compare_angle_sums({&a90}, {&a45}, &stats) == CGAL::LARGER);
   CHECK(compare_angle_sums({&half, &third, &a45}, {&a90_again, &a45_again, &a45}, &stats) == CGAL::SMALLER);
   CHECK(stats.doubles == 2);
+  // The same angle objects on both sides cancel as they are.
+  CHECK(compare_angle_sums({&half, &third, &a90}, {&a90, &third, &half}, &stats) == CGAL::EQUAL);
+  CHECK(stats.cancelled == 1);
   for (const ExactAngle* a : {&a90, &a45, &half, &third, &a90_again, &a45_again}) CHECK_FALSE(a->has_exact());
   // Equal angles at other points: the enclosures cannot separate them, the exact keys cancel them.
   CHECK(compare_angle_sums({&a90, &a45}, {&a45_again, &a90_again}, &stats) == CGAL::EQUAL);
-  CHECK(stats.cancelled == 1);
+  CHECK(stats.cancelled == 2);
   CHECK((a90.has_exact() && a45.has_exact() && a90_again.has_exact() && a45_again.has_exact()));
   CHECK_FALSE(half.has_exact());
   // atan ½ + atan ⅓ = 45°: no key cancels, MPFR cannot decide, the exact step says EQUAL.
