@@ -54,7 +54,8 @@ int run_reconstruct(const ReconstructOptions& o) {
       if (step == kFinalStage && fraction >= 1) std::fprintf(stderr, "\n");
       std::fflush(stderr);
     };
-  const PipelineResult result = run_pipeline(context, o.upto, trace, progress);
+  const PipelineResult result =
+      run_pipeline(context, o.upto, trace, progress, o.stages_dir.empty() ? KeepStages::kLast : KeepStages::kAll);
   if (progress && o.upto < kFinalStage) std::fprintf(stderr, "\n");
 
   const bool mesh = o.upto == kFinalStage;
@@ -79,15 +80,12 @@ int run_reconstruct(const ReconstructOptions& o) {
   std::cout << "points: " << points.input_size() << " read, " << points.size() << " distinct, "
             << points.duplicates_merged << " duplicates merged\n";
   double total = 0;
-  for (std::size_t k = 0; k < result.stages.size(); ++k) {
-    std::cout << "SDG(" << k + 1 << "): " << result.stages[k].edge_count() << " edges, "
-              << result.timings[k].seconds << " s\n";
-    report["stages"].push_back({{"step", result.timings[k].step},
-                                {"edges", result.stages[k].edge_count()},
-                                {"seconds", result.timings[k].seconds}});
-    total += result.timings[k].seconds;
+  for (const StageTiming& t : result.timings) {
+    std::cout << "SDG(" << t.step << "): " << t.edges << " edges, " << t.seconds << " s\n";
+    report["stages"].push_back({{"step", t.step}, {"edges", t.edges}, {"seconds", t.seconds}});
+    total += t.seconds;
   }
-  if (result.stages.size() >= 4) {  // Step 4's remark: the objects are the disjoint subgraphs
+  if (o.upto >= 4) {  // Step 4's remark: the objects are the disjoint subgraphs
     const ObjectCount& objects = result.clustering.objects;
     std::cout << "objects after Step 4: " << objects.objects() << " (" << objects.with_edges << " with edges, "
               << objects.isolated_points << " isolated point(s))\n";

@@ -13,7 +13,8 @@
 
 namespace sdg {
 
-PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, const Progress& progress) {
+PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, const Progress& progress,
+                            KeepStages keep) {
   if (upto < 1 || upto > kFinalStage)
     throw std::invalid_argument("--upto must lie in 1.." + std::to_string(kFinalStage));
   context.rules.check();
@@ -27,10 +28,12 @@ PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, cons
   auto timed = [&](int step, auto compute) {
     if (progress) progress(step, 0);
     const auto start = std::chrono::steady_clock::now();
-    result.stages.push_back(compute());
+    Sdg stage = compute();
+    if (keep == KeepStages::kLast) result.stages.clear();
+    result.stages.push_back(std::move(stage));
     if (progress) progress(step, 1);
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-    result.timings.push_back({step, elapsed.count()});
+    result.timings.push_back({step, elapsed.count(), result.stages.back().edge_count()});
   };
   timed(1, [&] { return step1_emst(context, trace); });
   if (upto >= 2) timed(2, [&] { return step2_leaf_extension(context, result.stages.back(), trace); });

@@ -17,8 +17,7 @@ Result reconstruct(const std::vector<Point3>& points, const Params& params, cons
   r.points_read = result.points.input_size();
   r.points_distinct = result.points.size();
   r.duplicates_merged = result.points.duplicates_merged;
-  for (std::size_t k = 0; k < run.stages.size(); ++k)
-    r.stages.push_back({run.timings[k].step, run.stages[k].edge_count(), run.timings[k].seconds});
+  for (const StageTiming& t : run.timings) r.stages.push_back({t.step, t.edges, t.seconds});
   r.faces = run.faces.size();
   r.objects = topology.components;
   r.boundary_loops = topology.boundary_loops;

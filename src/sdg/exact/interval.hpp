@@ -2,9 +2,9 @@
 // front of the exact predicates (docs/spec/exact.md, "Filters").
 //
 // interval_of(q) returns [lo, hi] with lo <= q <= hi, lo and hi adjacent or
-// equal doubles. Fast path, when numerator and denominator fit in 53 bits (every
-// decimal coordinate with up to 15 significant digits): both convert to doubles
-// exactly, x = n/d is one IEEE division, and the sign of the residual x·d − n,
+// equal doubles. Fast path, when numerator and denominator fit in 53 bits
+// (every decimal coordinate with up to 15 significant digits; read as single
+// limbs, no GMP call): both convert to doubles exactly, x = n/d is one IEEE division, and the sign of the residual x·d − n,
 // computed exactly by one fused multiply-add (the remainder of a correctly
 // rounded division is a representable double), tells on which side of q the
 // double x lies. Otherwise CGAL's MPFR-based conversion.
@@ -24,8 +24,11 @@ using Interval = CGAL::Interval_nt<true>;
 
 inline Interval interval_of(const Rational& q) {
   const mpz_srcptr n = q.get_num_mpz_t(), d = q.get_den_mpz_t();
-  if (mpz_sizeinbase(n, 2) <= 53 && mpz_sizeinbase(d, 2) <= 53) {
-    const double nd = mpz_get_d(n), dd = mpz_get_d(d);  // exact: at most 53 bits; dd >= 1
+  // One limb each (mpz_size, mpz_getlimbn and mpz_sgn are inline in gmp.h).
+  constexpr mp_limb_t k53 = mp_limb_t(1) << 53;
+  const mp_limb_t n_limb = mpz_getlimbn(n, 0), d_limb = mpz_getlimbn(d, 0);
+  if (mpz_size(n) <= 1 && mpz_size(d) == 1 && n_limb < k53 && d_limb < k53) {
+    const double nd = mpz_sgn(n) < 0 ? -double(n_limb) : double(n_limb), dd = double(d_limb);  // exact
     const double x = nd / dd;
     const double r = std::fma(x, dd, -nd);  // = x·d − n exactly
     constexpr double inf = std::numeric_limits<double>::infinity();

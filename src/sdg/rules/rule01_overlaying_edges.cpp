@@ -1,18 +1,15 @@
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 
-#include <CGAL/Interval_nt.h>
-#include <CGAL/mpq_class.h>
+#include "sdg/exact/interval.hpp"
 
 namespace sdg {
 namespace {
-
-using Interval = CGAL::Interval_nt<true>;
 
 // False only when the closest points of the two lines certainly do not lie
 // strictly inside both segments (or the lines are certainly not parallel and
 // this is certain): an interval filter in front of the exact test.
 bool may_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  auto iv = [](const Rational& r) { return Interval(CGAL::to_interval(r)); };
+  const auto iv = [](const Rational& r) { return interval_of(r); };
   const Interval u[3] = {iv(b.x) - iv(a.x), iv(b.y) - iv(a.y), iv(b.z) - iv(a.z)};
   const Interval v[3] = {iv(d.x) - iv(c.x), iv(d.y) - iv(c.y), iv(d.z) - iv(c.z)};
   const Interval w[3] = {iv(a.x) - iv(c.x), iv(a.y) - iv(c.y), iv(a.z) - iv(c.z)};

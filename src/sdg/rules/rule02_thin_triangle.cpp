@@ -1,19 +1,15 @@
 #include "sdg/rules/rule02_thin_triangle.hpp"
 
-#include <CGAL/Interval_nt.h>
-#include <CGAL/mpq_class.h>
+#include "sdg/exact/interval.hpp"
 
 namespace sdg {
 namespace {
 
-using Interval = CGAL::Interval_nt<true>;
-
 // An interval containing (p − o)·(q − o); used only to skip points that are
 // certainly not beside the segment (the exact test decides everything else).
 Interval approximate_dot(const Point3& o, const Point3& p, const Point3& q) {
-  auto c = [](const Rational& r) { return Interval(CGAL::to_interval(r)); };
-  return (c(p.x) - c(o.x)) * (c(q.x) - c(o.x)) + (c(p.y) - c(o.y)) * (c(q.y) - c(o.y)) +
-         (c(p.z) - c(o.z)) * (c(q.z) - c(o.z));
+  const IntervalVector3 io = interval_of(o);
+  return dot(interval_of(p) - io, interval_of(q) - io);
 }
 
 }  // namespace

@@ -1,9 +1,7 @@
 #include "sdg/rules/rule11_overlaying_faces.hpp"
 
+#include "sdg/exact/interval.hpp"
 #include "sdg/spatial/box.hpp"
-
-#include <CGAL/Interval_nt.h>
-#include <CGAL/mpq_class.h>
 
 #include <algorithm>
 
@@ -16,40 +14,24 @@ Rule11::Rule11(const Params& params)
 
 namespace {
 
-using Interval = CGAL::Interval_nt<true>;
-
-struct IntervalVector {
-  Interval x, y, z;
-};
-
-IntervalVector interval_cross(const IntervalVector& u, const IntervalVector& v) {
-  return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
-}
-
-Interval interval_dot(const IntervalVector& u, const IntervalVector& v) { return u.x * v.x + u.y * v.y + u.z * v.z; }
-
 // A certified filter, prepared once per triangle: true when the projection of p
 // certainly falls outside abc (interval arithmetic on the exact coordinates).
 class ProjectionFilter {
  public:
   ProjectionFilter(const Point3& a, const Point3& b, const Point3& c)
-      : corner_{to_intervals(a), to_intervals(b), to_intervals(c)} {
-    n_ = interval_cross(minus(corner_[1], corner_[0]), minus(corner_[2], corner_[0]));
-    for (int k = 0; k < 3; ++k) edge_[k] = minus(corner_[(k + 1) % 3], corner_[k]);
+      : corner_{interval_of(a), interval_of(b), interval_of(c)} {
+    n_ = cross(corner_[1] - corner_[0], corner_[2] - corner_[0]);
+    for (int k = 0; k < 3; ++k) edge_[k] = corner_[(k + 1) % 3] - corner_[k];
   }
   bool certainly_outside(const Point3& p) const {
-    const IntervalVector q = to_intervals(p);
+    const IntervalVector3 q = interval_of(p);
     for (int k = 0; k < 3; ++k)
-      if (interval_dot(interval_cross(edge_[k], minus(q, corner_[k])), n_).sup() < 0) return true;
+      if (dot(cross(edge_[k], q - corner_[k]), n_).sup() < 0) return true;
     return false;
   }
 
  private:
-  static IntervalVector to_intervals(const Point3& p) {
-    return {Interval(CGAL::to_interval(p.x)), Interval(CGAL::to_interval(p.y)), Interval(CGAL::to_interval(p.z))};
-  }
-  static IntervalVector minus(const IntervalVector& u, const IntervalVector& v) { return {u.x - v.x, u.y - v.y, u.z - v.z}; }
-  IntervalVector corner_[3], edge_[3], n_;
+  IntervalVector3 corner_[3], edge_[3], n_;
 };
 
 // The exact test (the header's overlays_face) after the filter.

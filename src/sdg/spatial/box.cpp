@@ -1,19 +1,16 @@
 #include "sdg/spatial/box.hpp"
 
-#include <CGAL/Interval_nt.h>
-#include <CGAL/mpq_class.h>
+#include "sdg/exact/interval.hpp"
 
 namespace sdg {
 namespace {
-
-using Interval = CGAL::Interval_nt<true>;
 
 struct IntervalPoint {
   Interval c[3];
 };
 
 IntervalPoint to_interval(const Point3& p) {
-  return {{CGAL::to_interval(p.x), CGAL::to_interval(p.y), CGAL::to_interval(p.z)}};
+  return {{interval_of(p.x), interval_of(p.y), interval_of(p.z)}};
 }
 
 // An interval containing |ab| (sqrt of an interval is rounded outward).
@@ -41,12 +38,12 @@ Box point_box(const Point3& p) {
 
 Box segment_reach_box(const Point3& a, const Point3& b, const Rational& factor) {
   const IntervalPoint ia = to_interval(a), ib = to_interval(b);
-  return inflate(ia, ib, Interval(CGAL::to_interval(factor)) * length(ia, ib));
+  return inflate(ia, ib, interval_of(factor) * length(ia, ib));
 }
 
 Box ball_box(const Point3& c, const Point3& a, const Point3& b, const Rational& factor) {
   const IntervalPoint ic = to_interval(c);
-  return inflate(ic, ic, Interval(CGAL::to_interval(factor)) * length(to_interval(a), to_interval(b)));
+  return inflate(ic, ic, interval_of(factor) * length(to_interval(a), to_interval(b)));
 }
 
 }  // namespace sdg

@@ -116,7 +116,7 @@ class Filler {
       for (std::size_t i = 0; i < n.size(); ++i)
         for (std::size_t j = i + 1; j < n.size(); ++j) push(p, n[i], n[j]);
     }
-    Step7Result result{graph_, {}, 0, {}};
+    Step7Result result{Sdg{}, {}, 0, {}};
     while (!queue_.empty()) {
       const EdgePair pair = queue_.top();
       queue_.pop();
@@ -124,7 +124,7 @@ class Filler {
       consider(pair, result.pairs_considered, result.verdicts);
       if (progress && result.pairs_considered % 1000 == 0) progress(double(result.pairs_considered) / double(pushed_.size()));
     }
-    result.graph = graph_;
+    result.graph = std::move(graph_);
     result.faces = faces_.faces();
     return result;
   }

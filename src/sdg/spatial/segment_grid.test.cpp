@@ -1,0 +1,65 @@
+// SegmentGrid: query() returns exactly the inserted edges whose boxes meet the
+// query box (compared with a scan of all boxes), sorted, each edge once.
+#include "sdg/spatial/segment_grid.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <random>
+
+namespace sdg {
+namespace {
+
+Box random_box(std::mt19937& random, double extent) {
+  std::uniform_real_distribution<double> position(-1, 1), size(0, extent);
+  Box b;
+  for (int k = 0; k < 3; ++k) {
+    b.lo[k] = position(random);
+    b.hi[k] = b.lo[k] + size(random);
+  }
+  return b;
+}
+
+TEST_CASE("SegmentGrid query equals a scan of every box", "[spatial]") {
+  std::mt19937 random(7);
+  SegmentGrid grid;
+  std::vector<std::pair<EdgeKey, Box>> inserted;
+  for (std::size_t i = 0; i < 2000; ++i) {
+    // Boxes of very different sizes (as short and long edges give).
+    const Box box = random_box(random, i % 100 == 0 ? 1.0 : 0.02);
+    const EdgeKey edge{i / 2, i};  // some edges are inserted twice below
+    grid.insert(edge, box);
+    inserted.push_back({edge, box});
+    if (i % 7 == 0) {
+      const Box again = random_box(random, 0.05);
+      grid.insert(edge, again);
+      inserted.push_back({edge, again});
+    }
+  }
+  for (int q = 0; q < 300; ++q) {
+    const Box query = random_box(random, q % 10 == 0 ? 0.5 : 0.05);
+    std::vector<EdgeKey> expected;
+    for (const auto& [edge, box] : inserted)
+      if (boxes_intersect(box, query)) expected.push_back(edge);
+    std::sort(expected.begin(), expected.end());
+    expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+    std::vector<EdgeKey> found{{999999, 999999}};  // query() appends
+    grid.query(query, found);
+    found.erase(found.begin());
+    REQUIRE(found == expected);
+  }
+}
+
+TEST_CASE("SegmentGrid counts touching boxes as meeting", "[spatial]") {
+  SegmentGrid grid;
+  grid.insert({0, 1}, Box{{0, 0, 0}, {1, 1, 1}});
+  std::vector<EdgeKey> found;
+  grid.query(Box{{1, 1, 1}, {2, 2, 2}}, found);  // one common corner
+  REQUIRE(found == std::vector<EdgeKey>{{0, 1}});
+  found.clear();
+  grid.query(Box{{1.0000001, 0, 0}, {2, 1, 1}}, found);
+  REQUIRE(found.empty());
+}
+
+}  // namespace
+}  // namespace sdg
