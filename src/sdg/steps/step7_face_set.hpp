@@ -8,8 +8,8 @@
 #include "sdg/io/writers.hpp"
 
 #include <algorithm>
-#include <map>
-#include <set>
+#include <functional>
+#include <unordered_map>
 #include <vector>
 
 namespace sdg {
@@ -24,12 +24,14 @@ class FaceSet {
  public:
   explicit FaceSet(std::size_t vertex_count) : at_vertex_(vertex_count) {}
 
-  bool contains(const Face& f) const { return lookup_.count(f) != 0; }
+  bool contains(const Face& f) const {
+    const auto& here = at_vertex_[f[0]];  // a few faces per point
+    return std::any_of(here.begin(), here.end(), [&](std::size_t id) { return faces_[id] == f; });
+  }
   // Adds a canonical face that is not yet there; returns its id.
   std::size_t add(const Face& f) {
     const std::size_t id = faces_.size();
     faces_.push_back(f);
-    lookup_.insert(f);
     for (int k = 0; k < 3; ++k) {
       at_edge_[edge_key(f[k], f[(k + 1) % 3])].push_back(id);
       at_vertex_[f[k]].push_back(id);
@@ -49,8 +51,10 @@ class FaceSet {
 
  private:
   std::vector<Face> faces_;
-  std::set<Face> lookup_;
-  std::map<EdgeKey, std::vector<std::size_t>> at_edge_;
+  struct EdgeHash {
+    std::size_t operator()(const EdgeKey& e) const { return std::hash<std::size_t>()(e.first * 0x9E3779B97F4A7C15ull ^ e.second); }
+  };
+  std::unordered_map<EdgeKey, std::vector<std::size_t>, EdgeHash> at_edge_;
   std::vector<std::vector<std::size_t>> at_vertex_;
 };
 

@@ -21,7 +21,6 @@
 #include <memory>
 #include <optional>
 #include <queue>
-#include <set>
 #include <tuple>
 
 namespace sdg {
@@ -82,6 +81,33 @@ EdgePair make_pair_at(const std::vector<Point3>& points, ExactKeys& keys, std::s
   return {d * CGAL::abs(d) / (dot(u, u) * dot(v, v)), keys.add(), p, a, b};
 }
 
+// The edge pairs (a, b), a < b, pushed at each point p: a flat list per point
+// (a point has a few dozen pairs), used as a set.
+class PushedPairs {
+ public:
+  explicit PushedPairs(std::size_t vertex_count) : at_(vertex_count) {}
+  bool insert(std::size_t p, std::size_t a, std::size_t b) {
+    auto& here = at_[p];
+    if (std::find(here.begin(), here.end(), EdgeKey{a, b}) != here.end()) return false;
+    here.push_back({a, b});
+    ++size_;
+    return true;
+  }
+  void erase(std::size_t p, std::size_t a, std::size_t b) {
+    auto& here = at_[p];
+    const auto it = std::find(here.begin(), here.end(), EdgeKey{a, b});
+    if (it == here.end()) return;
+    *it = here.back();
+    here.pop_back();
+    --size_;
+  }
+  std::size_t size() const { return size_; }
+
+ private:
+  std::vector<std::vector<EdgeKey>> at_;
+  std::size_t size_ = 0;
+};
+
 class Filler {
  public:
   Filler(const Context& context, const Sdg& graph, Trace& trace)
@@ -96,6 +122,7 @@ class Filler {
         facepair_(context.params.facepair_anglemin),
         edgepair_(context.params.edgepair_anglemax),
         intersection_(points_),
+        pushed_(points_.size()),
         fans_(points_.size()),
         refused14_(points_.size()),
         fan_faces_(points_.size(), std::size_t(-1)),
@@ -132,7 +159,7 @@ class Filler {
  private:
   void push(std::size_t p, std::size_t a, std::size_t b) {
     if (a > b) std::swap(a, b);
-    if (!pushed_.insert({p, a, b}).second) return;
+    if (!pushed_.insert(p, a, b)) return;
     queue_.push(make_pair_at(points_, keys_, p, a, b));
   }
 
@@ -262,7 +289,7 @@ class Filler {
       std::vector<std::pair<std::size_t, std::size_t>> again;
       again.swap(refused14_[x]);
       for (const auto& [a, b] : again) {
-        pushed_.erase({x, a, b});
+        pushed_.erase(x, a, b);
         push(x, a, b);
       }
     }
@@ -287,7 +314,7 @@ class Filler {
   std::optional<SegmentGrid> segments_;
   std::optional<PointKdTree> kd_;
   FaceGrid face_grid_;
-  std::set<std::tuple<std::size_t, std::size_t, std::size_t>> pushed_;
+  PushedPairs pushed_;
   std::vector<std::unique_ptr<TriangulationAroundPoint>> fans_;
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> refused14_;  // per point: (a, b) refused by Rule 14
   std::vector<std::size_t> fan_faces_;  // faces at p when fans_[p] was last given its kept set
