@@ -140,19 +140,21 @@ namespace {
 
 // Sign of an interval when certain, else kUnknown.
 constexpr int kUnknown = 2;
-int certain_sign(const Interval& x) { return x.inf() > 0 ? 1 : (x.sup() < 0 ? -1 : (x.inf() == 0 && x.sup() == 0 ? 0 : kUnknown)); }
+template <class I>
+int certain_sign(const I& x) { return x.inf() > 0 ? 1 : (x.sup() < 0 ? -1 : (x.inf() == 0 && x.sup() == 0 ? 0 : kUnknown)); }
 
 // The filter of compare_angle: the same decision on enclosures of u and v;
-// nullopt when the intervals do not decide it.
-std::optional<Comparison> filtered_compare_angle(const IntervalVector3& u, const IntervalVector3& v,
+// nullopt when the intervals do not decide it. The caller holds a
+// FastInterval::Protector.
+std::optional<Comparison> filtered_compare_angle(const FastIntervalVector3& u, const FastIntervalVector3& v,
                                                  const AngleThreshold& theta) {
-  const Interval d = dot(u, v);
+  const FastInterval d = dot(u, v);
   const int sd = certain_sign(d);
   if (sd == kUnknown) return std::nullopt;
   const int sc = theta.cos_sign();
   if (sd != sc) return reversed(from_sign(sd - sc));
   if (sd == 0) return CGAL::EQUAL;
-  const Interval r = CGAL::square(d) / (dot(u, u) * dot(v, v));
+  const FastInterval r = CGAL::square(d) / (dot(u, u) * dot(v, v));
   Comparison squares;
   if (r.sup() < theta.cos_squared_lo()) squares = CGAL::SMALLER;
   else if (r.inf() > theta.cos_squared_hi()) squares = CGAL::LARGER;
@@ -164,7 +166,11 @@ std::optional<Comparison> filtered_compare_angle(const IntervalVector3& u, const
 
 // cos(angle(u, v)) = d / sqrt(n) compared with cos θ; the angle compares the other way.
 Comparison compare_angle(const Vector3& u, const Vector3& v, const AngleThreshold& theta) {
-  if (const auto filtered = filtered_compare_angle(interval_of(u), interval_of(v), theta)) return *filtered;
+  {
+    const FastIntervalVector3 iu = unprotected(interval_of(u)), iv = unprotected(interval_of(v));
+    const FastInterval::Protector upward;
+    if (const auto filtered = filtered_compare_angle(iu, iv, theta)) return *filtered;
+  }
   const Rational d = dot(u, v);
   const int sd = sgn(d);
   const int sc = theta.cos_sign();
@@ -182,15 +188,21 @@ Comparison compare_angle(const Vector3& u, const Vector3& v, const AngleThreshol
 }
 
 Comparison compare_angle_at(const Point3& p, const Point3& a, const Point3& b, const AngleThreshold& theta) {
-  const IntervalVector3 ip = interval_of(p);
-  if (const auto filtered = filtered_compare_angle(interval_of(a) - ip, interval_of(b) - ip, theta)) return *filtered;
+  {
+    const FastIntervalVector3 ip = unprotected(interval_of(p)), ia = unprotected(interval_of(a)),
+                              ib = unprotected(interval_of(b));
+    const FastInterval::Protector upward;
+    if (const auto filtered = filtered_compare_angle(ia - ip, ib - ip, theta)) return *filtered;
+  }
   return compare_angle(a - p, b - p, theta);
 }
 
 Comparison compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u2, const Vector3& v2) {
   {  // the filter: the same decision in intervals
-    const IntervalVector3 iu1 = interval_of(u1), iv1 = interval_of(v1), iu2 = interval_of(u2), iv2 = interval_of(v2);
-    const Interval d1 = dot(iu1, iv1), d2 = dot(iu2, iv2);
+    const FastIntervalVector3 iu1 = unprotected(interval_of(u1)), iv1 = unprotected(interval_of(v1)),
+                              iu2 = unprotected(interval_of(u2)), iv2 = unprotected(interval_of(v2));
+    const FastInterval::Protector upward;
+    const FastInterval d1 = dot(iu1, iv1), d2 = dot(iu2, iv2);
     const int s1 = certain_sign(d1), s2 = certain_sign(d2);
     if (s1 != kUnknown && s2 != kUnknown) {
       if (s1 != s2) return reversed(from_sign(s1 - s2));
@@ -219,9 +231,11 @@ Comparison compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u
 Comparison compare_dihedral_angle(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                                   const AngleThreshold& theta) {
   {
-    const IntervalVector3 ia = interval_of(a), iab = interval_of(b) - ia;
-    if (const auto filtered = filtered_compare_angle(cross(iab, interval_of(c) - ia), cross(iab, interval_of(d) - ia), theta))
-      return *filtered;
+    const FastIntervalVector3 ia = unprotected(interval_of(a)), ib = unprotected(interval_of(b)),
+                              ic = unprotected(interval_of(c)), id = unprotected(interval_of(d));
+    const FastInterval::Protector upward;
+    const FastIntervalVector3 iab = ib - ia;
+    if (const auto filtered = filtered_compare_angle(cross(iab, ic - ia), cross(iab, id - ia), theta)) return *filtered;
   }
   const Vector3 ab = b - a;
   return compare_angle(cross(ab, c - a), cross(ab, d - a), theta);

@@ -38,22 +38,44 @@ inline Interval interval_of(const Rational& q) {
   return Interval(CGAL::to_interval(q));
 }
 
-struct IntervalVector3 {
-  Interval x, y, z;
+// Interval_nt<false>: the same outward-rounded operations without saving and
+// restoring the rounding mode at each one. Valid only while a
+// FastInterval::Protector lives (it sets rounding upward); convert with
+// unprotected() BEFORE creating the protector (interval_of needs rounding to
+// nearest), and back with protected_interval() after.
+using FastInterval = CGAL::Interval_nt<false>;
+
+template <class I>
+struct BasicIntervalVector3 {
+  I x, y, z;
 };
+using IntervalVector3 = BasicIntervalVector3<Interval>;
+using FastIntervalVector3 = BasicIntervalVector3<FastInterval>;
 
 inline IntervalVector3 interval_of(const Point3& p) { return {interval_of(p.x), interval_of(p.y), interval_of(p.z)}; }
 inline IntervalVector3 interval_of(const Vector3& v) { return {interval_of(v.x), interval_of(v.y), interval_of(v.z)}; }
 
-inline IntervalVector3 operator-(const IntervalVector3& a, const IntervalVector3& b) {
+inline FastInterval unprotected(const Interval& i) { return FastInterval(i.inf(), i.sup()); }
+inline FastIntervalVector3 unprotected(const IntervalVector3& v) {
+  return {unprotected(v.x), unprotected(v.y), unprotected(v.z)};
+}
+inline Interval protected_interval(const FastInterval& i) { return Interval(i.inf(), i.sup()); }
+
+template <class I>
+BasicIntervalVector3<I> operator-(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
-inline Interval dot(const IntervalVector3& a, const IntervalVector3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline IntervalVector3 cross(const IntervalVector3& a, const IntervalVector3& b) {
+template <class I>
+I dot(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class I>
+BasicIntervalVector3<I> cross(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 // True when some component certainly differs from 0 (then the exact vector is non-zero).
-inline bool certainly_nonzero(const IntervalVector3& v) {
+template <class I>
+bool certainly_nonzero(const BasicIntervalVector3<I>& v) {
   return v.x.inf() > 0 || v.x.sup() < 0 || v.y.inf() > 0 || v.y.sup() < 0 || v.z.inf() > 0 || v.z.sup() < 0;
 }
 

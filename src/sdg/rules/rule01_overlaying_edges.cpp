@@ -9,15 +9,14 @@ namespace {
 // strictly inside both segments (or the lines are certainly not parallel and
 // this is certain): an interval filter in front of the exact test.
 bool may_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  const auto iv = [](const Rational& r) { return interval_of(r); };
-  const Interval u[3] = {iv(b.x) - iv(a.x), iv(b.y) - iv(a.y), iv(b.z) - iv(a.z)};
-  const Interval v[3] = {iv(d.x) - iv(c.x), iv(d.y) - iv(c.y), iv(d.z) - iv(c.z)};
-  const Interval w[3] = {iv(a.x) - iv(c.x), iv(a.y) - iv(c.y), iv(a.z) - iv(c.z)};
-  auto dot = [](const Interval* x, const Interval* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
-  const Interval uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);
-  const Interval denom = uu * vv - CGAL::square(uv);
+  const FastIntervalVector3 ia = unprotected(interval_of(a)), ib = unprotected(interval_of(b)),
+                            ic = unprotected(interval_of(c)), id = unprotected(interval_of(d));
+  const FastInterval::Protector upward;
+  const FastIntervalVector3 u = ib - ia, v = id - ic, w = ia - ic;
+  const FastInterval uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);
+  const FastInterval denom = uu * vv - CGAL::square(uv);
   if (denom.inf() <= 0) return true;  // possibly parallel: let the exact test decide
-  const Interval s_num = uv * vw - vv * uw, t_num = uu * vw - uv * uw;
+  const FastInterval s_num = uv * vw - vv * uw, t_num = uu * vw - uv * uw;
   return !(s_num.sup() <= 0 || (s_num - denom).inf() >= 0 || t_num.sup() <= 0 || (t_num - denom).inf() >= 0);
 }
 

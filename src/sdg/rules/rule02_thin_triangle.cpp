@@ -7,9 +7,11 @@ namespace {
 
 // An interval containing (p − o)·(q − o); used only to skip points that are
 // certainly not beside the segment (the exact test decides everything else).
-Interval approximate_dot(const Point3& o, const Point3& p, const Point3& q) {
-  const IntervalVector3 io = interval_of(o);
-  return dot(interval_of(p) - io, interval_of(q) - io);
+FastInterval approximate_dot(const Point3& o, const Point3& p, const Point3& q) {
+  const FastIntervalVector3 io = unprotected(interval_of(o)), ip = unprotected(interval_of(p)),
+                            iq = unprotected(interval_of(q));
+  const FastInterval::Protector upward;
+  return dot(ip - io, iq - io);
 }
 
 }  // namespace

@@ -75,10 +75,12 @@ struct LaterPair {
 EdgePair make_pair_at(const std::vector<Point3>& points, ExactKeys& keys, std::size_t p, std::size_t a,
                       std::size_t b) {
   if (a > b) std::swap(a, b);
-  const IntervalVector3 ip = interval_of(points[p]);
-  const IntervalVector3 u = interval_of(points[a]) - ip, v = interval_of(points[b]) - ip;
-  const Interval d = dot(u, v);
-  return {d * CGAL::abs(d) / (dot(u, u) * dot(v, v)), keys.add(), p, a, b};
+  const FastIntervalVector3 ip = unprotected(interval_of(points[p])), ia = unprotected(interval_of(points[a])),
+                            ib = unprotected(interval_of(points[b]));
+  const FastInterval::Protector upward;
+  const FastIntervalVector3 u = ia - ip, v = ib - ip;
+  const FastInterval d = dot(u, v);
+  return {protected_interval(d * CGAL::abs(d) / (dot(u, u) * dot(v, v))), keys.add(), p, a, b};
 }
 
 // The edge pairs (a, b), a < b, pushed at each point p: a flat list per point
