@@ -166,7 +166,9 @@ std::optional<Comparison> filtered_compare_angle(const FastIntervalVector3& u, c
 
 std::optional<Comparison> compare_angle_filtered(const IntervalVector3& u, const IntervalVector3& v,
                                                  const AngleThreshold& theta) {
-  return filtered_compare_angle(u, v, theta);
+  const FastIntervalVector3 iu = unprotected(u), iv = unprotected(v);
+  const FastInterval::Protector upward;
+  return filtered_compare_angle(iu, iv, theta);
 }
 
 // cos(angle(u, v)) = d / sqrt(n) compared with cos θ; the angle compares the other way.

@@ -20,6 +20,11 @@
 #include <memory>
 #include <optional>
 
+namespace CGAL {
+template <bool Protected>
+class Interval_nt;
+}  // namespace CGAL
+
 namespace sdg {
 
 using Comparison = CGAL::Comparison_result;
@@ -67,7 +72,9 @@ Comparison compare_angle(const Vector3& u, const Vector3& v, const AngleThreshol
 // Precondition: a != p, b != p.
 Comparison compare_angle_at(const Point3& p, const Point3& a, const Point3& b, const AngleThreshold& theta);
 
-struct IntervalVector3;  // sdg/exact/interval.hpp
+template <class I>
+struct BasicIntervalVector3;  // sdg/exact/interval.hpp
+using IntervalVector3 = BasicIntervalVector3<CGAL::Interval_nt<true>>;
 
 // The interval filter of compare_angle alone, on any enclosures u ∋ u*, v ∋ v*
 // of two non-zero exact vectors: compare_angle(u*, v*, θ) when the intervals
