@@ -56,9 +56,9 @@ Box rule01_reach_box(const std::vector<Point3>& points, const EdgeKey& e, const 
 }
 
 SegmentGrid rule01_index(const std::vector<Point3>& points, const Sdg& graph, const Rule01& rule) {
-  SegmentGrid index;
-  for (const EdgeKey& e : graph.edges()) index.insert(e, rule01_reach_box(points, e, rule));
-  return index;
+  std::vector<std::pair<EdgeKey, Box>> entries;
+  for (const EdgeKey& e : graph.edges()) entries.push_back({e, rule01_reach_box(points, e, rule)});
+  return SegmentGrid(entries);
 }
 
 namespace {

@@ -2,29 +2,27 @@
 
 #include "sdg/exact/interval.hpp"
 
+#include <algorithm>
+
 namespace sdg {
 namespace {
 
-struct IntervalPoint {
-  Interval c[3];
-};
-
-IntervalPoint to_interval(const Point3& p) {
-  return {{interval_of(p.x), interval_of(p.y), interval_of(p.z)}};
-}
+// Everything below in FastInterval under one rounding guard per box
+// (exact/interval.hpp): the coordinates are enclosed before it.
+FastIntervalVector3 enclosure(const Point3& p) { return unprotected(interval_of(p)); }
 
 // An interval containing |ab| (sqrt of an interval is rounded outward).
-Interval length(const IntervalPoint& a, const IntervalPoint& b) {
-  Interval s(0);
-  for (int k = 0; k < 3; ++k) s += CGAL::square(a.c[k] - b.c[k]);
-  return CGAL::sqrt(s);
+FastInterval length(const FastIntervalVector3& a, const FastIntervalVector3& b) {
+  const FastIntervalVector3 d = a - b;
+  return CGAL::sqrt(dot(d, d));
 }
 
-Box inflate(const IntervalPoint& a, const IntervalPoint& b, const Interval& margin) {
+Box inflate(const FastIntervalVector3& a, const FastIntervalVector3& b, const FastInterval& margin) {
+  const FastInterval ac[3] = {a.x, a.y, a.z}, bc[3] = {b.x, b.y, b.z};
   Box box;
   for (int k = 0; k < 3; ++k) {
-    box.lo[k] = (Interval(std::min(a.c[k].inf(), b.c[k].inf())) - margin).inf();
-    box.hi[k] = (Interval(std::max(a.c[k].sup(), b.c[k].sup())) + margin).sup();
+    box.lo[k] = (FastInterval(std::min(ac[k].inf(), bc[k].inf())) - margin).inf();
+    box.hi[k] = (FastInterval(std::max(ac[k].sup(), bc[k].sup())) + margin).sup();
   }
   return box;
 }
@@ -32,18 +30,22 @@ Box inflate(const IntervalPoint& a, const IntervalPoint& b, const Interval& marg
 }  // namespace
 
 Box point_box(const Point3& p) {
-  const IntervalPoint q = to_interval(p);
-  return inflate(q, q, Interval(0));
+  const FastIntervalVector3 q = enclosure(p);
+  return {{q.x.inf(), q.y.inf(), q.z.inf()}, {q.x.sup(), q.y.sup(), q.z.sup()}};
 }
 
 Box segment_reach_box(const Point3& a, const Point3& b, const Rational& factor) {
-  const IntervalPoint ia = to_interval(a), ib = to_interval(b);
-  return inflate(ia, ib, interval_of(factor) * length(ia, ib));
+  const FastIntervalVector3 ia = enclosure(a), ib = enclosure(b);
+  const FastInterval f = unprotected(interval_of(factor));
+  const FastInterval::Protector upward;
+  return inflate(ia, ib, f * length(ia, ib));
 }
 
 Box ball_box(const Point3& c, const Point3& a, const Point3& b, const Rational& factor) {
-  const IntervalPoint ic = to_interval(c);
-  return inflate(ic, ic, interval_of(factor) * length(to_interval(a), to_interval(b)));
+  const FastIntervalVector3 ic = enclosure(c), ia = enclosure(a), ib = enclosure(b);
+  const FastInterval f = unprotected(interval_of(factor));
+  const FastInterval::Protector upward;
+  return inflate(ic, ic, f * length(ia, ib));
 }
 
 }  // namespace sdg

@@ -30,6 +30,16 @@ TreeBox tree_box(const Box& b) {
 }  // namespace
 
 SegmentGrid::SegmentGrid() : tree_(std::make_unique<Tree>()) {}
+
+SegmentGrid::SegmentGrid(const std::vector<std::pair<EdgeKey, Box>>& entries) {
+  std::vector<TreeEntry> boxes;
+  boxes.reserve(entries.size());
+  for (const auto& [edge, box] : entries) {
+    boxes.push_back({tree_box(box), edges_.size()});
+    edges_.push_back(edge);
+  }
+  tree_ = std::make_unique<Tree>(Tree{{boxes.begin(), boxes.end()}});
+}
 SegmentGrid::~SegmentGrid() = default;
 SegmentGrid::SegmentGrid(SegmentGrid&&) noexcept = default;
 SegmentGrid& SegmentGrid::operator=(SegmentGrid&&) noexcept = default;

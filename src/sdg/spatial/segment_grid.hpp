@@ -21,6 +21,8 @@ namespace sdg {
 class SegmentGrid {
  public:
   SegmentGrid();
+  // The same as inserting each entry, built at once (R-tree bulk loading).
+  explicit SegmentGrid(const std::vector<std::pair<EdgeKey, Box>>& entries);
   ~SegmentGrid();
   SegmentGrid(SegmentGrid&&) noexcept;
   SegmentGrid& operator=(SegmentGrid&&) noexcept;

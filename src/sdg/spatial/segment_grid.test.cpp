@@ -50,6 +50,26 @@ TEST_CASE("SegmentGrid query equals a scan of every box", "[spatial]") {
   }
 }
 
+TEST_CASE("SegmentGrid built at once answers as one built by insertion", "[spatial]") {
+  std::mt19937 random(11);
+  std::vector<std::pair<EdgeKey, Box>> entries;
+  SegmentGrid inserted;
+  for (std::size_t i = 0; i < 1500; ++i) {
+    entries.push_back({{i, i + 1}, random_box(random, i % 50 == 0 ? 0.8 : 0.03)});
+    inserted.insert(entries.back().first, entries.back().second);
+  }
+  SegmentGrid bulk(entries);
+  bulk.insert({5000, 5001}, Box{{0, 0, 0}, {0.1, 0.1, 0.1}});  // and it grows as the other
+  inserted.insert({5000, 5001}, Box{{0, 0, 0}, {0.1, 0.1, 0.1}});
+  for (int q = 0; q < 200; ++q) {
+    const Box query = random_box(random, 0.1);
+    std::vector<EdgeKey> a, b;
+    bulk.query(query, a);
+    inserted.query(query, b);
+    REQUIRE(a == b);
+  }
+}
+
 TEST_CASE("SegmentGrid counts touching boxes as meeting", "[spatial]") {
   SegmentGrid grid;
   grid.insert({0, 1}, Box{{0, 0, 0}, {1, 1, 1}});
