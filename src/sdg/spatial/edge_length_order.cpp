@@ -1,19 +1,12 @@
 #include "sdg/spatial/edge_length_order.hpp"
 
-#include <CGAL/Interval_nt.h>
-#include <CGAL/mpq_class.h>
+#include "sdg/exact/interval.hpp"
 
 #include <algorithm>
 #include <numeric>
 
 namespace sdg {
 namespace {
-
-using Interval = CGAL::Interval_nt<true>;
-
-struct IntervalPoint {
-  Interval x, y, z;
-};
 
 Interval squared(Interval v) { return CGAL::square(v); }
 
@@ -26,14 +19,10 @@ bool shorter_edge(const std::vector<Point3>& points, const EdgeKey& a, const Edg
 }
 
 void sort_by_length(const std::vector<Point3>& points, std::vector<EdgeKey>& edges) {
-  std::vector<IntervalPoint> approx(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-    approx[i] = {CGAL::to_interval(points[i].x), CGAL::to_interval(points[i].y), CGAL::to_interval(points[i].z)};
   std::vector<Interval> length(edges.size());
   for (std::size_t k = 0; k < edges.size(); ++k) {
-    const IntervalPoint& p = approx[edges[k].first];
-    const IntervalPoint& q = approx[edges[k].second];
-    length[k] = squared(p.x - q.x) + squared(p.y - q.y) + squared(p.z - q.z);
+    const IntervalVector3 d = interval_of(points[edges[k].first]) - interval_of(points[edges[k].second]);
+    length[k] = squared(d.x) + squared(d.y) + squared(d.z);
   }
   std::vector<std::size_t> order(edges.size());
   std::iota(order.begin(), order.end(), std::size_t{0});

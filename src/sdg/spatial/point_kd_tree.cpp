@@ -115,4 +115,16 @@ double squared_distance_lower_bound(const Box& a, const Box& b) {
   return s * (1 - 0x1p-50);
 }
 
+double squared_distance_upper_bound(const Box& a, const Box& b) {
+  // As above with s >= exact·(1 − 2^-53)^5; the absolute term covers the
+  // subnormal range, where each operation errs by at most 2^-1075.
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double extent = std::max(a.hi[k] - b.lo[k], b.hi[k] - a.lo[k]);  // >= 0 for boxes with lo <= hi
+    s += extent * extent;
+  }
+  if (!std::isfinite(s)) return std::numeric_limits<double>::infinity();
+  return s * (1 + 0x1p-50) + 0x1p-1000;
+}
+
 }  // namespace sdg

@@ -49,7 +49,9 @@ class PointKdTree {
   std::vector<Node> nodes_;
 };
 
-// A certified lower bound of the squared distance between any point of a and any point of b.
+// Certified bounds of the squared distance between any point of a and any
+// point of b (plain doubles with a relative margin, no rounding-mode switch).
 double squared_distance_lower_bound(const Box& a, const Box& b);
+double squared_distance_upper_bound(const Box& a, const Box& b);
 
 }  // namespace sdg

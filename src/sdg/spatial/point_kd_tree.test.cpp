@@ -24,9 +24,20 @@ Rational exact_squared_gap(const Box& b, const Point3& p) {
   return s;
 }
 
+// The exact squared distance from p to the farthest point of the box b.
+Rational exact_squared_extent(const Box& b, const Point3& p) {
+  Rational s = 0;
+  const Rational* c[3] = {&p.x, &p.y, &p.z};
+  for (int k = 0; k < 3; ++k) {
+    const Rational lo = abs(Rational(b.lo[k]) - *c[k]), hi = abs(Rational(b.hi[k]) - *c[k]);
+    s += std::max(lo, hi) * std::max(lo, hi);
+  }
+  return s;
+}
+
 }  // namespace
 
-TEST_CASE("squared_distance_lower_bound never exceeds the exact squared gap", "[spatial][kdtree]") {
+TEST_CASE("squared distance bounds of boxes enclose the exact squared distances", "[spatial][kdtree]") {
   testing::RandomPoints random(11);
   for (int i = 0; i < 2000; ++i) {
     const double scale = std::ldexp(1.0, int(random.integer(-40, 40)));
@@ -41,6 +52,7 @@ TEST_CASE("squared_distance_lower_bound never exceeds the exact squared gap", "[
     const double bound = squared_distance_lower_bound(b, q);
     CHECK(bound >= 0);
     CHECK(Rational(bound) <= exact_squared_gap(b, p));
+    CHECK(Rational(squared_distance_upper_bound(b, q)) >= exact_squared_extent(b, p));
   }
   const Box zero{{0, 0, 0}, {0, 0, 0}};
   CHECK(squared_distance_lower_bound(zero, zero) == 0);

@@ -43,14 +43,27 @@ void surviving_runs(const Path& path, const Sdg& graph, std::vector<std::vector<
   flush();
 }
 
-bool before(const std::vector<Point3>& points, const std::pair<PathEnd, PathEnd>& x,
-            const std::pair<PathEnd, PathEnd>& y) {
-  const Rational lx = squared_distance(points[x.first.point], points[x.second.point]);
-  const Rational ly = squared_distance(points[y.first.point], points[y.second.point]);
-  if (lx != ly) return lx < ly;
-  const auto kx = edge_key(x.first.point, x.second.point), ky = edge_key(y.first.point, y.second.point);
-  if (kx != ky) return kx < ky;
-  return x < y;
+// Candidates in increasing exact squared length, ties by the edge, then by the
+// pair of path ends; each length is computed once (not in the comparator).
+void sort_candidates(const std::vector<Point3>& points, std::vector<std::pair<PathEnd, PathEnd>>& pairs) {
+  std::vector<Rational> length(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    length[k] = squared_distance(points[pairs[k].first.point], points[pairs[k].second.point]);
+  std::vector<std::size_t> order(pairs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+    const int c = cmp(length[i], length[j]);
+    if (c != 0) return c < 0;
+    const auto& x = pairs[i];
+    const auto& y = pairs[j];
+    const auto kx = edge_key(x.first.point, x.second.point), ky = edge_key(y.first.point, y.second.point);
+    if (kx != ky) return kx < ky;
+    return x < y;
+  });
+  std::vector<std::pair<PathEnd, PathEnd>> sorted;
+  sorted.reserve(pairs.size());
+  for (std::size_t k : order) sorted.push_back(pairs[k]);
+  pairs = std::move(sorted);
 }
 
 }  // namespace
@@ -96,7 +109,7 @@ std::vector<std::pair<PathEnd, PathEnd>> path_connection_candidates(const Contex
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
   }
-  std::sort(out.begin(), out.end(), [&](const auto& x, const auto& y) { return before(points, x, y); });
+  sort_candidates(points, out);
   return out;
 }
 

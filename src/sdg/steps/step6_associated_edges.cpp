@@ -27,11 +27,12 @@ std::vector<Point3> midpoints_of(const std::vector<Point3>& points, const std::v
   return out;
 }
 
-// An interval containing the squared distance of any two points of the boxes p and q.
-Interval squared_distance_enclosure(const Box& p, const Box& q) {
-  Interval s(0);
-  for (int k = 0; k < 3; ++k) s += CGAL::square(Interval(p.lo[k], p.hi[k]) - Interval(q.lo[k], q.hi[k]));
-  return s;
+// Bounds of the squared distance of any two points of the boxes p and q.
+struct DistanceEnclosure {
+  double lo, hi;
+};
+DistanceEnclosure squared_distance_enclosure(const Box& p, const Box& q) {
+  return {squared_distance_lower_bound(p, q), squared_distance_upper_bound(p, q)};
 }
 
 std::vector<Box> boxes_of(const std::vector<Point3>& points) {
@@ -104,16 +105,16 @@ std::optional<EdgeKey> nearest_associated_edge(const std::vector<Point3>& points
   // The best qualifying candidate so far: its index, an enclosure of its
   // squared midpoint distance and, once needed, the exact value.
   std::optional<std::size_t> best;
-  Interval best_enclosure;
+  DistanceEnclosure best_enclosure{0, 0};
   std::optional<Rational> best_squared;
   auto exact_distance = [&](std::size_t j) { return squared_distance(index.midpoints[j], m); };
   auto consider = [&](std::size_t j) {
     if (visited) ++*visited;
-    const Interval enclosure = squared_distance_enclosure(index.boxes[j], m_box);
-    if (best && enclosure.inf() > best_enclosure.sup()) return;  // certainly farther
+    const DistanceEnclosure enclosure = squared_distance_enclosure(index.boxes[j], m_box);
+    if (best && enclosure.lo > best_enclosure.hi) return;  // certainly farther
     if (!associated(points, e, ie, index.edges[j], {index.directions[j], index.sums[j]}, search)) return;
     std::optional<Rational> d;
-    if (best && !(enclosure.sup() < best_enclosure.inf())) {  // not certainly nearer: decide exactly
+    if (best && !(enclosure.hi < best_enclosure.lo)) {  // not certainly nearer: decide exactly
       d = exact_distance(j);
       if (!best_squared) best_squared = exact_distance(*best);
       const int c = cmp(*d, *best_squared);
@@ -128,7 +129,7 @@ std::optional<EdgeKey> nearest_associated_edge(const std::vector<Point3>& points
   } else {
     index.tree.visit_nearest_first(m_box, [&](std::size_t j) {
       consider(j);
-      return best ? best_enclosure.sup() : std::numeric_limits<double>::infinity();
+      return best ? best_enclosure.hi : std::numeric_limits<double>::infinity();
     });
   }
   if (!best) return std::nullopt;
@@ -139,7 +140,9 @@ std::pair<EdgeKey, EdgeKey> quadrilateral_sides(const std::vector<Point3>& point
                                                 const EdgeKey& e1) {
   const auto [a, b] = e;
   const auto [c, d] = e1;
-  if (sgn(dot(points[b] - points[a], points[d] - points[c])) > 0) return {edge_key(a, c), edge_key(b, d)};
+  const Interval filtered = dot(interval_of(points[b]) - interval_of(points[a]), interval_of(points[d]) - interval_of(points[c]));
+  const int sign = filtered.inf() > 0 ? 1 : filtered.sup() < 0 ? -1 : sgn(dot(points[b] - points[a], points[d] - points[c]));
+  if (sign > 0) return {edge_key(a, c), edge_key(b, d)};
   return {edge_key(a, d), edge_key(b, c)};
 }
 
