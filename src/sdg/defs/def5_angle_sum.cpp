@@ -135,12 +135,35 @@ ExactAngle::ExactAngle(const Vector3& u, const Vector3& v) {
 ExactAngle::ExactAngle(const Point3& p, const Point3& x, const Point3& a, const Point3& b)
     : corners_{&p, &x, &a, &b} {
   // cos ∈ (na·nb)/√(|na|²|nb|²) in interval arithmetic on the coordinates'
-  // enclosures: every operation rounds outward, so c contains the exact cosine.
-  const IntervalVector3 ip = interval_of(p), px = interval_of(x) - ip;
-  const IntervalVector3 na = cross(px, interval_of(a) - ip), nb = cross(px, interval_of(b) - ip);
-  auto squared = [](const IntervalVector3& n) { return CGAL::square(n.x) + CGAL::square(n.y) + CGAL::square(n.z); };
-  const Interval norms = squared(na) * squared(nb);
-  if (norms.inf() > 0 && enclose_angle_in_doubles(sdg::dot(na, nb) / CGAL::sqrt(norms), lo, hi)) return;
+  // enclosures: every operation rounds outward, so c contains the exact cosine
+  // (Interval_nt<false> under one rounding guard, as in cos_enclosure).
+  using Fast = CGAL::Interval_nt<false>;
+  const IntervalVector3 corners[4] = {interval_of(p), interval_of(x), interval_of(a), interval_of(b)};
+  Interval c;
+  bool positive = false;
+  {
+    const Fast::Protector upward;
+    auto fast = [](const Interval& t) { return Fast(t.inf(), t.sup()); };
+    Fast e[3][3];  // x − p, a − p, b − p
+    for (int k = 0; k < 3; ++k) {
+      e[k][0] = fast(corners[k + 1].x) - fast(corners[0].x);
+      e[k][1] = fast(corners[k + 1].y) - fast(corners[0].y);
+      e[k][2] = fast(corners[k + 1].z) - fast(corners[0].z);
+    }
+    auto cross = [&e](int k, int i) {  // component i of e[0] × e[k]
+      const int j = (i + 1) % 3, l = (i + 2) % 3;
+      return e[0][j] * e[k][l] - e[0][l] * e[k][j];
+    };
+    const Fast na[3] = {cross(1, 0), cross(1, 1), cross(1, 2)}, nb[3] = {cross(2, 0), cross(2, 1), cross(2, 2)};
+    const Fast norms = (CGAL::square(na[0]) + CGAL::square(na[1]) + CGAL::square(na[2])) *
+                       (CGAL::square(nb[0]) + CGAL::square(nb[1]) + CGAL::square(nb[2]));
+    positive = norms.inf() > 0;
+    if (positive) {
+      const Fast cf = (na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2]) / CGAL::sqrt(norms);
+      c = Interval(cf.inf(), cf.sup());
+    }
+  }
+  if (positive && enclose_angle_in_doubles(c, lo, hi)) return;
   enclose_from_exact();  // near 0 or π, or tiny normals: from the exact d and N
 }
 

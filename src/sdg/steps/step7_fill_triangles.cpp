@@ -272,6 +272,19 @@ class Filler {
         for (std::size_t z : graph_.neighbours(x))
           if (z != y) push(x, y, z);
     }
+    for (std::size_t x : t) release_closed_fan(x);
+  }
+
+  // Definition 5's fan at x is a cache of its graph, faces and points, rebuilt
+  // by fan(x) when asked again. Once every edge at x has two faces, Rule 9
+  // refuses every further triangle at x (each has two edges at x), so x gets
+  // no new face or edge and Rule 14, after Rule 9, is never asked about x
+  // again: free the fan's memos (docs/spec/def5.md, memory).
+  void release_closed_fan(std::size_t x) {
+    if (!fans_[x] || faces_.at_vertex(x).size() < graph_.degree(x)) return;
+    for (std::size_t y : graph_.neighbours(x))
+      if (faces_.at_edge(x, y).size() < 2) return;
+    fans_[x].reset();
   }
 
   const Context& context_;
