@@ -67,16 +67,14 @@ int mpfr_sign(const std::vector<const ExactAngle*>& a, const std::vector<const E
 // sin x = x·Σ_{k<=10} (−x²)^k/(2k+1)! (Horner, outward rounding) plus the
 // alternating series' remainder, at most |x|^23/23! < 2·10^-18 < 10^-17.
 Interval cos_enclosure(double y) {
-  // Interval_nt<false> under one rounding guard: the same outward-rounded
-  // operations without saving and restoring the rounding mode at each one.
-  using Fast = CGAL::Interval_nt<false>;
-  const Fast::Protector upward;
-  const Fast half_pi = Fast(3.141592653589793, 3.1415926535897936) / 2;  // π's double neighbours
-  const Fast x = Fast(y) - half_pi, x2 = CGAL::square(x);
-  Fast s(1);
-  for (int k = 10; k >= 1; --k) s = Fast(1) - x2 * s / double((2 * k) * (2 * k + 1));
-  const Fast c = -(x * s + Fast(-1e-17, 1e-17));
-  return Interval(c.inf(), c.sup());
+  // FastInterval under one rounding guard: the same outward-rounded operations
+  // without saving and restoring the rounding mode at each one.
+  const FastInterval::Protector upward;
+  const FastInterval half_pi = FastInterval(3.141592653589793, 3.1415926535897936) / 2;  // π's double neighbours
+  const FastInterval x = FastInterval(y) - half_pi, x2 = CGAL::square(x);
+  FastInterval s(1);
+  for (int k = 10; k >= 1; --k) s = FastInterval(1) - x2 * s / double((2 * k) * (2 * k + 1));
+  return protected_interval(-(x * s + FastInterval(-1e-17, 1e-17)));
 }
 
 // The first enclosure of an angle, in doubles, from an interval c that contains
@@ -136,32 +134,18 @@ ExactAngle::ExactAngle(const Point3& p, const Point3& x, const Point3& a, const 
     : corners_{&p, &x, &a, &b} {
   // cos ∈ (na·nb)/√(|na|²|nb|²) in interval arithmetic on the coordinates'
   // enclosures: every operation rounds outward, so c contains the exact cosine
-  // (Interval_nt<false> under one rounding guard, as in cos_enclosure).
-  using Fast = CGAL::Interval_nt<false>;
-  const IntervalVector3 corners[4] = {interval_of(p), interval_of(x), interval_of(a), interval_of(b)};
+  // (FastInterval under one rounding guard, as in cos_enclosure).
+  const IntervalVector3 ip = interval_of(p), ix = interval_of(x), ia = interval_of(a), ib = interval_of(b);
   Interval c;
   bool positive = false;
   {
-    const Fast::Protector upward;
-    auto fast = [](const Interval& t) { return Fast(t.inf(), t.sup()); };
-    Fast e[3][3];  // x − p, a − p, b − p
-    for (int k = 0; k < 3; ++k) {
-      e[k][0] = fast(corners[k + 1].x) - fast(corners[0].x);
-      e[k][1] = fast(corners[k + 1].y) - fast(corners[0].y);
-      e[k][2] = fast(corners[k + 1].z) - fast(corners[0].z);
-    }
-    auto cross = [&e](int k, int i) {  // component i of e[0] × e[k]
-      const int j = (i + 1) % 3, l = (i + 2) % 3;
-      return e[0][j] * e[k][l] - e[0][l] * e[k][j];
-    };
-    const Fast na[3] = {cross(1, 0), cross(1, 1), cross(1, 2)}, nb[3] = {cross(2, 0), cross(2, 1), cross(2, 2)};
-    const Fast norms = (CGAL::square(na[0]) + CGAL::square(na[1]) + CGAL::square(na[2])) *
-                       (CGAL::square(nb[0]) + CGAL::square(nb[1]) + CGAL::square(nb[2]));
+    const FastInterval::Protector upward;
+    const FastIntervalVector3 fp = unprotected(ip), px = unprotected(ix) - fp;
+    const FastIntervalVector3 na = cross(px, unprotected(ia) - fp), nb = cross(px, unprotected(ib) - fp);
+    auto squared = [](const FastIntervalVector3& n) { return CGAL::square(n.x) + CGAL::square(n.y) + CGAL::square(n.z); };
+    const FastInterval norms = squared(na) * squared(nb);
     positive = norms.inf() > 0;
-    if (positive) {
-      const Fast cf = (na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2]) / CGAL::sqrt(norms);
-      c = Interval(cf.inf(), cf.sup());
-    }
+    if (positive) c = protected_interval(sdg::dot(na, nb) / CGAL::sqrt(norms));
   }
   if (positive && enclose_angle_in_doubles(c, lo, hi)) return;
   enclose_from_exact();  // near 0 or π, or tiny normals: from the exact d and N
