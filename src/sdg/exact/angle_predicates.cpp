@@ -164,6 +164,13 @@ std::optional<Comparison> filtered_compare_angle(const FastIntervalVector3& u, c
 
 }  // namespace
 
+std::optional<Comparison> compare_angle_filtered(const IntervalVector3& u, const IntervalVector3& v,
+                                                 const AngleThreshold& theta) {
+  const FastIntervalVector3 iu = unprotected(u), iv = unprotected(v);
+  const FastInterval::Protector upward;
+  return filtered_compare_angle(iu, iv, theta);
+}
+
 // cos(angle(u, v)) = d / sqrt(n) compared with cos θ; the angle compares the other way.
 Comparison compare_angle(const Vector3& u, const Vector3& v, const AngleThreshold& theta) {
   {
