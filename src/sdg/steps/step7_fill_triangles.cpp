@@ -150,11 +150,12 @@ class Filler {
       const EdgePair pair = queue_.top();
       queue_.pop();
       ++result.pairs_considered;
-      consider(pair, result.pairs_considered, result.verdicts);
+      consider(pair, result.pairs_considered);
       if (progress && result.pairs_considered % 1000 == 0) progress(double(result.pairs_considered) / double(pushed_.size()));
     }
     result.graph = std::move(graph_);
     result.faces = faces_.faces();
+    result.verdicts = verdicts();
     return result;
   }
 
@@ -257,40 +258,57 @@ class Filler {
                         }});
     }
     append_user_rules(context_, 7, context_.rules.triangle_rules(), rules_);
+    refusals_.assign(rules_.size(), 0);
   }
 
   // rank: the pair's position in the order of the queue (1 = taken first).
-  void consider(const EdgePair& e, std::size_t rank, std::map<std::string, std::size_t>& verdicts) {
+  void consider(const EdgePair& e, std::size_t rank) {
     const Face t = canonical_face(e.p, e.a, e.b);
-    Decision d;
-    d.step = 7;
-    d.candidate = {e.p, e.a, e.b};
-    if (trace_.enabled())
-      d.values = {{"angle", approx_angle_degrees(points_[e.a] - points_[e.p], points_[e.b] - points_[e.p])},
-                  {"rank", double(rank)}};
     if (faces_.contains(t)) {
-      d.rule = "face_exists";
-      d.note = "the triangle was inserted through another edge pair";
-      ++verdicts[d.rule];
-      trace_.record(std::move(d));
+      ++face_exists_;
+      record(e, rank, "face_exists", nullptr, "the triangle was inserted through another edge pair");
       return;
     }
     const auto [failed, verdict] = first_failure(rules_, TriangleCandidate{graph_, faces_, e.p, e.a, e.b, t});
     if (failed) {
-      d.rule = failed->name;
-      if (d.rule == "rule14") refused14_[e.p].push_back({e.a, e.b});
-      d.witness_kind = verdict.witness_kind;
-      d.witness = verdict.witness;
-      ++verdicts[d.rule];
-      trace_.record(std::move(d));
+      ++refusals_[std::size_t(failed - rules_.data())];
+      if (failed->name == "rule14") refused14_[e.p].push_back({e.a, e.b});
+      record(e, rank, failed->name, &verdict, "");
       return;
     }
-    d.rule = "operation4";
-    d.accepted = true;
-    if (trace_.enabled()) d.values.push_back({"face", double(faces_.faces().size())});
-    ++verdicts["accepted"];
-    trace_.record(std::move(d));
+    ++accepted_;
+    record(e, rank, "operation4", nullptr, "", true);
     insert(e, t);
+  }
+
+  // The trace line of a decision, built only when the trace is on.
+  void record(const EdgePair& e, std::size_t rank, const std::string& rule, const Verdict* refusal, const char* note,
+              bool accepted = false) {
+    if (!trace_.enabled()) return;
+    Decision d;
+    d.step = 7;
+    d.rule = rule;
+    d.candidate = {e.p, e.a, e.b};
+    d.accepted = accepted;
+    d.note = note;
+    d.values = {{"angle", approx_angle_degrees(points_[e.a] - points_[e.p], points_[e.b] - points_[e.p])},
+                {"rank", double(rank)}};
+    if (refusal) {
+      d.witness_kind = refusal->witness_kind;
+      d.witness = refusal->witness;
+    }
+    if (accepted) d.values.push_back({"face", double(faces_.faces().size())});
+    trace_.record(std::move(d));
+  }
+
+  // The verdict counts of the report: "accepted", "face_exists" and each refusing rule.
+  std::map<std::string, std::size_t> verdicts() const {
+    std::map<std::string, std::size_t> out;
+    if (accepted_) out["accepted"] = accepted_;
+    if (face_exists_) out["face_exists"] = face_exists_;
+    for (std::size_t k = 0; k < rules_.size(); ++k)
+      if (refusals_[k]) out[rules_[k].name] += refusals_[k];
+    return out;
   }
 
   void insert(const EdgePair& e, const Face& t) {
@@ -334,6 +352,8 @@ class Filler {
   ExactKeys keys_;
   std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair> queue_;
   StepRules<TriangleCandidate> rules_;
+  std::vector<std::size_t> refusals_;  // per position in rules_
+  std::size_t accepted_ = 0, face_exists_ = 0;
 };
 
 }  // namespace
