@@ -8,9 +8,8 @@ Verdict rule06_quadrilateral(const std::vector<Point3>& points, const Sdg& graph
                              const Rule06& rule) {
   if (graph.has_edge(e.first, e.second)) return Verdict::accept();  // valid by default
   for (const auto& [x, y] : {e, EdgeKey{e.second, e.first}}) {
-    const Vector3 along = points[y] - points[x];
-    for (std::size_t w : graph.neighbours(x))
-      if (compare_angle(along, points[w] - points[x], rule.angle_min) == CGAL::SMALLER)
+    for (std::size_t w : graph.neighbours(x))  // angle at x between y − x and w − x, filtered on the points
+      if (compare_angle_at(points[x], points[y], points[w], rule.angle_min) == CGAL::SMALLER)
         return Verdict::rejected_by_edge(x, w);
   }
   return Verdict::accept();
