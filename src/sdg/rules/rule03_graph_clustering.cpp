@@ -25,8 +25,16 @@ Interval squared_distance_enclosure(const Point3& p, const Point3& q) {
 
 Rule03::Rule03(const Params& params) : factor(params.clustering_factormax) {}
 
+Adjacency::Adjacency(const Sdg& graph) : offset(graph.vertex_count() + 1, 0) {
+  for (std::size_t v = 0; v < graph.vertex_count(); ++v) {
+    for (std::size_t w : graph.neighbours(v)) target.push_back(w);
+    offset[v + 1] = target.size();
+  }
+}
+
 std::vector<EdgeKey> clustering_neighbourhood(const std::vector<Point3>& points, const Sdg& graph, std::size_t p,
-                                              const EdgeKey& ab, const PointKdTree* index) {
+                                              const EdgeKey& ab, const PointKdTree* index,
+                                              const Adjacency* adjacency) {
   const Point3& centre = points[p];
   const Interval radius_enclosure = squared_distance_enclosure(points[ab.first], points[ab.second]);
   std::optional<Rational> radius_squared;  // exact, once a filter is undecided
@@ -46,9 +54,15 @@ std::vector<EdgeKey> clustering_neighbourhood(const std::vector<Point3>& points,
   }
   std::vector<std::size_t> near;
   index->points_in_box(ball_box(centre, points[ab.first], points[ab.second], 1), near);
-  for (std::size_t q : near)
-    if (inside(q))
+  for (std::size_t q : near) {
+    if (!inside(q)) continue;
+    if (adjacency == nullptr) {
       for (std::size_t w : graph.neighbours(q)) out.push_back(edge_key(q, w));
+    } else {
+      for (std::size_t i = adjacency->offset[q]; i < adjacency->offset[q + 1]; ++i)
+        out.push_back(edge_key(q, adjacency->target[i]));
+    }
+  }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
@@ -75,17 +89,18 @@ Comparison compare_with_average_length(const std::vector<Point3>& points, const 
 }
 
 bool rule03_length_holds_at(const std::vector<Point3>& points, const Sdg& graph, std::size_t p, const EdgeKey& ab,
-                            const Rule03& rule, const PointKdTree* index) {
-  const std::vector<EdgeKey> nbhd = clustering_neighbourhood(points, graph, p, ab, index);
+                            const Rule03& rule, const PointKdTree* index, const Adjacency* adjacency) {
+  const std::vector<EdgeKey> nbhd = clustering_neighbourhood(points, graph, p, ab, index, adjacency);
   return compare_with_average_length(points, ab, nbhd, rule.factor) != CGAL::LARGER;
 }
 
 Verdict rule03_graph_clustering(const Context& context, const Sdg& graph, const FeatureIndex& features,
-                                const EdgeKey& ab, const Rule03& rule, const PointKdTree* index) {
+                                const EdgeKey& ab, const Rule03& rule, const PointKdTree* index,
+                                const Adjacency* adjacency) {
   const auto& points = context.points.points;
   const PointKdTree* used = context.brute ? nullptr : index;
   for (std::size_t p : {ab.first, ab.second}) {
-    if (rule03_length_holds_at(points, graph, p, ab, rule, used)) continue;
+    if (rule03_length_holds_at(points, graph, p, ab, rule, used, adjacency)) continue;
     if (!features.connected_rings(ab.first, ab.second).empty() || features.connects_ring_and_path(ab.first, ab.second))
       return Verdict::accept();  // condition 2
     return Verdict::rejected_by_point(p);

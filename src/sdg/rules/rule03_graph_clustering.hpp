@@ -38,9 +38,19 @@ struct Rule03 {
   Rational factor;  // clustering_factormax
 };
 
+// The neighbours of every point of a graph in two flat arrays, for the many
+// Nbhd(p) of Step 4 on its fixed graph: neighbours of v, increasing, are
+// target[offset[v]] .. target[offset[v + 1] − 1].
+struct Adjacency {
+  explicit Adjacency(const Sdg& graph);
+  std::vector<std::size_t> offset, target;
+};
+
 // Nbhd(p) for radius |ab|, sorted. index == nullptr: the brute form.
+// adjacency (indexed form, optional): graph's Adjacency, read instead of graph.
 std::vector<EdgeKey> clustering_neighbourhood(const std::vector<Point3>& points, const Sdg& graph, std::size_t p,
-                                              const EdgeKey& ab, const PointKdTree* index);
+                                              const EdgeKey& ab, const PointKdTree* index,
+                                              const Adjacency* adjacency = nullptr);
 
 // k·|ab| compared with factor·Σ_{e ∈ nbhd} |e|, k = nbhd.size() (exact).
 Comparison compare_with_average_length(const std::vector<Point3>& points, const EdgeKey& ab,
@@ -48,12 +58,13 @@ Comparison compare_with_average_length(const std::vector<Point3>& points, const 
 
 // Condition 1 at the end point p of ab.
 bool rule03_length_holds_at(const std::vector<Point3>& points, const Sdg& graph, std::size_t p, const EdgeKey& ab,
-                            const Rule03& rule, const PointKdTree* index);
+                            const Rule03& rule, const PointKdTree* index, const Adjacency* adjacency = nullptr);
 
 // Rule 3 for the edge ab of `graph`: accepted, or rejected with the end point
 // (a first, then b) where condition 1 fails (and condition 2 does not hold).
 // Brute when context.brute or index == nullptr.
 Verdict rule03_graph_clustering(const Context& context, const Sdg& graph, const FeatureIndex& features,
-                                const EdgeKey& ab, const Rule03& rule, const PointKdTree* index);
+                                const EdgeKey& ab, const Rule03& rule, const PointKdTree* index,
+                                const Adjacency* adjacency = nullptr);
 
 }  // namespace sdg

@@ -83,6 +83,16 @@ TEST_CASE("Rule 3: a long edge is deleted unless it connects two rings or a ring
   CHECK(rule03_graph_clustering({set, loose, false}, g, no_features, {3, 4}, Rule03(loose), &kd).accepted);
 }
 
+TEST_CASE("Rule 3: the flat adjacency lists each point's neighbours in increasing order", "[rule03]") {
+  Sdg g(5);
+  g.add_edge(3, 1, 1);
+  g.add_edge(1, 0, 1);
+  g.add_edge(1, 4, 1);
+  const Adjacency adjacency(g);
+  CHECK(adjacency.offset == std::vector<std::size_t>{0, 1, 4, 4, 5, 6});
+  CHECK(adjacency.target == std::vector<std::size_t>{1, 0, 3, 4, 1, 1});
+}
+
 TEST_CASE("Rule 3: brute and indexed neighbourhoods agree on random graphs", "[rule03]") {
   testing::RandomPoints random(7);
   const PointSet set = make_point_set(random.blobs(400), "blobs");
@@ -93,11 +103,13 @@ TEST_CASE("Rule 3: brute and indexed neighbourhoods agree on random graphs", "[r
     if (a != b && a / 40 == b / 40) g.add_edge(a, b, 1);  // local-ish random edges
   }
   const PointKdTree kd(set.points);
+  const Adjacency adjacency(g);
   std::size_t compared = 0;
   for (const EdgeKey& e : g.edges()) {
     for (std::size_t p : {e.first, e.second}) {
-      REQUIRE(clustering_neighbourhood(set.points, g, p, e, nullptr) ==
-              clustering_neighbourhood(set.points, g, p, e, &kd));
+      const std::vector<EdgeKey> brute = clustering_neighbourhood(set.points, g, p, e, nullptr);
+      REQUIRE(brute == clustering_neighbourhood(set.points, g, p, e, &kd));
+      REQUIRE(brute == clustering_neighbourhood(set.points, g, p, e, &kd, &adjacency));
       ++compared;
     }
   }

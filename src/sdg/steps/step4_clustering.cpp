@@ -85,7 +85,11 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
   const Rule03 rule03(context.params);
   const Rule04 rule04(context.params);
   std::optional<PointKdTree> kd_tree;
-  if (!context.brute) kd_tree.emplace(points);
+  std::optional<Adjacency> adjacency;  // of SDG(3), which every rule sees (deletions come after)
+  if (!context.brute) {
+    kd_tree.emplace(points);
+    adjacency.emplace(graph);
+  }
 
   // Rule 4's violating rings of the edge under test (set by its test, read for the note).
   std::optional<std::pair<std::size_t, std::size_t>> rings;
@@ -94,7 +98,8 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
       {{"rule03",
         {"rule03_graph_clustering",
          [&](const EdgeCandidate& c) {
-           return rule03_graph_clustering(context, graph, feature_index, c.edge, rule03, kd_tree ? &*kd_tree : nullptr);
+           return rule03_graph_clustering(context, graph, feature_index, c.edge, rule03, kd_tree ? &*kd_tree : nullptr,
+                                          adjacency ? &*adjacency : nullptr);
          }}},
        {"rule04",
         {"rule04_ring_clustering",
