@@ -16,7 +16,8 @@
 #include <CGAL/mpq_class.h>
 
 #include <cmath>
-#include <limits>
+#include <cstdint>
+#include <cstring>
 
 namespace sdg {
 
@@ -31,9 +32,17 @@ inline Interval interval_of(const Rational& q) {
     const double nd = mpz_sgn(n) < 0 ? -double(n_limb) : double(n_limb), dd = double(d_limb);  // exact
     const double x = nd / dd;
     const double r = std::fma(x, dd, -nd);  // = x·d − n exactly
-    constexpr double inf = std::numeric_limits<double>::infinity();
     if (r == 0) return Interval(x);
-    return r > 0 ? Interval(std::nextafter(x, -inf), x) : Interval(x, std::nextafter(x, inf));
+    // Here x is a normal double, 2^-53 <= |x| <= 2^53: its neighbours are one
+    // unit in the last place away, i.e. its bit pattern ± 1 (std::nextafter).
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    const bool up_is_plus = x > 0;  // the pattern + 1 moves away from 0
+    std::uint64_t above = up_is_plus ? bits + 1 : bits - 1, below = up_is_plus ? bits - 1 : bits + 1;
+    double next_up, next_down;
+    std::memcpy(&next_up, &above, sizeof above);
+    std::memcpy(&next_down, &below, sizeof below);
+    return r > 0 ? Interval(next_down, x) : Interval(x, next_up);
   }
   return Interval(CGAL::to_interval(q));
 }

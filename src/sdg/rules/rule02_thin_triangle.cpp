@@ -5,13 +5,22 @@
 namespace sdg {
 namespace {
 
-// An interval containing (p − o)·(q − o); used only to skip points that are
-// certainly not beside the segment (the exact test decides everything else).
-FastInterval approximate_dot(const Point3& o, const Point3& p, const Point3& q) {
-  const FastIntervalVector3 io = unprotected(interval_of(o)), ip = unprotected(interval_of(p)),
-                            iq = unprotected(interval_of(q));
+// False when p is certainly not beside the segment ab, i.e. an angle at a or b
+// is certainly >= 90° (intervals); the exact test decides everything else.
+bool may_be_beside(const Point3& a, const Point3& b, const Point3& p) {
+  const FastIntervalVector3 ia = unprotected(interval_of(a)), ib = unprotected(interval_of(b)),
+                            ip = unprotected(interval_of(p));
   const FastInterval::Protector upward;
-  return dot(ip - io, iq - io);
+  return dot(ib - ia, ip - ia).sup() > 0 && dot(ia - ib, ip - ib).sup() > 0;
+}
+
+// makes_thin_triangle for p distinct from a and b.
+bool thin_with_distinct_point(const Point3& a, const Point3& b, const Point3& p, const Rule02& rule) {
+  if (!may_be_beside(a, b, p)) return false;  // filter
+  const Vector3 ab = b - a, ap = p - a, ba = a - b, bp = p - b;
+  // Beside the segment: both angles at a and b below 90°.
+  if (sgn(dot(ab, ap)) <= 0 || sgn(dot(ba, bp)) <= 0) return false;
+  return compare_angle(ab, ap, rule.thin) == CGAL::SMALLER || compare_angle(ba, bp, rule.thin) == CGAL::SMALLER;
 }
 
 }  // namespace
@@ -22,19 +31,15 @@ Rule02::Rule02(const Params& params)
       reach(bounded ? tan_upper_bound(params.thin_triangle_anglemin) : Rational(0)) {}
 
 bool makes_thin_triangle(const Point3& a, const Point3& b, const Point3& p, const Rule02& rule) {
-  if (p == a || p == b) return false;
-  if (approximate_dot(a, b, p).sup() <= 0 || approximate_dot(b, a, p).sup() <= 0) return false;  // filter
-  const Vector3 ab = b - a, ap = p - a, ba = a - b, bp = p - b;
-  // Beside the segment: both angles at a and b below 90°.
-  if (sgn(dot(ab, ap)) <= 0 || sgn(dot(ba, bp)) <= 0) return false;
-  return compare_angle(ab, ap, rule.thin) == CGAL::SMALLER || compare_angle(ba, bp, rule.thin) == CGAL::SMALLER;
+  return p != a && p != b && thin_with_distinct_point(a, b, p, rule);
 }
 
 Verdict rule02_thin_triangle_brute(const std::vector<Point3>& points, const EdgeKey& candidate, const Rule02& rule) {
   const Point3& a = points[candidate.first];
   const Point3& b = points[candidate.second];
-  for (std::size_t p = 0; p < points.size(); ++p)
-    if (makes_thin_triangle(a, b, points[p], rule)) return Verdict::rejected_by_point(p);
+  for (std::size_t p = 0; p < points.size(); ++p)  // the points are distinct: compare indices
+    if (p != candidate.first && p != candidate.second && thin_with_distinct_point(a, b, points[p], rule))
+      return Verdict::rejected_by_point(p);
   return Verdict::accept();
 }
 
@@ -46,7 +51,8 @@ Verdict rule02_thin_triangle_indexed(const std::vector<Point3>& points, const Ed
   std::vector<std::size_t> near;
   index.points_in_box(segment_reach_box(a, b, rule.reach), near);
   for (std::size_t p : near)
-    if (makes_thin_triangle(a, b, points[p], rule)) return Verdict::rejected_by_point(p);
+    if (p != candidate.first && p != candidate.second && thin_with_distinct_point(a, b, points[p], rule))
+      return Verdict::rejected_by_point(p);
   return Verdict::accept();
 }
 

@@ -37,9 +37,9 @@ class ProjectionFilter {
 };
 
 // The exact test (the header's overlays_face) after the filter.
+// Precondition: p is none of a, b, c.
 bool overlays_face_filtered(const ProjectionFilter& filter, const Point3& a, const Point3& b, const Point3& c,
                             const Point3& p, const Rule11& rule) {
-  if (p == a || p == b || p == c) return false;
   if (filter.certainly_outside(p)) return false;
   const Vector3 n = cross(b - a, c - a);
   const Point3* corner[3] = {&a, &b, &c};
@@ -64,14 +64,16 @@ Verdict first_violator(const std::vector<Point3>& points, const Face& f, const R
                        const std::vector<std::size_t>& order) {
   const Point3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
   const ProjectionFilter filter(a, b, c);
-  for (std::size_t i : order)
-    if (overlays_face_filtered(filter, a, b, c, points[i], rule)) return Verdict::rejected_by_point(i);
+  for (std::size_t i : order)  // the points are distinct: a corner is one of the indices of f
+    if (i != f[0] && i != f[1] && i != f[2] && overlays_face_filtered(filter, a, b, c, points[i], rule))
+      return Verdict::rejected_by_point(i);
   return Verdict::accept();
 }
 
 }  // namespace
 
 bool overlays_face(const Point3& a, const Point3& b, const Point3& c, const Point3& p, const Rule11& rule) {
+  if (p == a || p == b || p == c) return false;
   return overlays_face_filtered(ProjectionFilter(a, b, c), a, b, c, p, rule);
 }
 
