@@ -84,7 +84,7 @@ Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const
   std::vector<EdgeKey> near;
   index.query(rule01_reach_box(points, candidate, rule), near);
   for (const EdgeKey& cd : near)
-    if (graph.has_edge(cd.first, cd.second) && violates(points, candidate, cd, rule))
+    if (violates(points, candidate, cd, rule) && graph.has_edge(cd.first, cd.second))  // violates: filtered, often cheaper
       return Verdict::rejected_by_edge(cd.first, cd.second);
   return Verdict::accept();
 }

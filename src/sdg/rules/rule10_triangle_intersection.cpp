@@ -25,13 +25,14 @@ bool TriangleIntersection::intersect(const Face& f, const Face& g) const {
   for (std::size_t x : f) (std::find(g.begin(), g.end(), x) != g.end() ? shared[ns++] : f_only[nf++]) = x;
   for (std::size_t x : g)
     if (std::find(f.begin(), f.end(), x) == f.end()) g_only[ng++] = x;
-  const Kernel::Triangle_3 tf(P[f[0]], P[f[1]], P[f[2]]), tg(P[g[0]], P[g[1]], P[g[2]]);
+  // The lazy Triangle_3 / Segment_3 objects allocate: built only in the case that needs them.
+  auto triangle = [&](const Face& t) { return Kernel::Triangle_3(P[t[0]], P[t[1]], P[t[2]]); };
   switch (ns) {
     case 0:
-      return CGAL::do_intersect(tf, tg);
+      return CGAL::do_intersect(triangle(f), triangle(g));
     case 1:
-      return CGAL::do_intersect(Kernel::Segment_3(P[f_only[0]], P[f_only[1]]), tg) ||
-             CGAL::do_intersect(Kernel::Segment_3(P[g_only[0]], P[g_only[1]]), tf);
+      return CGAL::do_intersect(Kernel::Segment_3(P[f_only[0]], P[f_only[1]]), triangle(g)) ||
+             CGAL::do_intersect(Kernel::Segment_3(P[g_only[0]], P[g_only[1]]), triangle(f));
     case 2: {
       const auto& u = P[shared[0]];
       const auto& v = P[shared[1]];
