@@ -15,10 +15,20 @@ namespace {
 
 CORE::Expr exact(const Rational& r) { return CORE::Expr(CORE::BigRat(r.get_mpq_t())); }
 
-// An enclosure of |pq|², from enclosures of the points (no exact subtraction).
+// Enclosures of |pq|² and |pq| from enclosures of the points (no exact
+// subtraction), under one rounding guard per call.
 Interval squared_distance_enclosure(const Point3& p, const Point3& q) {
-  const IntervalVector3 d = interval_of(p) - interval_of(q);
-  return CGAL::square(d.x) + CGAL::square(d.y) + CGAL::square(d.z);
+  const FastIntervalVector3 ip = unprotected(interval_of(p)), iq = unprotected(interval_of(q));
+  const FastInterval::Protector upward;
+  const FastIntervalVector3 d = ip - iq;
+  return protected_interval(CGAL::square(d.x) + CGAL::square(d.y) + CGAL::square(d.z));
+}
+
+Interval distance_enclosure(const Point3& p, const Point3& q) {
+  const FastIntervalVector3 ip = unprotected(interval_of(p)), iq = unprotected(interval_of(q));
+  const FastInterval::Protector upward;
+  const FastIntervalVector3 d = ip - iq;
+  return protected_interval(CGAL::sqrt(CGAL::square(d.x) + CGAL::square(d.y) + CGAL::square(d.z)));
 }
 
 }  // namespace
@@ -73,7 +83,7 @@ Comparison compare_with_average_length(const std::vector<Point3>& points, const 
   auto squared = [&](const EdgeKey& e) { return squared_distance(points[e.first], points[e.second]); };
   const Rational k(static_cast<unsigned long>(nbhd.size()));
   {  // the filter, on enclosures of the points: no exact arithmetic
-    auto length = [&](const EdgeKey& e) { return CGAL::sqrt(squared_distance_enclosure(points[e.first], points[e.second])); };
+    auto length = [&](const EdgeKey& e) { return distance_enclosure(points[e.first], points[e.second]); };
     const Interval lhs = interval_of(k) * length(ab);
     Interval sum(0);
     for (const EdgeKey& e : nbhd) sum += length(e);
