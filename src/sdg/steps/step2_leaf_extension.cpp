@@ -5,8 +5,8 @@
 #include "sdg/rules/rule02_thin_triangle.hpp"
 #include "sdg/spatial/box.hpp"
 
-#include <CGAL/Interval_nt.h>
-#include <CGAL/mpq_class.h>
+#include "sdg/exact/interval.hpp"
+#include "sdg/spatial/point_kd_tree.hpp"
 
 #include <algorithm>
 #include <utility>
@@ -25,23 +25,33 @@ std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& poi
   const Point3& l = points[leaf];
   const Vector3 axis = l - points[neighbour];
   const Rational max_squared = search.length_factor * search.length_factor * squared_length(axis);
-  using Interval = CGAL::Interval_nt<true>;
-  const double max_squared_up = CGAL::to_interval(max_squared).second;
+  const Interval max_enclosure = interval_of(max_squared);
   const Box& lb = search.boxes[leaf];
+  // The best point so far, bounds of its squared distance and, once needed, the exact value.
   std::optional<std::size_t> best;
-  Rational best_squared;
+  double best_lo = 0, best_hi = 0;
+  std::optional<Rational> best_squared;
   auto consider = [&](std::size_t p) {
     if (p == leaf) return;
     const Box& pb = search.boxes[p];
-    Interval approximate(0);
-    for (int k = 0; k < 3; ++k) approximate += CGAL::square(Interval(pb.lo[k], pb.hi[k]) - Interval(lb.lo[k], lb.hi[k]));
-    if (approximate.inf() > max_squared_up) return;  // certainly beyond the length bound
-    const Vector3 lp = points[p] - l;
-    const Rational d = squared_length(lp);
-    if (d > max_squared || (best && d >= best_squared)) return;  // ties: the smaller index, seen first
+    const double lo = squared_distance_lower_bound(pb, lb), hi = squared_distance_upper_bound(pb, lb);
+    if (lo > max_enclosure.sup()) return;  // certainly beyond the length bound
+    if (best && lo > best_hi) return;      // certainly farther than the best
+    std::optional<Rational> d;
+    auto exact = [&]() -> const Rational& {
+      if (!d) d = squared_distance(points[p], l);
+      return *d;
+    };
+    if (!(hi <= max_enclosure.inf()) && exact() > max_squared) return;
+    if (best && !(hi < best_lo)) {  // ties: the smaller index, seen first
+      if (!best_squared) best_squared = squared_distance(points[*best], l);
+      if (exact() >= *best_squared) return;
+    }
     if (search.in_cone.compare(neighbour, leaf, p) == CGAL::SMALLER) return;
     best = p;
-    best_squared = d;
+    best_lo = lo;
+    best_hi = hi;
+    best_squared = std::move(d);
   };
   if (index == nullptr) {
     for (std::size_t p = 0; p < points.size(); ++p) consider(p);
