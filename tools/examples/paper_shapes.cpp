@@ -146,8 +146,10 @@ P random_cup(Sampler& s) {
 }
 
 // ---- spiral tube wound around an inner torus (Figs. 6, 15): the inner torus
-// R = 1, r = 0.15; the tube (radius 0.15) follows the curve that winds 3 times
-// around the torus core at distance 0.7, so the surfaces keep 0.4 apart.
+// R = 1, r = 0.2; the tube (radius 0.15) follows the curve that winds 3 times
+// around the torus core at distance 0.75, so the tube keeps 0.4 from the torus.
+// Its 3 passes cross the torus hole at radius 0.25 from the z-axis, where they
+// come within 0.25·√3 − 2·0.15 ≈ 0.13 of each other (docs/gallery.md).
 constexpr Torus kInner{1, 0.2};
 constexpr double kSpiralA = 0.75, kTube = 0.15;
 constexpr int kWindings = 3;
