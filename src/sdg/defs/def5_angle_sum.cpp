@@ -67,16 +67,14 @@ int mpfr_sign(const std::vector<const ExactAngle*>& a, const std::vector<const E
 // sin x = x·Σ_{k<=10} (−x²)^k/(2k+1)! (Horner, outward rounding) plus the
 // alternating series' remainder, at most |x|^23/23! < 2·10^-18 < 10^-17.
 Interval cos_enclosure(double y) {
-  // Interval_nt<false> under one rounding guard: the same outward-rounded
-  // operations without saving and restoring the rounding mode at each one.
-  using Fast = CGAL::Interval_nt<false>;
-  const Fast::Protector upward;
-  const Fast half_pi = Fast(3.141592653589793, 3.1415926535897936) / 2;  // π's double neighbours
-  const Fast x = Fast(y) - half_pi, x2 = CGAL::square(x);
-  Fast s(1);
-  for (int k = 10; k >= 1; --k) s = Fast(1) - x2 * s / double((2 * k) * (2 * k + 1));
-  const Fast c = -(x * s + Fast(-1e-17, 1e-17));
-  return Interval(c.inf(), c.sup());
+  // FastInterval under one rounding guard: the same outward-rounded operations
+  // without saving and restoring the rounding mode at each one.
+  const FastInterval::Protector upward;
+  const FastInterval half_pi = FastInterval(3.141592653589793, 3.1415926535897936) / 2;  // π's double neighbours
+  const FastInterval x = FastInterval(y) - half_pi, x2 = CGAL::square(x);
+  FastInterval s(1);
+  for (int k = 10; k >= 1; --k) s = FastInterval(1) - x2 * s / double((2 * k) * (2 * k + 1));
+  return protected_interval(-(x * s + FastInterval(-1e-17, 1e-17)));
 }
 
 // The first enclosure of an angle, in doubles, from an interval c that contains
@@ -135,12 +133,21 @@ ExactAngle::ExactAngle(const Vector3& u, const Vector3& v) {
 ExactAngle::ExactAngle(const Point3& p, const Point3& x, const Point3& a, const Point3& b)
     : corners_{&p, &x, &a, &b} {
   // cos ∈ (na·nb)/√(|na|²|nb|²) in interval arithmetic on the coordinates'
-  // enclosures: every operation rounds outward, so c contains the exact cosine.
-  const IntervalVector3 ip = interval_of(p), px = interval_of(x) - ip;
-  const IntervalVector3 na = cross(px, interval_of(a) - ip), nb = cross(px, interval_of(b) - ip);
-  auto squared = [](const IntervalVector3& n) { return CGAL::square(n.x) + CGAL::square(n.y) + CGAL::square(n.z); };
-  const Interval norms = squared(na) * squared(nb);
-  if (norms.inf() > 0 && enclose_angle_in_doubles(sdg::dot(na, nb) / CGAL::sqrt(norms), lo, hi)) return;
+  // enclosures: every operation rounds outward, so c contains the exact cosine
+  // (FastInterval under one rounding guard, as in cos_enclosure).
+  const IntervalVector3 ip = interval_of(p), ix = interval_of(x), ia = interval_of(a), ib = interval_of(b);
+  Interval c;
+  bool positive = false;
+  {
+    const FastInterval::Protector upward;
+    const FastIntervalVector3 fp = unprotected(ip), px = unprotected(ix) - fp;
+    const FastIntervalVector3 na = cross(px, unprotected(ia) - fp), nb = cross(px, unprotected(ib) - fp);
+    auto squared = [](const FastIntervalVector3& n) { return CGAL::square(n.x) + CGAL::square(n.y) + CGAL::square(n.z); };
+    const FastInterval norms = squared(na) * squared(nb);
+    positive = norms.inf() > 0;
+    if (positive) c = protected_interval(sdg::dot(na, nb) / CGAL::sqrt(norms));
+  }
+  if (positive && enclose_angle_in_doubles(c, lo, hi)) return;
   enclose_from_exact();  // near 0 or π, or tiny normals: from the exact d and N
 }
 
