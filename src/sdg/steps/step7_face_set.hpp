@@ -8,7 +8,6 @@
 #include "sdg/io/writers.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <unordered_map>
 #include <vector>
 
@@ -51,10 +50,7 @@ class FaceSet {
 
  private:
   std::vector<Face> faces_;
-  struct EdgeHash {
-    std::size_t operator()(const EdgeKey& e) const { return std::hash<std::size_t>()(e.first * 0x9E3779B97F4A7C15ull ^ e.second); }
-  };
-  std::unordered_map<EdgeKey, std::vector<std::size_t>, EdgeHash> at_edge_;
+  std::unordered_map<EdgeKey, std::vector<std::size_t>, EdgeKeyHash> at_edge_;
   std::vector<std::vector<std::size_t>> at_vertex_;
 };
 

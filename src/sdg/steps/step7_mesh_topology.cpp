@@ -2,7 +2,7 @@
 
 #include "sdg/graph/sdg.hpp"
 
-#include <map>
+#include <unordered_map>
 #include <numeric>
 #include <queue>
 
@@ -36,7 +36,8 @@ bool runs(const Face& f, std::size_t u, std::size_t v) {
 MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& faces) {
   MeshTopology t;
   t.oriented = faces;
-  std::map<EdgeKey, std::vector<std::size_t>> at_edge;
+  std::unordered_map<EdgeKey, std::vector<std::size_t>, EdgeKeyHash> at_edge;  // only counted and looked up
+  at_edge.reserve(2 * faces.size());
   std::vector<bool> used(vertex_count, false);
   for (std::size_t id = 0; id < faces.size(); ++id)
     for (int k = 0; k < 3; ++k) {
@@ -99,7 +100,8 @@ MeshTopology mesh_topology(const std::vector<Point3>& points, const std::vector<
   MeshTopology t = mesh_topology(points.size(), faces);
   std::vector<bool> open(t.components, false);
   for (std::size_t c : t.non_orientable) open[c] = true;
-  std::map<EdgeKey, std::size_t> faces_at_edge;
+  std::unordered_map<EdgeKey, std::size_t, EdgeKeyHash> faces_at_edge;
+  faces_at_edge.reserve(2 * faces.size());
   for (const Face& f : faces)
     for (int k = 0; k < 3; ++k) ++faces_at_edge[edge_key(f[k], f[(k + 1) % 3])];
   for (std::size_t id = 0; id < faces.size(); ++id)
