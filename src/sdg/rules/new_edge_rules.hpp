@@ -14,7 +14,7 @@ namespace sdg {
 
 // A null index means the brute form. The references must outlive the rules.
 std::vector<BuiltinRule<EdgeCandidate>> rules01_02(const Context& context, const Rule01& rule01,
-                                                   const SegmentGrid* overlay_index, const Rule02& rule02,
+                                                   const EdgeBoxTree* overlay_index, const Rule02& rule02,
                                                    const PointKdTree* points_index);
 
 // Applies `rules` to the candidate: d.accepted, and for a refusal d.rule (the

@@ -55,10 +55,10 @@ Box rule01_reach_box(const std::vector<Point3>& points, const EdgeKey& e, const 
   return segment_reach_box(points[e.first], points[e.second], rule.reach);
 }
 
-SegmentGrid rule01_index(const std::vector<Point3>& points, const Sdg& graph, const Rule01& rule) {
+EdgeBoxTree rule01_index(const std::vector<Point3>& points, const Sdg& graph, const Rule01& rule) {
   std::vector<std::pair<EdgeKey, Box>> entries;
   for (const EdgeKey& e : graph.edges()) entries.push_back({e, rule01_reach_box(points, e, rule)});
-  return SegmentGrid(entries);
+  return EdgeBoxTree(entries);
 }
 
 namespace {
@@ -79,7 +79,7 @@ Verdict rule01_overlaying_edges_brute(const std::vector<Point3>& points, const S
 }
 
 Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const Sdg& graph,
-                                        const EdgeKey& candidate, const Rule01& rule, const SegmentGrid& index) {
+                                        const EdgeKey& candidate, const Rule01& rule, const EdgeBoxTree& index) {
   if (!rule.bounded) return rule01_overlaying_edges_brute(points, graph, candidate, rule);
   std::vector<EdgeKey> near;
   index.query(rule01_reach_box(points, candidate, rule), near);
@@ -90,7 +90,7 @@ Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const
 }
 
 Verdict rule01_overlaying_edges(const Context& context, const Sdg& graph, const EdgeKey& candidate,
-                                const Rule01& rule, const SegmentGrid* index) {
+                                const Rule01& rule, const EdgeBoxTree* index) {
   const auto& points = context.points.points;
   return context.brute || index == nullptr ? rule01_overlaying_edges_brute(points, graph, candidate, rule)
                                            : rule01_overlaying_edges_indexed(points, graph, candidate, rule, *index);

@@ -15,7 +15,7 @@
 // Collinear overlapping edges always violate it. Pairs that share a point or
 // do not overlay never violate it.
 //
-// Brute form: every edge of the graph. Indexed form: a SegmentGrid holding a
+// Brute form: every edge of the graph. Indexed form: a EdgeBoxTree holding a
 // reach box of every graph edge; a violator cd has distance < tan θ/2 ·
 // max(|ab|, |cd|) from ab (proof in rule01.md), so the reach boxes of the two
 // edges (each inflated by tan θ/2 times its own length) meet. Both forms test
@@ -27,7 +27,7 @@
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/rules/verdict.hpp"
-#include "sdg/spatial/segment_grid.hpp"
+#include "sdg/spatial/edge_box_tree.hpp"
 
 #include <vector>
 
@@ -44,11 +44,11 @@ struct Rule01 {
 // True when ab and cd violate Rule 1 (exact). Precondition: a, b, c, d pairwise distinct.
 bool edges_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d, const Rule01& rule);
 
-// The box to register edge e under in the SegmentGrid of Rule 1 (also the query box).
+// The box to register edge e under in the EdgeBoxTree of Rule 1 (also the query box).
 Box rule01_reach_box(const std::vector<Point3>& points, const EdgeKey& e, const Rule01& rule);
 
-// A SegmentGrid with every edge of `graph`.
-SegmentGrid rule01_index(const std::vector<Point3>& points, const Sdg& graph, const Rule01& rule);
+// A EdgeBoxTree with every edge of `graph`.
+EdgeBoxTree rule01_index(const std::vector<Point3>& points, const Sdg& graph, const Rule01& rule);
 
 // The candidate ab against every edge of the graph (the rule's words).
 Verdict rule01_overlaying_edges_brute(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
@@ -58,10 +58,10 @@ Verdict rule01_overlaying_edges_brute(const std::vector<Point3>& points, const S
 // inserted into `index` with rule01_reach_box (the index may hold more edges,
 // e.g. removed ones; those are ignored).
 Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const Sdg& graph,
-                                        const EdgeKey& candidate, const Rule01& rule, const SegmentGrid& index);
+                                        const EdgeKey& candidate, const Rule01& rule, const EdgeBoxTree& index);
 
 // Brute when context.brute or index == nullptr, indexed otherwise.
 Verdict rule01_overlaying_edges(const Context& context, const Sdg& graph, const EdgeKey& candidate,
-                                const Rule01& rule, const SegmentGrid* index);
+                                const Rule01& rule, const EdgeBoxTree* index);
 
 }  // namespace sdg

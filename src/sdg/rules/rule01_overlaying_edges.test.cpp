@@ -98,7 +98,7 @@ TEST_CASE("Rule 1: the indexed form returns the brute form's witness", "[rule01]
     Params params;
     params.edge_overlay_anglemin = theta;
     const Rule01 rule(params);
-    const SegmentGrid index = rule01_index(set.points, graph, rule);
+    const EdgeBoxTree index = rule01_index(set.points, graph, rule);
     int rejected = 0;
     for (int i = 0; i < 400; ++i) {
       const EdgeKey e = near_pair();

@@ -55,7 +55,7 @@ Verdict rule10_triangle_intersection_brute(const FaceSet& faces, const Face& can
 
 Verdict rule10_triangle_intersection_indexed(const std::vector<Point3>& points, const FaceSet& faces,
                                              const Face& candidate, const TriangleIntersection& test,
-                                             const FaceGrid& index) {
+                                             const FaceBoxTree& index) {
   std::vector<std::size_t> near;
   index.query(triangle_box(points, candidate), near);
   for (std::size_t id : near) {

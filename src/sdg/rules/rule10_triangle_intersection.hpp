@@ -16,13 +16,13 @@
 // the rational input).
 //
 // Brute form: the candidate against every face of FT. Indexed form: a
-// FaceGrid over the boxes of the faces of FT; faces with disjoint boxes are
+// FaceBoxTree over the boxes of the faces of FT; faces with disjoint boxes are
 // disjoint. Both test faces in increasing id and report the first violator.
 #pragma once
 
 #include "sdg/exact/rational.hpp"
 #include "sdg/rules/verdict.hpp"
-#include "sdg/spatial/face_grid.hpp"
+#include "sdg/spatial/face_box_tree.hpp"
 #include "sdg/steps/step7_face_set.hpp"
 
 #include <memory>
@@ -53,6 +53,6 @@ Verdict rule10_triangle_intersection_brute(const FaceSet& faces, const Face& can
 // Precondition: every face of `faces` is in `index` under its triangle_box.
 Verdict rule10_triangle_intersection_indexed(const std::vector<Point3>& points, const FaceSet& faces,
                                              const Face& candidate, const TriangleIntersection& test,
-                                             const FaceGrid& index);
+                                             const FaceBoxTree& index);
 
 }  // namespace sdg

@@ -30,14 +30,14 @@ TEST_CASE("Rule 10: intersections not counting common vertices and edges", "[rul
   }
   SECTION("brute and indexed agree and name the first face") {
     FaceSet faces(pts.size());
-    FaceGrid grid;
-    for (const Face& f : {Face{0, 6, 7}, Face{3, 4, 5}, Face{0, 1, 3}}) grid.insert(faces.add(f), triangle_box(pts, f));
+    FaceBoxTree tree;
+    for (const Face& f : {Face{0, 6, 7}, Face{3, 4, 5}, Face{0, 1, 3}}) tree.insert(faces.add(f), triangle_box(pts, f));
     const Verdict brute = rule10_triangle_intersection_brute(faces, {0, 1, 2}, test);
-    const Verdict indexed = rule10_triangle_intersection_indexed(pts, faces, {0, 1, 2}, test, grid);
+    const Verdict indexed = rule10_triangle_intersection_indexed(pts, faces, {0, 1, 2}, test, tree);
     CHECK_FALSE(brute.accepted);
     CHECK(brute.witness == std::vector<std::size_t>{3, 4, 5});
     CHECK(indexed.witness == brute.witness);
-    CHECK(rule10_triangle_intersection_indexed(pts, faces, {2, 10, 11}, test, grid).accepted ==
+    CHECK(rule10_triangle_intersection_indexed(pts, faces, {2, 10, 11}, test, tree).accepted ==
           rule10_triangle_intersection_brute(faces, {2, 10, 11}, test).accepted);
   }
 }
@@ -48,13 +48,13 @@ TEST_CASE("Rule 10: indexed equals brute on random triangles", "[rule10]") {
   for (int i = 0; i < 60; ++i) pts.push_back(random.point(random.uniform(0, 3), random.uniform(0, 3), random.uniform(0, 3)));
   const TriangleIntersection test(pts);
   FaceSet faces(pts.size());
-  FaceGrid grid;
-  for (std::size_t i = 0; i + 2 < 30; i += 3) grid.insert(faces.add(canonical_face(i, i + 1, i + 2)), triangle_box(pts, canonical_face(i, i + 1, i + 2)));
+  FaceBoxTree tree;
+  for (std::size_t i = 0; i + 2 < 30; i += 3) tree.insert(faces.add(canonical_face(i, i + 1, i + 2)), triangle_box(pts, canonical_face(i, i + 1, i + 2)));
   int refused = 0;
   for (std::size_t i = 30; i + 2 < pts.size(); ++i) {
     const Face f = canonical_face(i, i + 1, i + 2);
     const Verdict b = rule10_triangle_intersection_brute(faces, f, test);
-    const Verdict x = rule10_triangle_intersection_indexed(pts, faces, f, test, grid);
+    const Verdict x = rule10_triangle_intersection_indexed(pts, faces, f, test, tree);
     CHECK(b.accepted == x.accepted);
     CHECK(b.witness == x.witness);
     refused += b.accepted ? 0 : 1;

@@ -94,7 +94,7 @@ Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
   const Rule02 rule02(context.params);
   std::optional<PointKdTree> kd_tree;
   if (!context.brute) kd_tree.emplace(points);
-  std::optional<SegmentGrid> overlay_index;
+  std::optional<EdgeBoxTree> overlay_index;
   if (!context.brute) overlay_index = rule01_index(points, graph, rule01);
   const PointKdTree* points_index = kd_tree ? &*kd_tree : nullptr;
   const StepRules<EdgeCandidate> rules =

@@ -119,7 +119,7 @@ Sdg step5_path_connection(const Context& context, Sdg graph, const Features& fea
   const Rule01 rule01(context.params);
   const Rule02 rule02(context.params);
   std::optional<PointKdTree> kd_tree;
-  std::optional<SegmentGrid> overlay_index;
+  std::optional<EdgeBoxTree> overlay_index;
   if (!context.brute) {
     kd_tree.emplace(points);
     overlay_index = rule01_index(points, graph, rule01);

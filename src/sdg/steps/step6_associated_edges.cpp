@@ -156,7 +156,7 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
   const FeatureIndex feature_index(features, graph.vertex_count());
   const Rule08 rule08{component_labels(graph), clustering.separated_rings, &feature_index};
   std::optional<PointKdTree> kd_tree;
-  std::optional<SegmentGrid> overlay_index;
+  std::optional<EdgeBoxTree> overlay_index;
   if (!context.brute) {
     kd_tree.emplace(points);
     overlay_index = rule01_index(points, graph, rule01);

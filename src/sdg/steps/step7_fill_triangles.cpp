@@ -12,7 +12,7 @@
 #include "sdg/rules/rule13_edge_pair_angle.hpp"
 #include "sdg/rules/rule14_smoothness.hpp"
 #include "sdg/rules/step_rules.hpp"
-#include "sdg/spatial/face_grid.hpp"
+#include "sdg/spatial/face_box_tree.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 #include "sdg/steps/step7_face_set.hpp"
 
@@ -131,7 +131,7 @@ class Filler {
         keys_(points_),
         queue_(LaterPair{&keys_}) {
     if (!context.brute) {
-      segments_.emplace(rule01_index(points_, graph_, rule01_));
+      edge_boxes_.emplace(rule01_index(points_, graph_, rule01_));
       kd_.emplace(points_);
     }
     bind_rules();
@@ -226,7 +226,7 @@ class Filler {
            [this, closing_is_old](const TriangleCandidate& t) {
              if (closing_is_old(t)) return Verdict::accept();
              return rule01_overlaying_edges(context_, graph_, edge_key(t.a, t.b), rule01_,
-                                            segments_ ? &*segments_ : nullptr);
+                                            edge_boxes_ ? &*edge_boxes_ : nullptr);
            }}},
          {"rule02",
           {"rule02",
@@ -243,7 +243,7 @@ class Filler {
          {"rule10",
           {"rule10",
            [this](const TriangleCandidate& t) {
-             return kd_ ? rule10_triangle_intersection_indexed(points_, faces_, t.face, intersection_, face_grid_)
+             return kd_ ? rule10_triangle_intersection_indexed(points_, faces_, t.face, intersection_, face_boxes_)
                         : rule10_triangle_intersection_brute(faces_, t.face, intersection_);
            }}},
          {"rule14",
@@ -313,7 +313,7 @@ class Filler {
 
   void insert(const EdgePair& e, const Face& t) {
     const std::size_t id = faces_.add(t);
-    face_grid_.insert(id, triangle_box(points_, t));
+    face_boxes_.insert(id, triangle_box(points_, t));
     // A Rule 14 refusal depended on the faces kept at its point: reconsider it
     // now that x has one more (docs/spec/rule14.md).
     for (std::size_t x : t) {
@@ -325,7 +325,7 @@ class Filler {
       }
     }
     if (graph_.add_edge(e.a, e.b, 7)) {
-      if (segments_) segments_->insert(edge_key(e.a, e.b), rule01_reach_box(points_, edge_key(e.a, e.b), rule01_));
+      if (edge_boxes_) edge_boxes_->insert(edge_key(e.a, e.b), rule01_reach_box(points_, edge_key(e.a, e.b), rule01_));
       for (const auto& [x, y] : {std::pair{e.a, e.b}, std::pair{e.b, e.a}})
         for (std::size_t z : graph_.neighbours(x))
           if (z != y) push(x, y, z);
@@ -355,9 +355,9 @@ class Filler {
   Rule11 rule11_;
   AngleThreshold facepair_, edgepair_;
   TriangleIntersection intersection_;
-  std::optional<SegmentGrid> segments_;
+  std::optional<EdgeBoxTree> edge_boxes_;
   std::optional<PointKdTree> kd_;
-  FaceGrid face_grid_;
+  FaceBoxTree face_boxes_;
   PushedPairs pushed_;
   std::vector<std::unique_ptr<TriangulationAroundPoint>> fans_;
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> refused14_;  // per point: (a, b) refused by Rule 14

@@ -1,5 +1,5 @@
 // A dynamic index of edges by conservative boxes (Rule 1 and every step that
-// adds edges and must test them against the current graph; FaceGrid reuses it
+// adds edges and must test them against the current graph; FaceBoxTree reuses it
 // for the faces of Rule 10).
 //
 // Each inserted edge carries a box (normally segment_reach_box of the edge).
@@ -18,14 +18,14 @@
 
 namespace sdg {
 
-class SegmentGrid {
+class EdgeBoxTree {
  public:
-  SegmentGrid();
+  EdgeBoxTree();
   // The same as inserting each entry, built at once (R-tree bulk loading).
-  explicit SegmentGrid(const std::vector<std::pair<EdgeKey, Box>>& entries);
-  ~SegmentGrid();
-  SegmentGrid(SegmentGrid&&) noexcept;
-  SegmentGrid& operator=(SegmentGrid&&) noexcept;
+  explicit EdgeBoxTree(const std::vector<std::pair<EdgeKey, Box>>& entries);
+  ~EdgeBoxTree();
+  EdgeBoxTree(EdgeBoxTree&&) noexcept;
+  EdgeBoxTree& operator=(EdgeBoxTree&&) noexcept;
 
   void insert(const EdgeKey& edge, const Box& box);
   // Appends every inserted edge whose box meets `query` (sorted, no repeats;

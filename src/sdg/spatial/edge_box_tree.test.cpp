@@ -1,6 +1,6 @@
-// SegmentGrid: query() returns exactly the inserted edges whose boxes meet the
+// EdgeBoxTree: query() returns exactly the inserted edges whose boxes meet the
 // query box (compared with a scan of all boxes), sorted, each edge once.
-#include "sdg/spatial/segment_grid.hpp"
+#include "sdg/spatial/edge_box_tree.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -20,19 +20,19 @@ Box random_box(std::mt19937& random, double extent) {
   return b;
 }
 
-TEST_CASE("SegmentGrid query equals a scan of every box", "[spatial]") {
+TEST_CASE("EdgeBoxTree query equals a scan of every box", "[spatial]") {
   std::mt19937 random(7);
-  SegmentGrid grid;
+  EdgeBoxTree tree;
   std::vector<std::pair<EdgeKey, Box>> inserted;
   for (std::size_t i = 0; i < 2000; ++i) {
     // Boxes of very different sizes (as short and long edges give).
     const Box box = random_box(random, i % 100 == 0 ? 1.0 : 0.02);
     const EdgeKey edge{i / 2, i};  // some edges are inserted twice below
-    grid.insert(edge, box);
+    tree.insert(edge, box);
     inserted.push_back({edge, box});
     if (i % 7 == 0) {
       const Box again = random_box(random, 0.05);
-      grid.insert(edge, again);
+      tree.insert(edge, again);
       inserted.push_back({edge, again});
     }
   }
@@ -44,21 +44,21 @@ TEST_CASE("SegmentGrid query equals a scan of every box", "[spatial]") {
     std::sort(expected.begin(), expected.end());
     expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
     std::vector<EdgeKey> found{{999999, 999999}};  // query() appends
-    grid.query(query, found);
+    tree.query(query, found);
     found.erase(found.begin());
     REQUIRE(found == expected);
   }
 }
 
-TEST_CASE("SegmentGrid built at once answers as one built by insertion", "[spatial]") {
+TEST_CASE("EdgeBoxTree built at once answers as one built by insertion", "[spatial]") {
   std::mt19937 random(11);
   std::vector<std::pair<EdgeKey, Box>> entries;
-  SegmentGrid inserted;
+  EdgeBoxTree inserted;
   for (std::size_t i = 0; i < 1500; ++i) {
     entries.push_back({{i, i + 1}, random_box(random, i % 50 == 0 ? 0.8 : 0.03)});
     inserted.insert(entries.back().first, entries.back().second);
   }
-  SegmentGrid bulk(entries);
+  EdgeBoxTree bulk(entries);
   bulk.insert({5000, 5001}, Box{{0, 0, 0}, {0.1, 0.1, 0.1}});  // and it grows as the other
   inserted.insert({5000, 5001}, Box{{0, 0, 0}, {0.1, 0.1, 0.1}});
   for (int q = 0; q < 200; ++q) {
@@ -70,14 +70,14 @@ TEST_CASE("SegmentGrid built at once answers as one built by insertion", "[spati
   }
 }
 
-TEST_CASE("SegmentGrid counts touching boxes as meeting", "[spatial]") {
-  SegmentGrid grid;
-  grid.insert({0, 1}, Box{{0, 0, 0}, {1, 1, 1}});
+TEST_CASE("EdgeBoxTree counts touching boxes as meeting", "[spatial]") {
+  EdgeBoxTree tree;
+  tree.insert({0, 1}, Box{{0, 0, 0}, {1, 1, 1}});
   std::vector<EdgeKey> found;
-  grid.query(Box{{1, 1, 1}, {2, 2, 2}}, found);  // one common corner
+  tree.query(Box{{1, 1, 1}, {2, 2, 2}}, found);  // one common corner
   REQUIRE(found == std::vector<EdgeKey>{{0, 1}});
   found.clear();
-  grid.query(Box{{1.0000001, 0, 0}, {2, 1, 1}}, found);
+  tree.query(Box{{1.0000001, 0, 0}, {2, 1, 1}}, found);
   REQUIRE(found.empty());
 }
 

@@ -1,4 +1,4 @@
-#include "sdg/spatial/segment_grid.hpp"
+#include "sdg/spatial/edge_box_tree.hpp"
 
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
@@ -17,7 +17,7 @@ using TreePoint = bg::model::point<double, 3, bg::cs::cartesian>;
 using TreeBox = bg::model::box<TreePoint>;
 using TreeEntry = std::pair<TreeBox, std::size_t>;  // (box, entry id)
 
-struct SegmentGrid::Tree {
+struct EdgeBoxTree::Tree {
   bgi::rtree<TreeEntry, bgi::quadratic<16>> rtree;
 };
 
@@ -29,9 +29,9 @@ TreeBox tree_box(const Box& b) {
 
 }  // namespace
 
-SegmentGrid::SegmentGrid() : tree_(std::make_unique<Tree>()) {}
+EdgeBoxTree::EdgeBoxTree() : tree_(std::make_unique<Tree>()) {}
 
-SegmentGrid::SegmentGrid(const std::vector<std::pair<EdgeKey, Box>>& entries) {
+EdgeBoxTree::EdgeBoxTree(const std::vector<std::pair<EdgeKey, Box>>& entries) {
   std::vector<TreeEntry> boxes;
   boxes.reserve(entries.size());
   for (const auto& [edge, box] : entries) {
@@ -40,16 +40,16 @@ SegmentGrid::SegmentGrid(const std::vector<std::pair<EdgeKey, Box>>& entries) {
   }
   tree_ = std::make_unique<Tree>(Tree{{boxes.begin(), boxes.end()}});
 }
-SegmentGrid::~SegmentGrid() = default;
-SegmentGrid::SegmentGrid(SegmentGrid&&) noexcept = default;
-SegmentGrid& SegmentGrid::operator=(SegmentGrid&&) noexcept = default;
+EdgeBoxTree::~EdgeBoxTree() = default;
+EdgeBoxTree::EdgeBoxTree(EdgeBoxTree&&) noexcept = default;
+EdgeBoxTree& EdgeBoxTree::operator=(EdgeBoxTree&&) noexcept = default;
 
-void SegmentGrid::insert(const EdgeKey& edge, const Box& box) {
+void EdgeBoxTree::insert(const EdgeKey& edge, const Box& box) {
   tree_->rtree.insert({tree_box(box), edges_.size()});
   edges_.push_back(edge);
 }
 
-void SegmentGrid::query(const Box& query, std::vector<EdgeKey>& out) const {
+void EdgeBoxTree::query(const Box& query, std::vector<EdgeKey>& out) const {
   const std::size_t first = out.size();
   // bgi::intersects on boxes: closed boxes that share at least one point, the
   // same test as boxes_intersect.

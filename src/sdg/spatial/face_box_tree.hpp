@@ -1,12 +1,12 @@
-// A dynamic index of triangles by conservative boxes (Rule 10): the hashed
-// multi-level grid of SegmentGrid, keyed by face id. query() returns EVERY
+// A dynamic index of triangles by conservative boxes (Rule 10): the R-tree of
+// EdgeBoxTree, keyed by face id. query() returns EVERY
 // inserted face whose box meets the query box (sorted, no repeats), so a face
 // it does not return is disjoint from the query box (spatial/box.hpp).
 #pragma once
 
 #include "sdg/exact/rational.hpp"
 #include "sdg/io/writers.hpp"
-#include "sdg/spatial/segment_grid.hpp"
+#include "sdg/spatial/edge_box_tree.hpp"
 
 #include <vector>
 
@@ -15,13 +15,13 @@ namespace sdg {
 // The box of the closed triangle f (the union of its corners' boxes).
 Box triangle_box(const std::vector<Point3>& points, const Face& f);
 
-class FaceGrid {
+class FaceBoxTree {
  public:
-  void insert(std::size_t face_id, const Box& box) { grid_.insert({face_id, face_id}, box); }
+  void insert(std::size_t face_id, const Box& box) { tree_.insert({face_id, face_id}, box); }
   void query(const Box& box, std::vector<std::size_t>& out) const;
 
  private:
-  SegmentGrid grid_;  // entry (id, id) stands for face id
+  EdgeBoxTree tree_;  // entry (id, id) stands for face id
 };
 
 }  // namespace sdg

@@ -1,4 +1,4 @@
-#include "sdg/spatial/face_grid.hpp"
+#include "sdg/spatial/face_box_tree.hpp"
 
 #include <algorithm>
 
@@ -16,9 +16,9 @@ Box triangle_box(const std::vector<Point3>& points, const Face& f) {
   return box;
 }
 
-void FaceGrid::query(const Box& box, std::vector<std::size_t>& out) const {
+void FaceBoxTree::query(const Box& box, std::vector<std::size_t>& out) const {
   std::vector<EdgeKey> hits;
-  grid_.query(box, hits);
+  tree_.query(box, hits);
   for (const EdgeKey& h : hits) out.push_back(h.first);
 }
 
