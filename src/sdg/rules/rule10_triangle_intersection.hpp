@@ -12,8 +12,8 @@
 //   the same side of it (the two faces fold onto each other);
 // - the same three vertices: not an intersection (the caller never inserts a
 //   face twice).
-// Every test is an exact CGAL predicate (Epeck: filtered, exact fallback on
-// the rational input).
+// Every test is an exact CGAL predicate (filtered, exact fallback; Epick on
+// exact double images of the points, or Epeck on the rationals).
 //
 // Brute form: the candidate against every face of FT. Indexed form: a
 // FaceBoxTree over the boxes of the faces of FT; faces with disjoint boxes are
@@ -30,10 +30,15 @@
 
 namespace sdg {
 
-// The exact intersection test over a fixed point set (its CGAL points kept once).
+// The exact intersection test over a fixed point set (its CGAL points kept
+// once). The test is invariant under a uniform positive scaling, so it runs on
+// the exact double images of the points with Epick when they exist
+// (exact/exact_doubles.hpp), else on the rationals with Epeck; `lazy_exact`
+// forces the second (the tests compare the two).
 class TriangleIntersection {
  public:
-  explicit TriangleIntersection(const std::vector<Point3>& points);
+  enum class Route { automatic, lazy_exact };
+  explicit TriangleIntersection(const std::vector<Point3>& points, Route route = Route::automatic);
   ~TriangleIntersection();
   TriangleIntersection(const TriangleIntersection&) = delete;
   TriangleIntersection& operator=(const TriangleIntersection&) = delete;
@@ -41,6 +46,8 @@ class TriangleIntersection {
   // True when the closed triangles f and g meet outside their common
   // vertices and edge. Precondition: f and g are non-degenerate.
   bool intersect(const Face& f, const Face& g) const;
+  // True when the Epick route on exact double images was taken.
+  bool on_double_images() const;
 
  private:
   struct Points;

@@ -61,3 +61,41 @@ TEST_CASE("Rule 10: indexed equals brute on random triangles", "[rule10]") {
   }
   CHECK(refused > 0);
 }
+
+TEST_CASE("Rule 10: the exact double route decides as the rational route", "[rule10]") {
+  // Decimal coordinates (exact double images after scaling by 1000), most of
+  // them on two planes, so that coplanar and touching pairs are common.
+  std::vector<Point3> decimal;
+  testing::RandomPoints random(5);
+  for (int i = 0; i < 60; ++i)
+    decimal.push_back({ratio(random.integer(-20, 20), 1000), ratio(random.integer(-20, 20), 1000),
+                       i % 3 == 0 ? ratio(random.integer(-5, 5), 1000) : Rational(0)});
+  std::sort(decimal.begin(), decimal.end(), lexicographically_less);
+  decimal.erase(std::unique(decimal.begin(), decimal.end()), decimal.end());
+  std::vector<Point3> with_huge_denominator = decimal;
+  mpz_class three_41;
+  mpz_ui_pow_ui(three_41.get_mpz_t(), 3, 41);
+  with_huge_denominator.push_back({ratio(1, three_41), 0, 0});  // a denominator beyond 64 bits: no exact double image
+  const TriangleIntersection fast(decimal), exact(decimal, TriangleIntersection::Route::lazy_exact);
+  REQUIRE(fast.on_double_images());
+  REQUIRE_FALSE(exact.on_double_images());
+  REQUIRE_FALSE(TriangleIntersection(with_huge_denominator).on_double_images());
+  const std::size_t n = decimal.size();
+  std::size_t intersecting = 0;
+  for (int k = 0; k < 20000; ++k) {
+    std::size_t v[6];
+    for (std::size_t& x : v) x = std::size_t(random.integer(0, int(n) - 1));
+    // Share 0, 1 or 2 vertices now and then.
+    if (k % 3 == 1) v[3] = v[0];
+    if (k % 3 == 2) v[3] = v[0], v[4] = v[1];
+    const Face f = canonical_face(v[0], v[1], v[2]), g = canonical_face(v[3], v[4], v[5]);
+    if (f[0] == f[1] || f[1] == f[2] || g[0] == g[1] || g[1] == g[2] || f == g) continue;
+    if (is_zero(cross(decimal[f[1]] - decimal[f[0]], decimal[f[2]] - decimal[f[0]])) ||
+        is_zero(cross(decimal[g[1]] - decimal[g[0]], decimal[g[2]] - decimal[g[0]])))
+      continue;  // the precondition: non-degenerate triangles
+    const bool a = fast.intersect(f, g);
+    REQUIRE(a == exact.intersect(f, g));
+    intersecting += a;
+  }
+  CHECK(intersecting > 100);  // the sample exercises both answers
+}

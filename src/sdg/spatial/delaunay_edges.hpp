@@ -4,13 +4,9 @@
 // the edges of the 1- or 2-dimensional triangulation.
 //
 // Route (docs/spec/step1.md): the Delaunay predicates are invariant under a
-// uniform positive scaling, so when every coordinate times the common
-// denominator D of all coordinates is an integer of magnitude < 2^53 (every
-// decimal scan with a fixed number of digits), the scaled integers are exact
-// doubles and CGAL's Epick kernel (exact predicates on doubles, static
-// filters) decides exactly and fast. Otherwise, when every coordinate is itself
-// a double (binary PLY), Epick runs on them unscaled. Otherwise Epeck (interval
-// filters on the rationals, GMP fallback).
+// uniform positive scaling, so on the exact double images of the points
+// (exact/exact_doubles.hpp) CGAL's Epick kernel decides exactly and fast;
+// otherwise Epeck (interval filters on the rationals, GMP fallback).
 #pragma once
 
 #include "sdg/exact/rational.hpp"
