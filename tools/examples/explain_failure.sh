@@ -12,10 +12,8 @@
 set -euo pipefail
 build=$1 out=$2 name=$3
 shift 3
-table="$(dirname "$0")/examples.tsv"
-row=$(awk -F'\t' -v n="$name" '$1 == n' "$table")
-[ -n "$row" ] || { echo "explain_failure.sh: no example '$name' in $table" >&2; exit 2; }
-IFS=$'\t' read -r _ shape count seed _ _ _ _ _ <<<"$row"
+source "$(dirname "$0")/example_row.sh"
+example_row "$name"
 mkdir -p "$out"
 xyz="$out/$name.xyz" ply="$out/$name.ply" trace="$out/$name.jsonl"
 "$build/sdg-sample" "$shape" "$count" --seed "$seed" -o "$xyz"

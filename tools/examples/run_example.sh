@@ -8,10 +8,8 @@
 set -euo pipefail
 build=$1 out=$2 name=$3
 shift 3
-table="$(dirname "$0")/examples.tsv"
-row=$(awk -F'\t' -v n="$name" '$1 == n' "$table")
-[ -n "$row" ] || { echo "run_example.sh: no example '$name' in $table" >&2; exit 2; }
-IFS=$'\t' read -r _ shape count seed _ comps loops genus orientable <<<"$row"
+source "$(dirname "$0")/example_row.sh"
+example_row "$name"
 mkdir -p "$out"
 "$build/sdg-sample" "$shape" "$count" --seed "$seed" -o "$out/$name.xyz"
 start=$(date +%s.%N)
