@@ -71,9 +71,9 @@ void TriangulationAroundPoint::set_kept(const std::vector<EdgeKey>& kept) {
   admissible_.clear();
   const Point3& p = points_[p_];
   // Non-degeneracy: the interval cross product decides it unless it straddles 0.
-  const FastIntervalVector3 ip = unprotected(interval_of(p));
+  const FastIntervalVector3 ip = unprotected_interval_of(p);
   std::vector<FastIntervalVector3> offsets(d);
-  for (std::size_t i = 0; i < d; ++i) offsets[i] = unprotected(interval_of(points_[neighbours_[i]]));
+  for (std::size_t i = 0; i < d; ++i) offsets[i] = unprotected_interval_of(points_[neighbours_[i]]);
   std::vector<char> nonzero(d * d, 0);  // (i, j), i < j: the cross product is certainly non-zero
   {
     const FastInterval::Protector upward;

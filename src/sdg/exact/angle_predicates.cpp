@@ -174,7 +174,7 @@ std::optional<Comparison> compare_angle_filtered(const IntervalVector3& u, const
 // cos(angle(u, v)) = d / sqrt(n) compared with cos θ; the angle compares the other way.
 Comparison compare_angle(const Vector3& u, const Vector3& v, const AngleThreshold& theta) {
   {
-    const FastIntervalVector3 iu = unprotected(interval_of(u)), iv = unprotected(interval_of(v));
+    const FastIntervalVector3 iu = unprotected_interval_of(u), iv = unprotected_interval_of(v);
     const FastInterval::Protector upward;
     if (const auto filtered = filtered_compare_angle(iu, iv, theta)) return *filtered;
   }
@@ -196,8 +196,8 @@ Comparison compare_angle(const Vector3& u, const Vector3& v, const AngleThreshol
 
 Comparison compare_angle_at(const Point3& p, const Point3& a, const Point3& b, const AngleThreshold& theta) {
   {
-    const FastIntervalVector3 ip = unprotected(interval_of(p)), ia = unprotected(interval_of(a)),
-                              ib = unprotected(interval_of(b));
+    const FastIntervalVector3 ip = unprotected_interval_of(p), ia = unprotected_interval_of(a),
+                              ib = unprotected_interval_of(b);
     const FastInterval::Protector upward;
     if (const auto filtered = filtered_compare_angle(ia - ip, ib - ip, theta)) return *filtered;
   }
@@ -206,8 +206,8 @@ Comparison compare_angle_at(const Point3& p, const Point3& a, const Point3& b, c
 
 Comparison compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u2, const Vector3& v2) {
   {  // the filter: the same decision in intervals
-    const FastIntervalVector3 iu1 = unprotected(interval_of(u1)), iv1 = unprotected(interval_of(v1)),
-                              iu2 = unprotected(interval_of(u2)), iv2 = unprotected(interval_of(v2));
+    const FastIntervalVector3 iu1 = unprotected_interval_of(u1), iv1 = unprotected_interval_of(v1),
+                              iu2 = unprotected_interval_of(u2), iv2 = unprotected_interval_of(v2);
     const FastInterval::Protector upward;
     const FastInterval d1 = dot(iu1, iv1), d2 = dot(iu2, iv2);
     const int s1 = certain_sign(d1), s2 = certain_sign(d2);
@@ -238,8 +238,8 @@ Comparison compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u
 Comparison compare_dihedral_angle(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                                   const AngleThreshold& theta) {
   {
-    const FastIntervalVector3 ia = unprotected(interval_of(a)), ib = unprotected(interval_of(b)),
-                              ic = unprotected(interval_of(c)), id = unprotected(interval_of(d));
+    const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
+                              ic = unprotected_interval_of(c), id = unprotected_interval_of(d);
     const FastInterval::Protector upward;
     const FastIntervalVector3 iab = ib - ia;
     if (const auto filtered = filtered_compare_angle(cross(iab, ic - ia), cross(iab, id - ia), theta)) return *filtered;

@@ -69,6 +69,10 @@ inline FastIntervalVector3 unprotected(const IntervalVector3& v) {
   return {unprotected(v.x), unprotected(v.y), unprotected(v.z)};
 }
 inline Interval protected_interval(const FastInterval& i) { return Interval(i.inf(), i.sup()); }
+// interval_of, then unprotected: call before creating the protector.
+inline FastInterval unprotected_interval_of(const Rational& q) { return unprotected(interval_of(q)); }
+inline FastIntervalVector3 unprotected_interval_of(const Point3& p) { return unprotected(interval_of(p)); }
+inline FastIntervalVector3 unprotected_interval_of(const Vector3& v) { return unprotected(interval_of(v)); }
 
 template <class I>
 BasicIntervalVector3<I> operator-(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {

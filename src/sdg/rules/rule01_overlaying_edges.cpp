@@ -9,8 +9,8 @@ namespace {
 // strictly inside both segments (or the lines are certainly not parallel and
 // this is certain): an interval filter in front of the exact test.
 bool may_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  const FastIntervalVector3 ia = unprotected(interval_of(a)), ib = unprotected(interval_of(b)),
-                            ic = unprotected(interval_of(c)), id = unprotected(interval_of(d));
+  const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
+                            ic = unprotected_interval_of(c), id = unprotected_interval_of(d);
   const FastInterval::Protector upward;
   const FastIntervalVector3 u = ib - ia, v = id - ic, w = ia - ic;
   const FastInterval uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);

@@ -8,8 +8,8 @@ namespace {
 // False when p is certainly not beside the segment ab, i.e. an angle at a or b
 // is certainly >= 90° (intervals); the exact test decides everything else.
 bool may_be_beside(const Point3& a, const Point3& b, const Point3& p) {
-  const FastIntervalVector3 ia = unprotected(interval_of(a)), ib = unprotected(interval_of(b)),
-                            ip = unprotected(interval_of(p));
+  const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
+                            ip = unprotected_interval_of(p);
   const FastInterval::Protector upward;
   return dot(ib - ia, ip - ia).sup() > 0 && dot(ia - ib, ip - ib).sup() > 0;
 }

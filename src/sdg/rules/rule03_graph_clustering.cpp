@@ -18,14 +18,14 @@ CORE::Expr exact(const Rational& r) { return CORE::Expr(CORE::BigRat(r.get_mpq_t
 // Enclosures of |pq|² and |pq| from enclosures of the points (no exact
 // subtraction), under one rounding guard per call.
 Interval squared_distance_enclosure(const Point3& p, const Point3& q) {
-  const FastIntervalVector3 ip = unprotected(interval_of(p)), iq = unprotected(interval_of(q));
+  const FastIntervalVector3 ip = unprotected_interval_of(p), iq = unprotected_interval_of(q);
   const FastInterval::Protector upward;
   const FastIntervalVector3 d = ip - iq;
   return protected_interval(CGAL::square(d.x) + CGAL::square(d.y) + CGAL::square(d.z));
 }
 
 Interval distance_enclosure(const Point3& p, const Point3& q) {
-  const FastIntervalVector3 ip = unprotected(interval_of(p)), iq = unprotected(interval_of(q));
+  const FastIntervalVector3 ip = unprotected_interval_of(p), iq = unprotected_interval_of(q);
   const FastInterval::Protector upward;
   const FastIntervalVector3 d = ip - iq;
   return protected_interval(CGAL::sqrt(CGAL::square(d.x) + CGAL::square(d.y) + CGAL::square(d.z)));

@@ -19,13 +19,13 @@ namespace {
 class ProjectionFilter {
  public:
   ProjectionFilter(const Point3& a, const Point3& b, const Point3& c)
-      : corner_{unprotected(interval_of(a)), unprotected(interval_of(b)), unprotected(interval_of(c))} {
+      : corner_{unprotected_interval_of(a), unprotected_interval_of(b), unprotected_interval_of(c)} {
     const FastInterval::Protector upward;
     n_ = cross(corner_[1] - corner_[0], corner_[2] - corner_[0]);
     for (int k = 0; k < 3; ++k) edge_[k] = corner_[(k + 1) % 3] - corner_[k];
   }
   bool certainly_outside(const Point3& p) const {
-    const FastIntervalVector3 q = unprotected(interval_of(p));
+    const FastIntervalVector3 q = unprotected_interval_of(p);
     const FastInterval::Protector upward;
     for (int k = 0; k < 3; ++k)
       if (dot(cross(edge_[k], q - corner_[k]), n_).sup() < 0) return true;

@@ -9,8 +9,7 @@ namespace {
 
 // Everything below in FastInterval under one rounding guard per box
 // (exact/interval.hpp): the coordinates are enclosed before it.
-FastIntervalVector3 enclosure(const Point3& p) { return unprotected(interval_of(p)); }
-
+//
 // An interval containing |ab| (sqrt of an interval is rounded outward).
 FastInterval length(const FastIntervalVector3& a, const FastIntervalVector3& b) {
   const FastIntervalVector3 d = a - b;
@@ -30,20 +29,21 @@ Box inflate(const FastIntervalVector3& a, const FastIntervalVector3& b, const Fa
 }  // namespace
 
 Box point_box(const Point3& p) {
-  const FastIntervalVector3 q = enclosure(p);
+  const FastIntervalVector3 q = unprotected_interval_of(p);
   return {{q.x.inf(), q.y.inf(), q.z.inf()}, {q.x.sup(), q.y.sup(), q.z.sup()}};
 }
 
 Box segment_reach_box(const Point3& a, const Point3& b, const Rational& factor) {
-  const FastIntervalVector3 ia = enclosure(a), ib = enclosure(b);
-  const FastInterval f = unprotected(interval_of(factor));
+  const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b);
+  const FastInterval f = unprotected_interval_of(factor);
   const FastInterval::Protector upward;
   return inflate(ia, ib, f * length(ia, ib));
 }
 
 Box ball_box(const Point3& c, const Point3& a, const Point3& b, const Rational& factor) {
-  const FastIntervalVector3 ic = enclosure(c), ia = enclosure(a), ib = enclosure(b);
-  const FastInterval f = unprotected(interval_of(factor));
+  const FastIntervalVector3 ic = unprotected_interval_of(c), ia = unprotected_interval_of(a),
+                            ib = unprotected_interval_of(b);
+  const FastInterval f = unprotected_interval_of(factor);
   const FastInterval::Protector upward;
   return inflate(ic, ic, f * length(ia, ib));
 }

@@ -75,8 +75,8 @@ struct LaterPair {
 EdgePair make_pair_at(const std::vector<Point3>& points, ExactKeys& keys, std::size_t p, std::size_t a,
                       std::size_t b) {
   if (a > b) std::swap(a, b);
-  const FastIntervalVector3 ip = unprotected(interval_of(points[p])), ia = unprotected(interval_of(points[a])),
-                            ib = unprotected(interval_of(points[b]));
+  const FastIntervalVector3 ip = unprotected_interval_of(points[p]), ia = unprotected_interval_of(points[a]),
+                            ib = unprotected_interval_of(points[b]);
   const FastInterval::Protector upward;
   const FastIntervalVector3 u = ia - ip, v = ib - ip;
   const FastInterval d = dot(u, v);
@@ -193,8 +193,8 @@ class Filler {
   // p, a, b collinear (exactly; the interval cross product decides when it is
   // certainly non-zero).
   bool degenerate(std::size_t p, std::size_t a, std::size_t b) const {
-    const FastIntervalVector3 ip = unprotected(interval_of(points_[p])), ia = unprotected(interval_of(points_[a])),
-                              ib = unprotected(interval_of(points_[b]));
+    const FastIntervalVector3 ip = unprotected_interval_of(points_[p]), ia = unprotected_interval_of(points_[a]),
+                              ib = unprotected_interval_of(points_[b]);
     {
       const FastInterval::Protector upward;
       if (certainly_nonzero(cross(ia - ip, ib - ip))) return false;
