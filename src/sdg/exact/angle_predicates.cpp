@@ -141,7 +141,9 @@ namespace {
 // Sign of an interval when certain, else kUnknown.
 constexpr int kUnknown = 2;
 template <class I>
-int certain_sign(const I& x) { return x.inf() > 0 ? 1 : (x.sup() < 0 ? -1 : (x.inf() == 0 && x.sup() == 0 ? 0 : kUnknown)); }
+int certain_sign(const I& x) {
+  return x.inf() > 0 ? 1 : (x.sup() < 0 ? -1 : (x.inf() == 0 && x.sup() == 0 ? 0 : kUnknown));
+}
 
 // The filter of compare_angle: the same decision on enclosures of u and v;
 // nullopt when the intervals do not decide it. The caller holds a

@@ -4,10 +4,10 @@
 // interval_of(q) returns [lo, hi] with lo <= q <= hi, lo and hi adjacent or
 // equal doubles. Fast path, when numerator and denominator fit in 53 bits
 // (every decimal coordinate with up to 15 significant digits; read as single
-// limbs, no GMP call): both convert to doubles exactly, x = n/d is one IEEE division, and the sign of the residual x·d − n,
-// computed exactly by one fused multiply-add (the remainder of a correctly
-// rounded division is a representable double), tells on which side of q the
-// double x lies. Otherwise CGAL's MPFR-based conversion.
+// limbs, no GMP call): both convert to doubles exactly, x = n/d is one IEEE
+// division, and the sign of the residual x·d − n, computed exactly by one
+// fused multiply-add (the remainder of a correctly rounded division is a
+// representable double), tells on which side of q the double x lies. Otherwise CGAL's MPFR-based conversion.
 #pragma once
 
 #include "sdg/exact/rational.hpp"

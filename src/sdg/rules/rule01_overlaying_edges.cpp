@@ -83,8 +83,8 @@ Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const
   if (!rule.bounded) return rule01_overlaying_edges_brute(points, graph, candidate, rule);
   std::vector<EdgeKey> near;
   index.query(rule01_reach_box(points, candidate, rule), near);
-  for (const EdgeKey& cd : near)
-    if (violates(points, candidate, cd, rule) && graph.has_edge(cd.first, cd.second))  // violates: filtered, often cheaper
+  for (const EdgeKey& cd : near)  // the filtered overlay test first: it rejects most, faster than has_edge
+    if (violates(points, candidate, cd, rule) && graph.has_edge(cd.first, cd.second))
       return Verdict::rejected_by_edge(cd.first, cd.second);
   return Verdict::accept();
 }
