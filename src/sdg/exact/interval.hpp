@@ -7,7 +7,8 @@
 // limbs, no GMP call): both convert to doubles exactly, x = n/d is one IEEE
 // division, and the sign of the residual x·d − n, computed exactly by one
 // fused multiply-add (the remainder of a correctly rounded division is a
-// representable double), tells on which side of q the double x lies. Otherwise CGAL's MPFR-based conversion.
+// representable double), tells on which side of q the double x lies.
+// Otherwise CGAL's MPFR-based conversion.
 #pragma once
 
 #include "sdg/exact/rational.hpp"
