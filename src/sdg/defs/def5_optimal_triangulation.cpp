@@ -69,25 +69,11 @@ void TriangulationAroundPoint::set_kept(const std::vector<EdgeKey>& kept) {
   std::sort(kept_.begin(), kept_.end());
   optimum_known_ = false;
   admissible_.clear();
-  const Point3& p = points_[p_];
-  // Non-degeneracy: the interval cross product decides it unless it straddles 0.
-  const FastIntervalVector3 ip = unprotected_interval_of(p);
-  std::vector<FastIntervalVector3> offsets(d);
-  for (std::size_t i = 0; i < d; ++i) offsets[i] = unprotected_interval_of(points_[neighbours_[i]]);
-  std::vector<char> nonzero(d * d, 0);  // (i, j), i < j: the cross product is certainly non-zero
-  {
-    const FastInterval::Protector upward;
-    for (std::size_t i = 0; i < d; ++i) offsets[i] = offsets[i] - ip;
-    for (std::size_t i = 0; i < d; ++i)
-      for (std::size_t j = i + 1; j < d; ++j) nonzero[i * d + j] = certainly_nonzero(cross(offsets[i], offsets[j]));
-  }
   for (int i = 0; i < int(d); ++i)
     for (int j = i + 1; j < int(d); ++j) {
       if (degree[std::size_t(i)] >= 2 || degree[std::size_t(j)] >= 2) continue;
       if (std::binary_search(kept_.begin(), kept_.end(), std::pair<int, int>{i, j})) continue;
-      if (!nonzero[std::size_t(i) * d + std::size_t(j)] &&
-          is_zero(cross(points_[neighbours_[std::size_t(i)]] - p, points_[neighbours_[std::size_t(j)]] - p)))
-        continue;
+      if (collinear(points_[p_], points_[neighbours_[std::size_t(i)]], points_[neighbours_[std::size_t(j)]])) continue;
       const Face f = canonical_face(p_, neighbours_[std::size_t(i)], neighbours_[std::size_t(j)]);
       bool ok = true;
       for (const auto& [a, b] : kept_)

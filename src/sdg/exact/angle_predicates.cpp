@@ -206,6 +206,16 @@ Comparison compare_angle_at(const Point3& p, const Point3& a, const Point3& b, c
   return compare_angle(a - p, b - p, theta);
 }
 
+bool collinear(const Point3& p, const Point3& a, const Point3& b) {
+  {
+    const FastIntervalVector3 ip = unprotected_interval_of(p), ia = unprotected_interval_of(a),
+                              ib = unprotected_interval_of(b);
+    const FastInterval::Protector upward;
+    if (certainly_nonzero(cross(ia - ip, ib - ip))) return false;
+  }
+  return is_zero(cross(a - p, b - p));
+}
+
 Comparison compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u2, const Vector3& v2) {
   {  // the filter: the same decision in intervals
     const FastIntervalVector3 iu1 = unprotected_interval_of(u1), iv1 = unprotected_interval_of(v1),

@@ -83,6 +83,9 @@ using IntervalVector3 = BasicIntervalVector3<CGAL::Interval_nt<true>>;
 std::optional<Comparison> compare_angle_filtered(const IntervalVector3& u, const IntervalVector3& v,
                                                  const AngleThreshold& theta);
 
+// p, a, b collinear (a == p or b == p included): (a − p) × (b − p) = 0 exactly.
+bool collinear(const Point3& p, const Point3& a, const Point3& b);
+
 // angle(u1, v1) compared with angle(u2, v2). Precondition: all non-zero.
 Comparison compare_angles(const Vector3& u1, const Vector3& v1,
                           const Vector3& u2, const Vector3& v2);

@@ -101,3 +101,13 @@ TEST_CASE("dihedral angle: folded shut is 0, flat is 180", "[exact]") {
   CHECK(compare_dihedral_angle(a, b, c, Point3{0, -1, 1}, AngleThreshold(135)) == CGAL::EQUAL);
   CHECK(compare_dihedral_angle(a, b, c, Point3{0, -1, 1}, AngleThreshold(60)) == CGAL::LARGER);
 }
+
+TEST_CASE("collinear: exact, also where the interval filter cannot decide", "[exact]") {
+  const Point3 p{0, 0, 0}, a{1, 1, 1};
+  const Rational third = ratio(1, 3), hair = ratio(1, mpz_class("1000000000000000000000000"));
+  CHECK(collinear(p, a, Point3{third, third, third}));       // on the line, not an exact double
+  CHECK(collinear(p, a, Point3{-2, -2, -2}));                // the other side of p
+  CHECK(collinear(p, a, a));                                  // a repeated point
+  CHECK_FALSE(collinear(p, a, Point3{third, third, third + hair}));  // 10^-24 off the line
+  CHECK_FALSE(collinear(p, a, Point3{1, 0, 0}));
+}

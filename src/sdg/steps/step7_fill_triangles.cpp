@@ -190,18 +190,6 @@ class Filler {
     return *f;
   }
 
-  // p, a, b collinear (exactly; the interval cross product decides when it is
-  // certainly non-zero).
-  bool degenerate(std::size_t p, std::size_t a, std::size_t b) const {
-    const FastIntervalVector3 ip = unprotected_interval_of(points_[p]), ia = unprotected_interval_of(points_[a]),
-                              ib = unprotected_interval_of(points_[b]);
-    {
-      const FastInterval::Protector upward;
-      if (certainly_nonzero(cross(ia - ip, ib - ip))) return false;
-    }
-    return is_zero(cross(points_[a] - points_[p], points_[b] - points_[p]));
-  }
-
   // The rules of Step 7 from the registry, cheapest first (rules_of_step(7)):
   // 13, degenerate, 9, 12, 1, 2, 11, 10, 14; Rules 1 and 2 and the user-defined
   // edge rules judge the closing edge ab, and only when it is not yet in G
@@ -215,7 +203,7 @@ class Filler {
          {"degenerate",
           {"degenerate",
            [this](const TriangleCandidate& t) {
-             return degenerate(t.p, t.a, t.b) ? Verdict{false, "", {}} : Verdict::accept();
+             return collinear(points_[t.p], points_[t.a], points_[t.b]) ? Verdict{false, "", {}} : Verdict::accept();
            }}},
          {"rule09", {"rule09", [this](const TriangleCandidate& t) { return rule09_triangle_incidence(faces_, t.face); }}},
          {"rule12",
