@@ -65,6 +65,7 @@ MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& fa
     if (seen[start]) continue;
     const std::size_t component = t.components++;
     bool orientable = true;
+    t.closed.push_back(true);
     std::queue<std::size_t> queue;
     queue.push(start);
     seen[start] = true;
@@ -75,6 +76,7 @@ MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& fa
       for (int k = 0; k < 3; ++k) {
         const std::size_t u = t.oriented[f][k], v = t.oriented[f][(k + 1) % 3];
         const auto& ids = at_edge[edge_key(u, v)];
+        if (ids.size() != 2) t.closed[component] = false;
         for (std::size_t g : ids) {
           if (g == f) continue;
           if (ids.size() != 2) {  // connected, but no orientation across a non-manifold edge
@@ -98,15 +100,8 @@ MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& fa
 
 MeshTopology mesh_topology(const std::vector<Point3>& points, const std::vector<Face>& faces) {
   MeshTopology t = mesh_topology(points.size(), faces);
-  std::vector<bool> open(t.components, false);
-  for (std::size_t c : t.non_orientable) open[c] = true;
-  std::unordered_map<EdgeKey, std::size_t, EdgeKeyHash> faces_at_edge;
-  faces_at_edge.reserve(2 * faces.size());
-  for (const Face& f : faces)
-    for (int k = 0; k < 3; ++k) ++faces_at_edge[edge_key(f[k], f[(k + 1) % 3])];
-  for (std::size_t id = 0; id < faces.size(); ++id)
-    for (int k = 0; k < 3; ++k)
-      if (faces_at_edge[edge_key(faces[id][k], faces[id][(k + 1) % 3])] != 2) open[t.component_of_face[id]] = true;
+  std::vector<bool> outward = t.closed;  // the closed orientable components are turned outward
+  for (std::size_t c : t.non_orientable) outward[c] = false;
   std::vector<Rational> volume(t.components, Rational(0));
   for (std::size_t id = 0; id < faces.size(); ++id) {
     const Face& f = t.oriented[id];
@@ -114,7 +109,7 @@ MeshTopology mesh_topology(const std::vector<Point3>& points, const std::vector<
     volume[t.component_of_face[id]] += dot(Vector3{a.x, a.y, a.z}, cross(Vector3{b.x, b.y, b.z}, Vector3{c.x, c.y, c.z}));
   }
   for (std::size_t id = 0; id < faces.size(); ++id)
-    if (!open[t.component_of_face[id]] && sgn(volume[t.component_of_face[id]]) < 0)
+    if (outward[t.component_of_face[id]] && sgn(volume[t.component_of_face[id]]) < 0)
       std::swap(t.oriented[id][0], t.oriented[id][1]);
   return t;
 }

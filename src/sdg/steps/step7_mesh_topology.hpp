@@ -23,6 +23,7 @@ struct MeshTopology {
   std::vector<Face> oriented;             // the faces in input order, turned per component
   std::vector<std::size_t> component_of_face;
   std::size_t components = 0;             // connected through shared edges
+  std::vector<bool> closed;               // per component: every edge of it has exactly two faces
   std::size_t non_orientable_components = 0;
   std::vector<std::size_t> non_orientable;  // their component ids
   std::size_t boundary_edges = 0;         // edges with one face
