@@ -23,6 +23,14 @@ bool thin_with_distinct_point(const Point3& a, const Point3& b, const Point3& p,
   return compare_angle(ab, ap, rule.thin) == CGAL::SMALLER || compare_angle(ba, bp, rule.thin) == CGAL::SMALLER;
 }
 
+// makes_thin_triangle for the point with index p (the points are distinct, so
+// the candidate's own points are told by index).
+bool makes_thin_triangle_at(const std::vector<Point3>& points, const EdgeKey& candidate, std::size_t p,
+                            const Rule02& rule) {
+  return p != candidate.first && p != candidate.second &&
+         thin_with_distinct_point(points[candidate.first], points[candidate.second], points[p], rule);
+}
+
 }  // namespace
 
 Rule02::Rule02(const Params& params)
@@ -35,11 +43,8 @@ bool makes_thin_triangle(const Point3& a, const Point3& b, const Point3& p, cons
 }
 
 Verdict rule02_thin_triangle_brute(const std::vector<Point3>& points, const EdgeKey& candidate, const Rule02& rule) {
-  const Point3& a = points[candidate.first];
-  const Point3& b = points[candidate.second];
-  for (std::size_t p = 0; p < points.size(); ++p)  // the points are distinct: compare indices
-    if (p != candidate.first && p != candidate.second && thin_with_distinct_point(a, b, points[p], rule))
-      return Verdict::rejected_by_point(p);
+  for (std::size_t p = 0; p < points.size(); ++p)
+    if (makes_thin_triangle_at(points, candidate, p, rule)) return Verdict::rejected_by_point(p);
   return Verdict::accept();
 }
 
@@ -51,8 +56,7 @@ Verdict rule02_thin_triangle_indexed(const std::vector<Point3>& points, const Ed
   std::vector<std::size_t> near;
   index.points_in_box(segment_reach_box(a, b, rule.reach), near);
   for (std::size_t p : near)
-    if (p != candidate.first && p != candidate.second && thin_with_distinct_point(a, b, points[p], rule))
-      return Verdict::rejected_by_point(p);
+    if (makes_thin_triangle_at(points, candidate, p, rule)) return Verdict::rejected_by_point(p);
   return Verdict::accept();
 }
 
