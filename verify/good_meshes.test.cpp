@@ -3,12 +3,12 @@
 // disk-like grid; and files read through certify_files get their SHA-256.
 #include "certify.hpp"
 #include "test_meshes.hpp"
+#include "sdg/testing/scratch_dir.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 
 using namespace sdg::verify;
@@ -99,8 +99,9 @@ TEST_CASE("two disjoint tori: two components, total Euler characteristic 0") {
 }
 
 TEST_CASE("certify_files reads the files, hashes them, and refuses unreadable input") {
-  const std::string dir = std::filesystem::temp_directory_path().string();
-  const std::string mesh_path = dir + "/sdg_verify_test_octahedron.off", points_path = dir + "/sdg_verify_test_points.xyz";
+  const sdg::testing::ScratchDir scratch;
+  const std::string dir = scratch.path().string();
+  const std::string mesh_path = dir + "/octahedron.off", points_path = dir + "/points.xyz";
   std::ofstream(mesh_path) << "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
                               "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n";
   std::ofstream(points_path) << "1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n";
@@ -114,8 +115,6 @@ TEST_CASE("certify_files reads the files, hashes them, and refuses unreadable in
     CHECK(json.contains(key));
   CHECK(json["bounds"]["facepair_anglemin"] == "60");
   CHECK_THROWS_AS(certify_files(dir + "/sdg-verify-does-not-exist.off", std::nullopt, {}), sdg::InputError);
-  std::filesystem::remove(mesh_path);
-  std::filesystem::remove(points_path);
 }
 
 TEST_CASE("bounds are parsed exactly and refused when unknown or out of range") {

@@ -1,8 +1,9 @@
 #include "sdg/params.hpp"
 
+#include "sdg/testing/scratch_dir.hpp"
+
 #include <catch2/catch.hpp>
 
-#include <cstdio>
 #include <fstream>
 
 using namespace sdg;
@@ -35,7 +36,8 @@ TEST_CASE("set_param is exact and validates", "[params]") {
 }
 
 TEST_CASE("a JSON parameter file keeps the exact text of numbers", "[params]") {
-  const std::string path = "params_test_tmp.json";
+  const testing::ScratchDir dir;
+  const std::string path = dir.file("params.json");
   std::ofstream(path) << R"({"facepair_anglemin": 59.1, "path_conn_factormax": "1.25", "edgepair_anglemax": 180})";
   Params p;
   set_params_from_json_file(p, path);
@@ -46,5 +48,4 @@ TEST_CASE("a JSON parameter file keeps the exact text of numbers", "[params]") {
   CHECK_THROWS_WITH(set_params_from_json_file(p, path), Catch::Contains("nested objects"));
   std::ofstream(path) << R"({"facepair_anglemin": 1)";
   CHECK_THROWS_AS(set_params_from_json_file(p, path), std::invalid_argument);
-  std::remove(path.c_str());
 }

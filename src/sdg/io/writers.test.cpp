@@ -2,11 +2,12 @@
 
 #include "sdg/io/atomic_file.hpp"
 #include "sdg/io/raw_mesh.hpp"
+#include "sdg/testing/scratch_dir.hpp"
 
 #include <catch2/catch.hpp>
 
-#include <cstdio>
 #include <filesystem>
+#include <string>
 
 using namespace sdg;
 
@@ -26,7 +27,9 @@ TEST_CASE("meshes round-trip exactly through .off, .ply and .obj, in input order
   const std::size_t a = points.canonical_of_input[0], b = points.canonical_of_input[1],
                     c = points.canonical_of_input[2], d = points.canonical_of_input[4];
   const std::vector<Face> faces = {{a, b, c}, {a, c, d}};
-  for (const char* name : {"writers_test_tmp.off", "writers_test_tmp.ply", "writers_test_tmp.obj"}) {
+  const testing::ScratchDir dir;
+  for (const char* extension : {".off", ".ply", ".obj"}) {
+    const std::string name = dir.file(std::string("mesh") + extension);
     write_mesh(name, points, faces);
     const RawMesh back = read_mesh_file(name);
     REQUIRE(back.vertices.size() == 5);
@@ -36,9 +39,8 @@ TEST_CASE("meshes round-trip exactly through .off, .ply and .obj, in input order
     REQUIRE(back.faces.size() == 2);
     CHECK(back.faces[0] == std::vector<std::size_t>{0, 1, 2});
     CHECK(back.faces[1] == std::vector<std::size_t>{0, 2, 4});
-    std::remove(name);
   }
-  CHECK_THROWS_AS(write_mesh("writers_test_tmp.stl", points, faces), std::invalid_argument);
+  CHECK_THROWS_AS(write_mesh(dir.file("mesh.stl"), points, faces), std::invalid_argument);
 }
 
 TEST_CASE("stage graphs are written as grouped obj lines or a ply edge element", "[io]") {
@@ -47,20 +49,20 @@ TEST_CASE("stage graphs are written as grouped obj lines or a ply edge element",
   graph.add_edge(points.canonical_of_input[0], points.canonical_of_input[1], 1);
   graph.add_edge(points.canonical_of_input[1], points.canonical_of_input[2], 2);
   graph.info(points.canonical_of_input[1], points.canonical_of_input[2]).features = kRing;
-  write_graph("writers_test_tmp.obj", points, graph);
-  const std::string text = read_file_bytes("writers_test_tmp.obj");
+  const testing::ScratchDir dir;
+  write_graph(dir.file("graph.obj"), points, graph);
+  const std::string text = read_file_bytes(dir.file("graph.obj"));
   CHECK(text.find("g ring\nl 2 3\n") != std::string::npos);
   CHECK(text.find("g step1\nl 1 2\n") != std::string::npos);
-  write_graph("writers_test_tmp.ply", points, graph);
-  CHECK(read_file_bytes("writers_test_tmp.ply").find("element edge 2\n") != std::string::npos);
-  CHECK(read_mesh_file("writers_test_tmp.ply").vertices.size() == 5);
-  CHECK_THROWS_AS(write_graph("writers_test_tmp.off", points, graph), std::invalid_argument);
-  std::remove("writers_test_tmp.obj");
-  std::remove("writers_test_tmp.ply");
+  write_graph(dir.file("graph.ply"), points, graph);
+  CHECK(read_file_bytes(dir.file("graph.ply")).find("element edge 2\n") != std::string::npos);
+  CHECK(read_mesh_file(dir.file("graph.ply")).vertices.size() == 5);
+  CHECK_THROWS_AS(write_graph(dir.file("graph.off"), points, graph), std::invalid_argument);
 }
 
 TEST_CASE("a failed write leaves neither the target nor a temporary file", "[io]") {
-  const std::string target = "atomic_test_tmp.txt";
+  const testing::ScratchDir dir;
+  const std::string target = dir.file("atomic.txt");
   CHECK_THROWS_AS(write_file_atomically(target,
                                         [](std::ostream& out) {
                                           out << "partial";
@@ -68,9 +70,7 @@ TEST_CASE("a failed write leaves neither the target nor a temporary file", "[io]
                                         }),
                   std::runtime_error);
   CHECK_FALSE(std::filesystem::exists(target));
-  for (const auto& entry : std::filesystem::directory_iterator("."))
-    CHECK(entry.path().filename().string().rfind("atomic_test_tmp.txt.tmp", 0) != 0);
+  CHECK(std::filesystem::is_empty(dir.path()));  // no temporary file left beside the target
   write_file_atomically(target, [](std::ostream& out) { out << "whole"; });
   CHECK(read_file_bytes(target) == "whole");
-  std::remove(target.c_str());
 }
