@@ -6,11 +6,13 @@
 
 #include "sdg/io/point_set.hpp"
 #include "sdg/steps/step1_emst.hpp"
+#include "sdg/testing/unsorted_point_set.hpp"
 
 #include <rapidcheck/catch.h>
 
 #include <algorithm>
 #include <numeric>
+#include <random>
 
 using namespace sdg;
 using namespace sdg::proptest;
@@ -102,6 +104,28 @@ TEST_CASE("Step 1 properties", "[proptest][step1]") {
     for (const auto& [a, b] : emst_by_input_index(shuffled)) relabelled.push_back(edge_key(order[a], order[b]));
     std::sort(relabelled.begin(), relabelled.end());
     RC_ASSERT(relabelled == emst_by_input_index(c.points));
+  });
+
+  // make_point_set sorts, so the property above sees identical data; here
+  // Step 1 gets the points unsorted (indices = shuffled input positions).
+  rc::prop("Step 1 fed unsorted points: the same tree without length ties, the same lengths always", [] {
+    const PointSetCase c = *point_set_case(250);
+    const std::vector<Point3> points = distinct(c.points);
+    RC_PRE(points.size() >= 3);
+    std::vector<std::size_t> order(points.size());  // shuffled[i] = points[order[i]]
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::mt19937_64 engine(*rc::gen::arbitrary<std::uint64_t>());
+    std::shuffle(order.begin(), order.end(), engine);
+    std::vector<Point3> shuffled;
+    for (std::size_t i : order) shuffled.push_back(points[i]);
+    const PointSet sorted = make_point_set(points, "sorted");  // points are sorted: indices unchanged
+    const std::vector<EdgeKey> base = emst(sorted, false).edges();
+    std::vector<EdgeKey> mapped_back;
+    for (const auto& [a, b] : emst(testing::unsorted_point_set(shuffled), false).edges())
+      mapped_back.push_back(edge_key(order[a], order[b]));
+    std::sort(mapped_back.begin(), mapped_back.end());
+    RC_ASSERT(sorted_squared_lengths(points, mapped_back) == sorted_squared_lengths(points, base));
+    if (all_pair_lengths_distinct(points)) RC_ASSERT(mapped_back == base);
   });
 
   rc::prop("exact translations and positive scalings give the same EMST (ties included)", [] {

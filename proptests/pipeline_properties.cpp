@@ -32,7 +32,8 @@ rc::Gen<PointSetCase> generic_case(std::size_t max_size) {
       [](Shape shape, std::size_t size, std::uint64_t seed) {
         return PointSetCase{shape, size, seed, make_points(shape, size, seed)};
       },
-      rc::gen::element(Shape::sphere, Shape::torus, Shape::plane, Shape::cylinder, Shape::blobs),
+      rc::gen::element(Shape::sphere, Shape::torus, Shape::plane, Shape::cylinder, Shape::blobs, Shape::pd_sphere,
+                       Shape::pd_torus, Shape::pd_mobius),
       rc::gen::inRange<std::size_t>(4, max_size + 1), rc::gen::arbitrary<std::uint64_t>());
 }
 
@@ -83,6 +84,8 @@ TEST_CASE("Steps 1-7: brute force equals indexed", "[proptest][brute]") {
 }
 
 TEST_CASE("Steps 1-7: invariance", "[proptest][invariance]") {
+  // make_point_set sorts the input, so this shows the canonical order works;
+  // the next property shows that the steps do not depend on the order.
   rc::prop("permuting the input gives every stage and the mesh up to the relabelling", [] {
     const PointSetCase c = *point_set_case(250);
     RC_PRE(distinct_points(c.points).size() >= 3);
@@ -100,6 +103,29 @@ TEST_CASE("Steps 1-7: invariance", "[proptest][invariance]") {
       RC_ASSERT(relabelled(moved.stages[k], order) == base.stages[k]);
     }
     RC_ASSERT(relabelled(moved.face_set(), order) == base.face_set());
+  });
+
+  // The steps themselves fed the points in another order (make_point_set not
+  // called: indices are input positions, not the lexicographic order). Every
+  // step orders by geometry and uses indices to break exact ties only, so on
+  // tie-free samples (the rotation property below says which ties) every
+  // stage and the face set are the same; the order of the faces may differ.
+  rc::prop("the steps fed unsorted, shuffled points give every stage and the face set (tie-free samples)", [] {
+    const PointSetCase c = *generic_case(200);
+    RC_PRE(distinct_points(c.points).size() == c.points.size() && c.points.size() >= 3);
+    RC_PRE(all_pair_lengths_distinct(c.points));
+    std::vector<std::size_t> order(c.points.size());  // shuffled[i] = points[order[i]]
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::mt19937_64 engine(*rc::gen::arbitrary<std::uint64_t>());
+    std::shuffle(order.begin(), order.end(), engine);
+    std::vector<Point3> shuffled;
+    for (std::size_t i : order) shuffled.push_back(c.points[i]);
+    const Run base = run_by_input_index(c.points), unsorted = run_unsorted(shuffled);
+    for (std::size_t k = 0; k < base.stages.size(); ++k) {
+      RC_LOG() << "SDG(" << k + 1 << ")\n";
+      RC_ASSERT(relabelled(unsorted.stages[k], order) == base.stages[k]);
+    }
+    RC_ASSERT(relabelled(unsorted.face_set(), order) == base.face_set());
   });
 
   rc::prop("exact translations and positive scalings give the same stages and faces (ties included)", [] {

@@ -6,6 +6,7 @@
 
 #include "sdg/io/point_set.hpp"
 #include "sdg/pipeline.hpp"
+#include "sdg/testing/unsorted_point_set.hpp"
 
 #include <algorithm>
 #include <array>
@@ -30,8 +31,8 @@ struct Run {
   std::set<FaceKey> face_set() const { return {faces.begin(), faces.end()}; }
 };
 
-inline Run run_by_input_index(const std::vector<Point3>& points, bool brute = false, const Params& params = {}) {
-  const PointSet set = make_point_set(points, "property");
+// The pipeline on `set`, every index translated to the input index.
+inline Run run_on(const PointSet& set, bool brute = false, const Params& params = {}) {
   Trace trace;
   const PipelineResult result = run_pipeline({set, params, brute}, kFinalStage, trace);
   Run run;
@@ -47,6 +48,17 @@ inline Run run_by_input_index(const std::vector<Point3>& points, bool brute = fa
     run.faces.push_back(k);
   }
   return run;
+}
+
+// The pipeline as sdg runs it: on the points in canonical (sorted) order.
+inline Run run_by_input_index(const std::vector<Point3>& points, bool brute = false, const Params& params = {}) {
+  return run_on(make_point_set(points, "property"), brute, params);
+}
+
+// The pipeline on the points in their given order (pairwise distinct), so
+// that every step sees other indices than in run_by_input_index.
+inline Run run_unsorted(const std::vector<Point3>& points, bool brute = false, const Params& params = {}) {
+  return run_on(testing::unsorted_point_set(points), brute, params);
 }
 
 // A stage with every input index i replaced by label[i].

@@ -1,10 +1,13 @@
 #include "sdg/steps/step1_emst.hpp"
 
 #include "sdg/testing/random_points.hpp"
+#include "sdg/testing/unsorted_point_set.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <numeric>
+#include <random>
 
 using namespace sdg;
 
@@ -94,14 +97,24 @@ TEST_CASE("Step 1: the tree is a spanning tree of minimal total length", "[step1
   CHECK(total_squared_length(set, tree) > 0);
 }
 
-TEST_CASE("Step 1: the EMST does not depend on the input order", "[step1]") {
+TEST_CASE("Step 1: the EMST does not depend on the order of the points", "[step1]") {
   testing::RandomPoints random(11);
-  std::vector<Point3> points = random.sphere(300);
-  const PointSet a = make_point_set(points, "a");
+  const PointSet sorted = make_point_set(random.sphere(300), "sorted");
+  // Step 1 fed the same points unsorted (another index for each point): the
+  // same tree, edge for edge, once indices are mapped back.
+  std::vector<std::size_t> order(sorted.size());  // unsorted index i holds sorted point order[i]
+  std::iota(order.begin(), order.end(), std::size_t{0});
   std::mt19937_64 shuffler(5);
-  std::shuffle(points.begin(), points.end(), shuffler);
-  const PointSet b = make_point_set(points, "b");
-  CHECK(emst(a, false).edges() == emst(b, false).edges());
+  std::shuffle(order.begin(), order.end(), shuffler);
+  std::vector<Point3> shuffled;
+  for (std::size_t i : order) shuffled.push_back(sorted.points[i]);
+  const PointSet unsorted = testing::unsorted_point_set(shuffled);
+  for (bool brute : {false, true}) {
+    std::vector<EdgeKey> mapped_back;
+    for (const auto& [a, b] : emst(unsorted, brute).edges()) mapped_back.push_back(edge_key(order[a], order[b]));
+    std::sort(mapped_back.begin(), mapped_back.end());
+    CHECK(mapped_back == emst(sorted, false).edges());
+  }
 }
 
 TEST_CASE("Step 1: the trace records every Kruskal decision", "[step1]") {

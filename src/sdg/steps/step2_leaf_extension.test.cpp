@@ -5,6 +5,7 @@
 #include "sdg/rules/rule02_thin_triangle.hpp"
 #include "sdg/steps/step1_emst.hpp"
 #include "sdg/testing/random_points.hpp"
+#include "sdg/testing/unsorted_point_set.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -141,11 +142,13 @@ TEST_CASE("Step 2: leaves are visited by the length of their edge, shortest firs
   }
 }
 
-TEST_CASE("Step 2 does not depend on the input order", "[step2]") {
+TEST_CASE("Step 2 does not depend on the order of the points", "[step2]") {
   testing::RandomPoints random(5);
   std::vector<Point3> points = random.sphere(500);
-  auto edges_by_coordinates = [](const std::vector<Point3>& input) {
-    const PointSet set = make_point_set(input, "order");
+  // The steps fed the points unsorted, as given and in another order
+  // (make_point_set would sort both back into the same canonical order):
+  // other indices, the same geometry, no length tied, so the same SDG(2).
+  auto edges_by_coordinates = [](const PointSet& set) {
     const Params params;
     Trace trace;
     const Sdg sdg2 = run_pipeline({set, params, false}, 2, trace).stages[1];
@@ -157,10 +160,11 @@ TEST_CASE("Step 2 does not depend on the input order", "[step2]") {
     for (const auto& [a, b] : sdg2.edges()) out.insert(std::minmax(key(a), key(b)));
     return out;
   };
-  const auto forward = edges_by_coordinates(points);
+  const auto sorted = edges_by_coordinates(make_point_set(points, "sorted"));
+  CHECK(edges_by_coordinates(testing::unsorted_point_set(points)) == sorted);
   std::reverse(points.begin(), points.end());
   std::rotate(points.begin(), points.begin() + 137, points.end());
-  CHECK(edges_by_coordinates(points) == forward);
+  CHECK(edges_by_coordinates(testing::unsorted_point_set(points)) == sorted);
 }
 
 TEST_CASE("Step 2: no leaf of SDG(2) on a 2,000-point torus has a valid cone candidate left", "[step2]") {
