@@ -7,16 +7,24 @@ set(SDG_PROPTEST_SOURCES
   pipeline_properties.cpp
   mesh_properties.cpp
   degenerate_input_properties.cpp
-  reader_properties.cpp)
+  reader_properties.cpp
+  brute_indexed_large.cpp)
 
-add_executable(sdg_proptests ${SDG_PROPTEST_SOURCES} ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp)
+add_executable(sdg_proptests ${SDG_PROPTEST_SOURCES} ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp
+  ${PROJECT_SOURCE_DIR}/tools/examples/poisson_disk.cpp)  # the gallery's Poisson-disk sampler (generators.hpp)
 target_link_libraries(sdg_proptests PRIVATE sdg_core sdg_verify rapidcheck Catch2::Catch2)
-catch_discover_tests(sdg_proptests TEST_PREFIX "proptest: " EXTRA_ARGS -w NoTests
-  PROPERTIES LABELS proptest ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100")
+target_compile_definitions(sdg_proptests PRIVATE SDG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(sdg_proptests TEST_PREFIX "proptest: " EXTRA_ARGS -w NoTests -w NoAssertions
+  PROPERTIES LABELS proptest ENVIRONMENT "RC_PARAMS=${SDG_RC_PARAMS}")
 
 add_test(NAME "proptest (long): all properties, 1000 cases, fresh seed" COMMAND sdg_proptests)
 set_tests_properties("proptest (long): all properties, 1000 cases, fresh seed"
-  PROPERTIES LABELS long ENVIRONMENT "RC_PARAMS=max_success=1000")
+  PROPERTIES LABELS long ENVIRONMENT "RC_PARAMS=max_success=1000" TIMEOUT 3600)
+# Brute force = indexed at 1,000 points of every shape and on the fixture inputs
+# (hidden Catch2 tests, tag [long]; their 300-point forms run in CI).
+add_test(NAME "proptest (long): brute force equals indexed on 1,000 points" COMMAND sdg_proptests "[long]")
+set_tests_properties("proptest (long): brute force equals indexed on 1,000 points"
+  PROPERTIES LABELS long TIMEOUT 3600)
 
 # The readers and their properties again, under ASan and UBSan.
 file(GLOB SDG_READER_SOURCES ${PROJECT_SOURCE_DIR}/src/sdg/io/*.cpp)
@@ -30,4 +38,4 @@ target_link_options(sdg_reader_props_sanitized PRIVATE -fsanitize=address,undefi
 target_link_libraries(sdg_reader_props_sanitized PRIVATE ${GMPXX_LIBRARY} gmp rapidcheck Catch2::Catch2)
 add_test(NAME "sanitize: reader properties under ASan and UBSan" COMMAND sdg_reader_props_sanitized)
 set_tests_properties("sanitize: reader properties under ASan and UBSan"
-  PROPERTIES LABELS sanitize ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=300")
+  PROPERTIES LABELS sanitize ENVIRONMENT "RC_PARAMS=${SDG_RC_SEED} max_success=300")

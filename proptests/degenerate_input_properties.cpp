@@ -1,8 +1,10 @@
 // Degenerate input never crashes: duplicates, collinear and coplanar sets, and
 // 1–3 points give the documented error (InputError: fewer than 3 distinct
 // points) or a valid EMST (docs/spec/input.md), and through all seven steps the
-// documented error or a mesh that `sdg verify` accepts (no faces at all for a
-// collinear set).
+// documented error or a mesh that `sdg verify --points` accepts (no faces at
+// all for a collinear set): Rule 11 against every input point and the
+// interpolation checks included, holes and vertex fans tolerated (small random
+// lattice subsets are as irregular as random samples, mesh_properties.cpp).
 #include "generators.hpp"
 #include "pipeline_runs.hpp"
 
@@ -57,7 +59,7 @@ TEST_CASE("degenerate input properties", "[proptest][degenerate]") {
     }
   });
 
-  rc::prop("through all seven steps: the documented error, or a mesh sdg verify accepts (no face when collinear)", [] {
+  rc::prop("through all seven steps: the documented error, or a mesh sdg verify --points accepts (no face when collinear)", [] {
     const int kind = *rc::gen::inRange(0, 3);
     const std::vector<Point3> points = degenerate_points(30, kind);
     try {
@@ -67,12 +69,20 @@ TEST_CASE("degenerate input properties", "[proptest][degenerate]") {
       RawMesh mesh;
       mesh.vertices = points;
       for (const FaceKey& f : run.faces) mesh.faces.push_back({f[0], f[1], f[2]});
-      const verify::Certificate cert = verify::certify(mesh, nullptr, verify::CheckOptions{});
+      // With the points: Rule 11 (no face over another input point) and the
+      // interpolation checks (every face vertex an input point, every input
+      // point a vertex) run too.
+      const verify::Certificate cert = verify::certify(mesh, &mesh.vertices, verify::CheckOptions{});
+      RC_ASSERT(cert.interpolation.checked);
+      RC_ASSERT(cert.interpolation.input_points == distinct_points(points).size());
+      if (kind == 1) RC_ASSERT(cert.interpolation.used_points == 0u);
       for (const verify::Violation& v : cert.violations) {
         RC_LOG() << v.check << '\n';
         // Holes and vertex fans are not yet guaranteed (mesh_properties.cpp); a
-        // set without a surface has no face.
-        RC_ASSERT(v.check == "non_manifold_vertex" || v.check == "empty_mesh");
+        // set without a surface has no face. Anything else, overlaying_face
+        // (Rule 11) and interpolation_extra_vertex included, is a failure.
+        RC_ASSERT(v.check == "non_manifold_vertex" || v.check == "empty_mesh" ||
+                  v.check == "interpolation_missing_point");
       }
     } catch (const InputError& e) {
       RC_ASSERT(distinct_points(points).size() < 3);

@@ -1,22 +1,30 @@
-// RapidCheck generators of exact point sets (issue 7): random samples of
-// spheres, tori, plane patches and cylinders, integer grids with many ties,
-// clustered blobs, and near-degenerate sets (collinear, exactly cospherical).
-// A set is drawn as (shape, size 4..400, seed), so RapidCheck shrinks it by
-// size and the seed reproduces it exactly.
+// RapidCheck generators of exact point sets (issue 7): uniform random samples
+// of spheres, tori, plane patches and cylinders, integer grids with many ties,
+// clustered blobs, near-degenerate sets (collinear, exactly cospherical), and
+// Poisson-disk samples (a minimum spacing, the gallery's `pd-*` kinds:
+// tools/examples/poisson_disk.hpp) of a sphere, hemisphere, open cylinder,
+// torus and Moebius strip. A set is drawn as (shape, size 4..400, seed), so
+// RapidCheck shrinks it by size and the seed reproduces it exactly.
 #pragma once
 
 #include "sdg/exact/rational.hpp"
 #include "sdg/testing/random_points.hpp"
 
+#include "tools/examples/poisson_disk.hpp"
+
 #include <rapidcheck.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace sdg::proptest {
 
-enum class Shape { sphere, torus, plane, cylinder, grid, blobs, collinear, cospherical };
+enum class Shape {
+  sphere, torus, plane, cylinder, grid, blobs, collinear, cospherical,
+  pd_sphere, pd_hemisphere, pd_cylinder, pd_torus, pd_mobius
+};
 
 inline const char* shape_name(Shape s) {
   switch (s) {
@@ -28,8 +36,22 @@ inline const char* shape_name(Shape s) {
     case Shape::blobs: return "blobs";
     case Shape::collinear: return "collinear";
     case Shape::cospherical: return "cospherical";
+    case Shape::pd_sphere: return "pd-sphere";
+    case Shape::pd_hemisphere: return "pd-hemisphere";
+    case Shape::pd_cylinder: return "pd-cylinder";
+    case Shape::pd_torus: return "pd-torus";
+    case Shape::pd_mobius: return "pd-mobius";
   }
   return "?";
+}
+
+// Every shape, in the order point_set_case draws from.
+inline const std::vector<Shape>& all_shapes() {
+  static const std::vector<Shape> shapes = {
+      Shape::sphere,    Shape::torus,        Shape::plane,         Shape::cylinder,    Shape::grid,
+      Shape::blobs,     Shape::collinear,    Shape::cospherical,   Shape::pd_sphere,   Shape::pd_hemisphere,
+      Shape::pd_cylinder, Shape::pd_torus,   Shape::pd_mobius};
+  return shapes;
 }
 
 struct PointSetCase {
@@ -41,6 +63,47 @@ struct PointSetCase {
 
 inline void showValue(const PointSetCase& c, std::ostream& os) {
   os << shape_name(c.shape) << " n=" << c.size << " seed=" << c.seed << " (" << c.points.size() << " points)";
+}
+
+// The candidate stream of a Poisson-disk shape: uniform on the surface (the
+// gallery's random samplers, tools/examples/sample_points.cpp).
+inline std::function<sdg_examples::P(sdg_examples::Sampler&)> pd_candidate(Shape shape) {
+  using sdg_examples::P;
+  using sdg_examples::Sampler;
+  constexpr double kTwoPi = 2 * sdg_examples::kPi;
+  auto sphere = [](Sampler& s) {
+    const double z = s.uniform(-1, 1), t = s.uniform(0, kTwoPi), r = std::sqrt(1 - z * z);
+    return P{r * std::cos(t), r * std::sin(t), z};
+  };
+  switch (shape) {
+    case Shape::pd_hemisphere:
+      return [sphere](Sampler& s) {
+        P p = sphere(s);
+        p.z = std::fabs(p.z);
+        return p;
+      };
+    case Shape::pd_cylinder:
+      return [](Sampler& s) {
+        const double t = s.uniform(0, kTwoPi);
+        return P{std::cos(t), std::sin(t), s.uniform(-1, 1)};
+      };
+    case Shape::pd_torus:  // R = 1, r = 0.35, area-uniform by rejection
+      return [](Sampler& s) {
+        for (;;) {
+          const double u = s.uniform(0, kTwoPi), v = s.uniform(0, kTwoPi);
+          if (s.uniform() * 1.35 > 1 + 0.35 * std::cos(v)) continue;
+          const double w = 1 + 0.35 * std::cos(v);
+          return P{w * std::cos(u), w * std::sin(u), 0.35 * std::sin(v)};
+        }
+      };
+    case Shape::pd_mobius:  // centre radius 1, half width 0.3
+      return [](Sampler& s) {
+        const double u = s.uniform(0, kTwoPi), v = s.uniform(-0.3, 0.3);
+        const double w = 1 + v * std::cos(u / 2);
+        return P{w * std::cos(u), w * std::sin(u), v * std::sin(u / 2)};
+      };
+    default: return sphere;
+  }
 }
 
 inline std::vector<Point3> make_points(Shape shape, std::size_t n, std::uint64_t seed) {
@@ -78,6 +141,15 @@ inline std::vector<Point3> make_points(Shape shape, std::size_t n, std::uint64_t
         out.push_back({2 * s / d, 2 * t / d, (s * s + t * t - 1) / d});
       }
       return out;
+    case Shape::pd_sphere:
+    case Shape::pd_hemisphere:
+    case Shape::pd_cylinder:
+    case Shape::pd_torus:
+    case Shape::pd_mobius:  // about n points (dart throwing stops when the surface is full)
+      for (const sdg_examples::P& p :
+           sdg_examples::poisson_disk(pd_candidate(shape), n, seed, [](const sdg_examples::P&) { return 1.0; }, 1.0))
+        out.push_back(RandomPoints::point(p.x, p.y, p.z));
+      return out;
   }
   return out;
 }
@@ -87,9 +159,8 @@ inline rc::Gen<PointSetCase> point_set_case(std::size_t max_size = 400) {
       [](Shape shape, std::size_t size, std::uint64_t seed) {
         return PointSetCase{shape, size, seed, make_points(shape, size, seed)};
       },
-      rc::gen::element(Shape::sphere, Shape::torus, Shape::plane, Shape::cylinder, Shape::grid, Shape::blobs,
-                       Shape::collinear, Shape::cospherical),
-      rc::gen::inRange<std::size_t>(4, max_size + 1), rc::gen::arbitrary<std::uint64_t>());
+      rc::gen::elementOf(all_shapes()), rc::gen::inRange<std::size_t>(4, max_size + 1),
+      rc::gen::arbitrary<std::uint64_t>());
 }
 
 // A small positive or negative rational with a decimal-friendly denominator.

@@ -1,13 +1,17 @@
 // The mesh of `reconstruct` passes `sdg verify` (verify/, independent of the
 // pipeline's code): Rule 9 at every edge, Rule 10, Rule 12's and Rule 2's
 // bounds, Rule 11, no vertex that is not an input point, no degenerate or
-// duplicate face. Weakened, with the reason (proptests/README.md): on random
-// samples the mesh may today still have holes (input points in no face),
-// vertices whose faces form two fans, or no face at all (volumetric grids,
-// collinear sets); those three checks are tallied, not asserted. Planar
-// rectangular grids (every length and angle tied many times), exactly rotated
-// and moved, certify completely, and so do the evenly spaced samples of
-// fixtures/certified/.
+// duplicate face; and every shape family reaches its floor
+// (proptests/README.md): a Poisson-disk sample of a shape the gallery
+// certifies (docs/gallery.md: sphere, hemisphere, cylinder, Moebius strip)
+// certifies completely from 150 points on; a random sample of any surface
+// gives a mesh on most of its points; a set with no surface (collinear, a
+// solid lattice) gives no face. Below the floor, and on uniform random
+// samples, holes (input points in no face) and vertices whose faces form two
+// fans are tolerated, with the reason in kFloors. Planar rectangular grids
+// (every length and angle tied many times), exactly rotated and moved,
+// certify completely, and so do the evenly spaced samples of
+// fixtures/certified/ that are not on its allowlist.
 #include "generators.hpp"
 #include "pipeline_runs.hpp"
 #include "transforms.hpp"
@@ -16,6 +20,7 @@
 
 #include <rapidcheck/catch.h>
 
+#include <algorithm>
 #include <set>
 
 using namespace sdg;
@@ -30,27 +35,96 @@ verify::Certificate certify_run(const std::vector<Point3>& points, const Run& ru
   return verify::certify(mesh, &mesh.vertices, verify::CheckOptions{});
 }
 
-// The checks random samples may fail today (issue 9: holes and fans), and the
-// empty mesh of inputs that have no surface.
-const std::set<std::string> kNotYetGuaranteed = {"interpolation_missing_point", "non_manifold_vertex", "empty_mesh"};
+// The least a shape family's mesh must be. Below it (and where a family has
+// no certified floor) the checks that random samples may still fail today
+// are tolerated: holes and vertices with two fans (the paper's Rule 9 bounds
+// faces per edge, not fans per vertex).
+struct Floor {
+  enum Kind { kNoSurface, kMostPoints, kCertified } kind;
+  std::size_t certified_from;  // kCertified: every check passes from this many distinct points on
+  const char* reason;
+};
+
+constexpr std::size_t kSurfaceFrom = 20;  // from here on, a sample of a surface has a mesh
+
+// A grid of two or more layers is a solid lattice; one layer is a planar grid.
+bool solid_lattice(const std::vector<Point3>& points) {
+  return std::any_of(points.begin(), points.end(), [&](const Point3& p) { return p.z != points.front().z; });
+}
+
+Floor floor_of(const PointSetCase& c) {
+  switch (c.shape) {
+    case Shape::collinear:
+      return {Floor::kNoSurface, 0, "points on a line span no triangle"};
+    case Shape::grid:
+      if (solid_lattice(c.points))
+        return {Floor::kNoSurface, 0,
+                "a solid integer lattice has no surface: Rules 11 and 13 refuse every triangle of it"};
+      return {Floor::kMostPoints, 0, "a single layer of the lattice is a planar grid"};
+    case Shape::pd_sphere:
+    case Shape::pd_hemisphere:
+    case Shape::pd_cylinder:
+    case Shape::pd_mobius:
+      return {Floor::kCertified, 150,
+              "the gallery certifies this Poisson-disk kind (docs/gallery.md); below about 100 points "
+              "the spacing is too coarse for the curvature (bow-tie vertices)"};
+    case Shape::pd_torus:
+      return {Floor::kMostPoints, 0,
+              "the gallery certifies pd-torus at 1,000 points only: below, Step 6 pairs edges across the "
+              "thin tube (docs/gallery.md, cause B)"};
+    default:
+      return {Floor::kMostPoints, 0,
+              "a uniform random sample has point pairs far closer than the spacing, so holes and bow-tie "
+              "vertices remain (docs/gallery.md, cause A); Step 7 still covers most points"};
+  }
+}
+
+const std::set<std::string> kTolerated = {"interpolation_missing_point", "non_manifold_vertex", "empty_mesh"};
 
 }  // namespace
 
 TEST_CASE("mesh certificate properties", "[proptest][mesh]") {
-  rc::prop("the mesh passes every check of sdg verify except holes, vertex fans and emptiness", [] {
+  rc::prop("the mesh passes sdg verify up to holes and vertex fans, and each shape family reaches its floor", [] {
     const PointSetCase c = *point_set_case(400);
-    RC_PRE(distinct_points(c.points).size() >= 3);
-    const verify::Certificate cert = certify_run(c.points, run_by_input_index(c.points));
+    const std::size_t distinct = distinct_points(c.points).size();
+    RC_PRE(distinct >= 3);
+    const Run run = run_by_input_index(c.points);
+    const verify::Certificate cert = certify_run(c.points, run);
+    const Floor floor = floor_of(c);
+    RC_LOG() << "floor: " << floor.reason << '\n';
+    const bool must_certify = floor.kind == Floor::kCertified && distinct >= floor.certified_from;
     std::string failed;
     for (const verify::Violation& v : cert.violations) {
       failed += v.check + " ";
-      if (!kNotYetGuaranteed.count(v.check)) {
-        RC_LOG() << v.check << ": " << v.count << " violation(s), first witness "
-                 << (v.witnesses.empty() ? std::string("-") : v.witnesses.front().dump()) << '\n';
-        RC_FAIL("the mesh violates " + v.check);
-      }
+      RC_LOG() << v.check << ": " << v.count << " violation(s), first witness "
+               << (v.witnesses.empty() ? std::string("-") : v.witnesses.front().dump()) << '\n';
+      if (must_certify || !kTolerated.count(v.check)) RC_FAIL("the mesh violates " + v.check);
     }
-    RC_TAG(std::string(shape_name(c.shape)), cert.valid ? std::string("certified") : failed);
+    if (floor.kind == Floor::kNoSurface) {
+      RC_ASSERT(run.faces.empty());
+    } else if (distinct >= kSurfaceFrom) {
+      RC_ASSERT(!run.faces.empty());
+      RC_LOG() << cert.interpolation.used_points << " of " << distinct << " points are vertices\n";
+      RC_ASSERT(2 * cert.interpolation.used_points > distinct);  // most points
+    }
+    RC_TAG(std::string(shape_name(c.shape)) + (must_certify ? " (certified floor)" : ""),
+           cert.valid ? std::string("certified") : failed);
+  });
+}
+
+TEST_CASE("mesh certificate of the gallery's certified Poisson-disk kinds", "[proptest][mesh]") {
+  // The same floor as above, on every case: the main property reaches 150
+  // points in only a few of its cases (RapidCheck sizes them down).
+  rc::prop("a Poisson-disk sample of a sphere, hemisphere, cylinder or Moebius strip certifies from 150 points on", [] {
+    const Shape shape = *rc::gen::element(Shape::pd_sphere, Shape::pd_hemisphere, Shape::pd_cylinder, Shape::pd_mobius);
+    const std::size_t n = 150 + *rc::gen::inRange<std::size_t>(0, 151);
+    const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+    const std::vector<Point3> points = make_points(shape, n, seed);
+    RC_LOG() << shape_name(shape) << " n=" << n << " seed=" << seed << " (" << points.size() << " points)\n";
+    RC_PRE(distinct_points(points).size() >= floor_of({shape, n, seed, points}).certified_from);
+    const verify::Certificate cert = certify_run(points, run_by_input_index(points));
+    for (const verify::Violation& v : cert.violations) RC_LOG() << v.check << ": " << v.count << '\n';
+    RC_ASSERT(cert.valid);
   });
 }
 
