@@ -6,7 +6,9 @@
 // folder and compare; exit 0 identical, 1 different (the first differing stage
 // and element on stderr), 77 when its scan is absent (skipped), 2 unreadable.
 // `sdg fixture --regenerate DIR [--data-dir D]`: rewrite the bundle in place
-// from its recorded input and parameter overrides, with the current defaults.
+// from its recorded input and parameter overrides, with the current defaults;
+// exit 1 when the bundle's certificate was valid and no longer is (the bundle
+// is rewritten all the same, for review), 0 otherwise.
 // `sdg fixture --compare EXPECTED ACTUAL`: compare two bundle folders.
 #include "cli/commands.hpp"
 #include "cli/fixture_bundle.hpp"
@@ -14,9 +16,12 @@
 
 #include "sdg/io/input_error.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 namespace sdg::cli {
@@ -37,6 +42,15 @@ std::string path_under(const std::string& points, const std::string& data_dir) {
   const fs::path rel = fs::relative(fs::weakly_canonical(points), fs::weakly_canonical(data_dir));
   if (rel.empty() || *rel.begin() == "..") throw InputError(points + " does not lie under --data-dir " + data_dir);
   return rel.generic_string();
+}
+
+// The `certificate.valid` flag the manifest of the bundle in `dir` records.
+bool recorded_certificate_valid(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "manifest.json");
+  const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
+  if (manifest.is_discarded() || !manifest.contains("certificate"))
+    throw InputError(dir + "/manifest.json: no certificate entry");
+  return manifest["certificate"].value("valid", false);
 }
 
 int report_difference(const std::optional<std::string>& difference, const std::string& what) {
@@ -60,8 +74,14 @@ int run_fixture(const FixtureOptions& o) {
     }
     const BundleSource source = bundle_source(dir, o.data_dir);
     if (!o.regenerate.empty()) {
+      const bool was_valid = recorded_certificate_valid(dir);
       const bool valid = write_bundle(source, dir);
       std::cout << dir << ": regenerated, certificate " << (valid ? "valid" : "INVALID") << '\n';
+      if (was_valid && !valid) {
+        std::cerr << dir << ": the certificate was valid and is not any more (violations: " << dir
+                  << "/certificate.json)\n";
+        return 1;
+      }
       return 0;
     }
     const fs::path scratch = fs::temp_directory_path() / ("sdg-fixture-check-" + std::to_string(getpid()));
