@@ -35,6 +35,11 @@ find_library(MPFR_LIBRARY mpfr REQUIRED)
 # CGAL declares BUILD_TESTING OFF by default; our tests are always built.
 enable_testing()
 include(Catch)
+# Every RapidCheck property in CTest runs with this fixed seed and case count,
+# so a CI run is reproducible (proptests/README.md); the `long` label draws a
+# fresh seed instead.
+set(SDG_RC_SEED "seed=20261213")
+set(SDG_RC_PARAMS "${SDG_RC_SEED} max_success=100")
 
 add_subdirectory(src)
 add_subdirectory(verify)

@@ -28,8 +28,10 @@ set_target_properties(sdg_close_pairs PROPERTIES OUTPUT_NAME sdg-close-pairs RUN
 
 # One CTest per example of tools/examples/examples.tsv whose size is small (label
 # examples, in CI) or long (label long): it certifies the reconstruction with the
-# default parameters against the example's true topology. Uniform random samples
-# and the documented failures are not tests (docs/gallery.md says why).
+# default parameters against the example's true topology. The documented
+# failures (size fails) are expected failures (label examples): each must fail
+# with the verdict recorded in examples/expected_failures.tsv. Uniform random
+# samples are not tests (docs/gallery.md says why).
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples.tsv example_rows REGEX "^[^#]")
 foreach(row IN LISTS example_rows)
   string(REPLACE "\t" ";" fields "${row}")
@@ -39,6 +41,12 @@ foreach(row IN LISTS example_rows)
     set(example_label examples)
   elseif(example_size STREQUAL "long")
     set(example_label long)
+  elseif(example_size STREQUAL "fails")
+    add_test(NAME "example (expected failure): ${example_name}"
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/expected_failure.sh ${PROJECT_BINARY_DIR}
+                     ${PROJECT_BINARY_DIR}/examples ${example_name})
+    set_tests_properties("example (expected failure): ${example_name}" PROPERTIES LABELS examples)
+    continue()
   else()
     continue()
   endif()
@@ -58,7 +66,8 @@ add_test(NAME "ablation: Fig. 11 without Rule 13, Fig. 12 without Rule 14"
 set_tests_properties("ablation: Fig. 11 without Rule 13, Fig. 12 without Rule 14" PROPERTIES LABELS ablation)
 add_executable(sdg_ablation_tests ablation/rule10_intersection.test.cpp catch_main.cpp)
 target_link_libraries(sdg_ablation_tests PRIVATE sdg_verify Catch2::Catch2)
-catch_discover_tests(sdg_ablation_tests TEST_PREFIX "ablation: " EXTRA_ARGS -w NoTests PROPERTIES LABELS ablation)
+catch_discover_tests(sdg_ablation_tests TEST_PREFIX "ablation: " EXTRA_ARGS -w NoTests -w NoAssertions
+  PROPERTIES LABELS ablation)
 
 # The extension example (a user-defined maximum edge length rule) built
 # against the installed package; it must keep Fig. 11's hole open without Rule 13.

@@ -15,7 +15,8 @@ file(GLOB SDG_VERIFY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_executable(sdg_verify_tests ${SDG_VERIFY_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp)
 target_compile_options(sdg_verify_tests PRIVATE -Wall -Wextra)
 target_link_libraries(sdg_verify_tests PRIVATE sdg_verify Catch2::Catch2 rapidcheck)
-catch_discover_tests(sdg_verify_tests TEST_PREFIX "verify: " EXTRA_ARGS -w NoTests PROPERTIES LABELS verify)
+catch_discover_tests(sdg_verify_tests TEST_PREFIX "verify: " EXTRA_ARGS -w NoTests -w NoAssertions
+  PROPERTIES LABELS verify ENVIRONMENT "RC_PARAMS=${SDG_RC_PARAMS}")
 
 # tools/afsr: CGAL Advancing Front reconstruction of a point set, to certify another tool's output.
 add_executable(sdg_afsr ${PROJECT_SOURCE_DIR}/tools/afsr/afsr_main.cpp)

@@ -2,8 +2,10 @@
 # Build step of the viewer (tools/CMakeLists.txt): installs the pinned npm
 # libraries of package-lock.json into BUILD_DIR (npm ci, only when the lock
 # changed) and inlines them with viewer.js/.css into BUILD_DIR/viewer_template.html.
-# Offline-tolerant: when npm cannot reach the registry it says so and the
-# build goes on without the viewer (`sdg view` then names the problem).
+# Offline-tolerant for a user: when npm cannot reach the registry it says so
+# and the build goes on without the viewer (`sdg view` then names the problem,
+# and tools/test lists the browser test as skipped). Under CI (CI=true) that
+# fails the build instead: CI must build and test the viewer.
 # Usage: assemble.sh BUILD_DIR
 set -u
 src="$(cd "$(dirname "$0")" && pwd)"
@@ -15,6 +17,8 @@ if ! cmp -s "$src/package-lock.json" "$out/package-lock.json" || [ ! -d "$out/no
     rm -f "$out/package-lock.json" "$out/viewer_template.html"
     echo "tools/viewer: npm ci failed (no access to the npm registry?), see $out/npm.log;" \
          "sdg view is unavailable until the build runs again with the registry reachable" >&2
+    tail -5 "$out/npm.log" >&2
+    if [ "${CI:-}" = true ]; then echo "tools/viewer: CI=true: failing the build" >&2; exit 1; fi
     exit 0
   fi
 fi
