@@ -5,11 +5,23 @@ file(GLOB SDG_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/sdg/*/*.cpp)
 list(FILTER SDG_CORE_SOURCES EXCLUDE REGEX "\\.test\\.cpp$")
 
+# sdg_io: the readers (exact decimal text to rationals) and the point set. The
+# pipeline builds on it, and it is all that the independent checker (verify/)
+# shares with the pipeline.
+set(SDG_IO_SOURCES decimal.cpp text_lines.cpp point_set.cpp
+  read_mesh_file.cpp read_obj.cpp read_off.cpp read_ply.cpp read_xyz.cpp)
+list(TRANSFORM SDG_IO_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/sdg/io/)
+add_library(sdg_io STATIC ${SDG_IO_SOURCES})
+target_include_directories(sdg_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(sdg_io PRIVATE -Wall -Wextra)
+target_link_libraries(sdg_io PUBLIC ${GMPXX_LIBRARY} gmp)
+list(REMOVE_ITEM SDG_CORE_SOURCES ${SDG_IO_SOURCES})
+
 add_library(sdg_core STATIC ${SDG_CORE_SOURCES})
 target_include_directories(sdg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sdg_core PRIVATE -Wall -Wextra)
 target_link_libraries(sdg_core
-  PUBLIC ${GMPXX_LIBRARY} CGAL::CGAL Boost::graph TBB::tbb
+  PUBLIC sdg_io ${GMPXX_LIBRARY} CGAL::CGAL Boost::graph TBB::tbb
   PRIVATE ${MPFR_LIBRARY} nlohmann_json::nlohmann_json)
 
 # The command line tool, built as build/sdg.

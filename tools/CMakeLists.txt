@@ -57,7 +57,7 @@ add_test(NAME "ablation: Fig. 11 without Rule 13, Fig. 12 without Rule 14"
                  ${PROJECT_SOURCE_DIR}/fixtures/ablation)
 set_tests_properties("ablation: Fig. 11 without Rule 13, Fig. 12 without Rule 14" PROPERTIES LABELS ablation)
 add_executable(sdg_ablation_tests ablation/rule10_intersection.test.cpp catch_main.cpp)
-target_link_libraries(sdg_ablation_tests PRIVATE sdg_verify Catch2::Catch2)
+target_link_libraries(sdg_ablation_tests PRIVATE sdg_core sdg_verify Catch2::Catch2)
 catch_discover_tests(sdg_ablation_tests TEST_PREFIX "ablation: " EXTRA_ARGS -w NoTests PROPERTIES LABELS ablation)
 
 # The extension example (a user-defined maximum edge length rule) built

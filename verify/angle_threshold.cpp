@@ -85,7 +85,7 @@ int AngleThreshold::compare_with_squared_cosine(const Rational& x) const {
   }
 }
 
-int AngleThreshold::compare(const Vector3& u, const Vector3& v) const {
+int AngleThreshold::compare(const ExactVector& u, const ExactVector& v) const {
   const Rational d = dot(u, v);
   const int d_sign = sgn(d);
   // s = sign(cos(angle) − cos θ); the result is −s.
@@ -102,7 +102,7 @@ int AngleThreshold::compare(const Vector3& u, const Vector3& v) const {
   return -s;
 }
 
-int compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u2, const Vector3& v2) {
+int compare_angles(const ExactVector& u1, const ExactVector& v1, const ExactVector& u2, const ExactVector& v2) {
   // sign(cos α1 − cos α2), then negate.
   const Rational d1 = dot(u1, v1), d2 = dot(u2, v2);
   const int s1 = sgn(d1), s2 = sgn(d2);
@@ -133,7 +133,7 @@ std::optional<int> compare_angles(const IntervalVector3& u1, const IntervalVecto
   return *s1 > 0 ? -*c : *c;
 }
 
-double approximate_degrees(const Vector3& u, const Vector3& v) {
+double approximate_degrees(const ExactVector& u, const ExactVector& v) {
   const double d = dot(u, v).get_d();
   const double c = std::sqrt(squared_length(cross(u, v)).get_d());
   return std::atan2(c, d) * 180.0 / M_PI;

@@ -15,7 +15,7 @@
 #pragma once
 
 #include "interval_vector.hpp"
-#include "sdg/exact/rational.hpp"
+#include "exact_vector.hpp"
 
 #include <optional>
 #include <utility>
@@ -29,7 +29,7 @@ class AngleThreshold {
   explicit AngleThreshold(const Rational& degrees);
 
   // sign(angle(u, v) − θ): −1 below, 0 equal, +1 above. u, v non-zero.
-  int compare(const Vector3& u, const Vector3& v) const;
+  int compare(const ExactVector& u, const ExactVector& v) const;
 
   // The same from interval enclosures of u and v, when they decide it.
   std::optional<int> compare(const IntervalVector3& u, const IntervalVector3& v) const;
@@ -49,13 +49,13 @@ class AngleThreshold {
 };
 
 // sign(angle(u1, v1) − angle(u2, v2)), exact; all vectors non-zero.
-int compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u2, const Vector3& v2);
+int compare_angles(const ExactVector& u1, const ExactVector& v1, const ExactVector& u2, const ExactVector& v2);
 
 // The same from interval enclosures, when they decide it.
 std::optional<int> compare_angles(const IntervalVector3& u1, const IntervalVector3& v1, const IntervalVector3& u2,
                                   const IntervalVector3& v2);
 
 // The angle in degrees as a double, for reports only (never for a decision).
-double approximate_degrees(const Vector3& u, const Vector3& v);
+double approximate_degrees(const ExactVector& u, const ExactVector& v);
 
 }  // namespace sdg::verify

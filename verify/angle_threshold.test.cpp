@@ -4,13 +4,13 @@
 
 #include <catch2/catch.hpp>
 
-using sdg::Rational;
-using sdg::Vector3;
+using sdg::verify::Rational;
+using sdg::verify::ExactVector;
 using sdg::verify::AngleThreshold;
 using sdg::verify::compare_angles;
 
 namespace {
-Vector3 v(Rational x, Rational y, Rational z = 0) { return {x, y, z}; }
+ExactVector v(Rational x, Rational y, Rational z = 0) { return {x, y, z}; }
 }  // namespace
 
 TEST_CASE("angles equal to a Niven threshold compare as ties") {

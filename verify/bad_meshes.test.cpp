@@ -166,7 +166,7 @@ TEST_CASE("interpolation: a missing input point and an extra vertex") {
 TEST_CASE("Rule 11: a face that overlays an input point close above it") {
   const auto mesh = off("OFF\n3 1 0\n0 0 0\n4 0 0\n0 4 0\n3 0 1 2\n");
   std::vector<sdg::Point3> points = mesh.vertices;
-  points.push_back({1, 1, sdg::Rational(1, 2)});  // 1/2 above, 1 from the two legs: atan(1/2) = 26.6° < 45°
+  points.push_back({1, 1, sdg::verify::Rational(1, 2)});  // 1/2 above, 1 from the two legs: atan(1/2) = 26.6° < 45°
   auto c = check(mesh, &points);
   INFO(to_json(c).dump(2));
   REQUIRE(find_violation(c, "overlaying_face"));

@@ -2,7 +2,7 @@
 // options that choose what is checked. Schema: docs/spec/certificate.md.
 #pragma once
 
-#include "sdg/exact/rational.hpp"
+#include "exact_vector.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -19,8 +19,9 @@ Certificate certify(const RawMesh& mesh, const std::vector<Point3>* points, cons
   c.smallest_dihedral = check_dihedral_angles(m, options, c.violations);
   check_thin_triangles(m, options, c.violations);
   if (points) {
-    check_overlaying_faces(m, *points, options, c.violations);
-    c.interpolation = check_interpolation(m, *points, options, c.violations);
+    const std::vector<ExactPoint> input = to_exact_points(*points);
+    check_overlaying_faces(m, input, options, c.violations);
+    c.interpolation = check_interpolation(m, input, options, c.violations);
   }
   c.topology = compute_topology(m);
   c.valid = c.violations.empty();

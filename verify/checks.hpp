@@ -35,13 +35,13 @@ void check_thin_triangles(const TriangleMesh& mesh, const CheckOptions& options,
 
 // Rule 11 (with --points): a face over an input point that is not one of its
 // corners ("overlaying_face"); reading in docs/spec/certificate.md.
-void check_overlaying_faces(const TriangleMesh& mesh, const std::vector<Point3>& points,
+void check_overlaying_faces(const TriangleMesh& mesh, const std::vector<ExactPoint>& points,
                             const CheckOptions& options, std::vector<Violation>& out);
 
 // Interpolation (with --points): every distinct input point is a vertex of some
 // face ("interpolation_missing_point"), every face vertex is an input point
 // ("interpolation_extra_vertex"), exactly.
-Interpolation check_interpolation(const TriangleMesh& mesh, const std::vector<Point3>& points,
+Interpolation check_interpolation(const TriangleMesh& mesh, const std::vector<ExactPoint>& points,
                                   const CheckOptions& options, std::vector<Violation>& out);
 
 // Components (faces joined by edges), boundary loops, Euler characteristic,

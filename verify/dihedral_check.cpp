@@ -21,9 +21,9 @@ struct EdgeNormals {
   const Edge& e;
   std::size_t a() const { return third_corner(m.triangles[m.edge_triangles[e.first]], e); }
   std::size_t b() const { return third_corner(m.triangles[m.edge_triangles[e.first + 1]], e); }
-  std::pair<Vector3, Vector3> exact() const {
-    const Point3& u = m.point(e.a);
-    const Vector3 axis = m.point(e.b) - u;
+  std::pair<ExactVector, ExactVector> exact() const {
+    const ExactPoint& u = m.point(e.a);
+    const ExactVector axis = m.point(e.b) - u;
     return {cross(axis, m.point(a()) - u), cross(axis, m.point(b()) - u)};
   }
   std::pair<IntervalVector3, IntervalVector3> enclosed() const {

@@ -12,7 +12,7 @@ namespace sdg::verify {
 namespace {
 
 // Indices of `points` in lexicographic order, one per distinct position (the smallest index).
-std::vector<std::size_t> distinct_sorted(const std::vector<Point3>& points, std::vector<std::size_t> indices) {
+std::vector<std::size_t> distinct_sorted(const std::vector<ExactPoint>& points, std::vector<std::size_t> indices) {
   std::stable_sort(indices.begin(), indices.end(),
                    [&](std::size_t i, std::size_t j) { return lexicographically_less(points[i], points[j]); });
   indices.erase(std::unique(indices.begin(), indices.end(),
@@ -23,12 +23,12 @@ std::vector<std::size_t> distinct_sorted(const std::vector<Point3>& points, std:
 
 }  // namespace
 
-Interpolation check_interpolation(const TriangleMesh& m, const std::vector<Point3>& points,
+Interpolation check_interpolation(const TriangleMesh& m, const std::vector<ExactPoint>& points,
                                   const CheckOptions& options, std::vector<Violation>& out) {
   Interpolation result;
   result.checked = true;
   result.input_points_read = points.size();
-  std::vector<bool> referenced(m.vertices->size(), false);
+  std::vector<bool> referenced(m.vertices.size(), false);
   for (const Triangle& t : m.triangles)
     for (std::size_t v : t.v) referenced[v] = true;
   std::vector<std::size_t> used;
@@ -39,7 +39,7 @@ Interpolation check_interpolation(const TriangleMesh& m, const std::vector<Point
   std::vector<std::size_t> all(points.size());
   std::iota(all.begin(), all.end(), 0);
   const std::vector<std::size_t> input = distinct_sorted(points, std::move(all));
-  const std::vector<std::size_t> vertex = distinct_sorted(*m.vertices, std::move(used));
+  const std::vector<std::size_t> vertex = distinct_sorted(m.vertices, std::move(used));
   result.input_points = input.size();
 
   std::vector<std::size_t> missing, extra;

@@ -29,9 +29,9 @@ K::FT to_ft(const Rational& q) { return K::FT(ExactNumber(q.get_mpq_t())); }
 
 struct Geometry {
   std::vector<K::Point_3> points;
-  explicit Geometry(const std::vector<Point3>& vertices) {
+  explicit Geometry(const std::vector<ExactPoint>& vertices) {
     points.reserve(vertices.size());
-    for (const Point3& p : vertices) points.emplace_back(to_ft(p.x), to_ft(p.y), to_ft(p.z));
+    for (const ExactPoint& p : vertices) points.emplace_back(to_ft(p.x), to_ft(p.y), to_ft(p.z));
   }
   K::Triangle_3 triangle(const Triangle& t) const { return {points[t.v[0]], points[t.v[1]], points[t.v[2]]}; }
 };
@@ -81,7 +81,7 @@ void for_each_candidate_pair(const TriangleMesh& m, const Geometry& g, Test test
 }  // namespace
 
 void check_intersections(const TriangleMesh& m, const CheckOptions& options, std::vector<Violation>& out) {
-  const Geometry g(*m.vertices);
+  const Geometry g(m.vertices);
   std::vector<std::pair<std::size_t, std::size_t>> illegal;  // face indices
   auto test = [&](std::uint32_t i, std::uint32_t j) {
     if (illegal_contact(g, m.triangles[i], m.triangles[j])) illegal.push_back(std::minmax(m.triangles[i].face, m.triangles[j].face));

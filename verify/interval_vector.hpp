@@ -3,7 +3,7 @@
 // falls back to the exact rationals. No decision is taken on a double.
 #pragma once
 
-#include "sdg/exact/rational.hpp"
+#include "exact_vector.hpp"
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
@@ -24,7 +24,7 @@ using IntervalVector3 = BasicIntervalVector3<Interval>;
 using UnprotectedIntervalVector3 = BasicIntervalVector3<UnprotectedInterval>;
 
 inline Interval enclose(const Rational& q) { return Interval(CGAL::to_interval(q)); }
-inline IntervalVector3 enclose(const Point3& p) { return {enclose(p.x), enclose(p.y), enclose(p.z)}; }
+inline IntervalVector3 enclose(const ExactPoint& p) { return {enclose(p.x), enclose(p.y), enclose(p.z)}; }
 inline UnprotectedIntervalVector3 unprotected(const IntervalVector3& v) {
   return {UnprotectedInterval(v.x.pair()), UnprotectedInterval(v.y.pair()), UnprotectedInterval(v.z.pair())};
 }

@@ -37,23 +37,23 @@ bool certainly_beside(const std::vector<UnprotectedIntervalVector3>& vertex, con
 }
 
 // Exact; call with the default rounding mode.
-bool face_overlays_point(const TriangleMesh& m, const Triangle& t, const Point3& p, const AngleThreshold& threshold) {
-  const Point3 *corner[3] = {&m.point(t.v[0]), &m.point(t.v[1]), &m.point(t.v[2])};
-  for (const Point3* c : corner)
+bool face_overlays_point(const TriangleMesh& m, const Triangle& t, const ExactPoint& p, const AngleThreshold& threshold) {
+  const ExactPoint *corner[3] = {&m.point(t.v[0]), &m.point(t.v[1]), &m.point(t.v[2])};
+  for (const ExactPoint* c : corner)
     if (*c == p) return false;
-  const Vector3 n = cross(*corner[1] - *corner[0], *corner[2] - *corner[0]);
-  Vector3 side_normal[3];
+  const ExactVector n = cross(*corner[1] - *corner[0], *corner[2] - *corner[0]);
+  ExactVector side_normal[3];
   for (std::size_t k = 0; k < 3; ++k) {
-    const Point3 &x = *corner[k], &y = *corner[(k + 1) % 3];
+    const ExactPoint &x = *corner[k], &y = *corner[(k + 1) % 3];
     side_normal[k] = cross(y - x, p - x);  // normal of the triangle xyp
     if (sgn(dot(n, side_normal[k])) < 0) return false;  // projection outside, beyond edge xy
   }
-  for (const Vector3& s : side_normal)
+  for (const ExactVector& s : side_normal)
     if (is_zero(s) || threshold.compare(n, s) < 0) return true;
   return false;
 }
 
-CGAL::Bbox_3 enclosing_box(const Point3& p) {
+CGAL::Bbox_3 enclosing_box(const ExactPoint& p) {
   const auto x = CGAL::to_interval(p.x), y = CGAL::to_interval(p.y), z = CGAL::to_interval(p.z);
   return {x.first, y.first, z.first, x.second, y.second, z.second};
 }
@@ -62,7 +62,7 @@ using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
 
 }  // namespace
 
-void check_overlaying_faces(const TriangleMesh& m, const std::vector<Point3>& points, const CheckOptions& options,
+void check_overlaying_faces(const TriangleMesh& m, const std::vector<ExactPoint>& points, const CheckOptions& options,
                             std::vector<Violation>& out) {
   const AngleThreshold threshold(options.bounds.overlay_anglemin);
   std::vector<std::pair<std::size_t, std::size_t>> found;  // (face, input point)

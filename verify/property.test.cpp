@@ -15,7 +15,6 @@
 
 using namespace sdg::verify;
 namespace t = sdg::verify::test;
-using sdg::Rational;
 
 namespace {
 
@@ -71,13 +70,14 @@ TEST_CASE("moving a vertex through a neighbouring face is caught") {
     std::size_t v = 0;
     for (std::size_t i : m.faces[moving_face])
       if (std::find(g.begin(), g.end(), i) == g.end()) v = i;
-    const sdg::Point3 &a = m.vertices[g[0]], &b = m.vertices[g[1]], &c = m.vertices[g[2]];
-    const sdg::Vector3 n = cross(b - a, c - a);
-    const sdg::Point3 centroid{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
+    auto exact = [&](std::size_t i) { return ExactPoint{m.vertices[i].x, m.vertices[i].y, m.vertices[i].z}; };
+    const ExactPoint a = exact(g[0]), b = exact(g[1]), c = exact(g[2]);
+    const ExactVector n = cross(b - a, c - a);
+    const ExactPoint centroid{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
     // From v's side of the plane of g to the other side, by t·|n| (t = 0: into the plane).
-    const int side = sgn(dot(n, m.vertices[v] - centroid)) >= 0 ? 1 : -1;
+    const int side = sgn(dot(n, exact(v) - centroid)) >= 0 ? 1 : -1;
     const Rational step(*rc::gen::inRange(0, 101), 1000);
-    const sdg::Vector3 offset = (-side * step) * n;
+    const ExactVector offset = (-side * step) * n;
     m.vertices[v] = {centroid.x + offset.x, centroid.y + offset.y, centroid.z + offset.z};
     const Certificate cert = certify(m, &m.vertices, {});
     RC_ASSERT_FALSE(cert.valid);

@@ -3,6 +3,7 @@
 // the doubles computed, so every test decision is still exact).
 #pragma once
 
+#include "exact_vector.hpp"
 #include "sdg/io/input_error.hpp"
 #include "sdg/io/raw_mesh.hpp"
 

@@ -15,7 +15,7 @@ void check_thin_triangles(const TriangleMesh& m, const CheckOptions& options, st
       const std::optional<int> filtered =
           threshold.compare(m.enclosure(b) - m.enclosure(a), m.enclosure(c) - m.enclosure(a));
       if (filtered && *filtered >= 0) continue;
-      const Vector3 ab = m.point(b) - m.point(a), ac = m.point(c) - m.point(a);
+      const ExactVector ab = m.point(b) - m.point(a), ac = m.point(c) - m.point(a);
       if (threshold.compare(ab, ac) < 0) {
         add_witness(v, {{"face", t.face}, {"vertex", t.v[k]}, {"degrees_approx", approximate_degrees(ab, ac)}},
                     options);

@@ -40,7 +40,7 @@ Topology compute_topology(const TriangleMesh& m) {
   for (std::size_t t = 0; t < n; ++t) ++topo.components[component[t]].faces;
 
   // Edges, boundary loops, manifold edges.
-  DisjointSets boundary(m.vertices->size());
+  DisjointSets boundary(m.vertices.size());
   std::vector<std::pair<std::size_t, std::size_t>> boundary_vertex_component;
   for (const Edge& e : m.edges) {
     ComponentTopology& c = topo.components[component[m.edge_triangles[e.first]]];

@@ -53,7 +53,7 @@ void index_edges(TriangleMesh& m) {
 TriangleMesh build_triangle_mesh(const RawMesh& mesh, const CheckOptions& options,
                                  std::vector<Violation>& violations) {
   TriangleMesh m;
-  m.vertices = &mesh.vertices;
+  m.vertices = to_exact_points(mesh.vertices);
   if (mesh.faces.empty()) {
     Violation empty{"empty_mesh"};  // a file without faces is no surface
     add_witness(empty, {{"faces", 0}}, options);
@@ -76,7 +76,7 @@ TriangleMesh build_triangle_mesh(const RawMesh& mesh, const CheckOptions& option
       add_witness(degenerate, {{"face", f}, {"reason", "repeated_index"}}, options);
       continue;
     }
-    const Point3 &a = mesh.vertices[face[0]], &b = mesh.vertices[face[1]], &c = mesh.vertices[face[2]];
+    const ExactPoint &a = m.vertices[face[0]], &b = m.vertices[face[1]], &c = m.vertices[face[2]];
     if (is_zero(cross(b - a, c - a))) {
       add_witness(degenerate, {{"face", f}, {"reason", "collinear_corners"}}, options);
       continue;
@@ -108,8 +108,8 @@ TriangleMesh build_triangle_mesh(const RawMesh& mesh, const CheckOptions& option
   }
   for (auto* v : {&non_triangle, &out_of_range, &degenerate, &duplicate}) push_if_any(violations, std::move(*v));
   index_edges(m);
-  m.enclosures.reserve(mesh.vertices.size());
-  for (const Point3& p : mesh.vertices) m.enclosures.push_back(enclose(p));
+  m.enclosures.reserve(m.vertices.size());
+  for (const ExactPoint& p : m.vertices) m.enclosures.push_back(enclose(p));
   return m;
 }
 

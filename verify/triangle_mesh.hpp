@@ -7,6 +7,7 @@
 #pragma once
 
 #include "certificate.hpp"
+#include "exact_vector.hpp"
 #include "interval_vector.hpp"
 #include "sdg/io/raw_mesh.hpp"
 
@@ -28,14 +29,14 @@ struct Edge {
 };
 
 struct TriangleMesh {
-  const std::vector<Point3>* vertices = nullptr;
+  std::vector<ExactPoint> vertices;            // the file's vertices, exact copies
   std::vector<Triangle> triangles;             // the faces that passed the structure check
   std::vector<Edge> edges;                     // sorted by (a, b)
   std::vector<std::uint32_t> edge_triangles;   // triangle indices, ascending per edge
   std::vector<std::uint32_t> triangle_edges;   // 3 per triangle: edge of corners (k, k+1)
   std::vector<IntervalVector3> enclosures;     // per vertex, for interval filters
 
-  const Point3& point(std::size_t vertex) const { return (*vertices)[vertex]; }
+  const ExactPoint& point(std::size_t vertex) const { return vertices[vertex]; }
   const IntervalVector3& enclosure(std::size_t vertex) const { return enclosures[vertex]; }
 };
 
