@@ -7,7 +7,8 @@ set(SDG_PROPTEST_SOURCES
   pipeline_properties.cpp
   mesh_properties.cpp
   degenerate_input_properties.cpp
-  reader_properties.cpp)
+  reader_properties.cpp
+  intersection_agreement.cpp)
 
 add_executable(sdg_proptests ${SDG_PROPTEST_SOURCES} ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp)
 target_link_libraries(sdg_proptests PRIVATE sdg_core sdg_verify rapidcheck Catch2::Catch2)
