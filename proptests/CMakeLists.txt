@@ -8,6 +8,7 @@ set(SDG_PROPTEST_SOURCES
   mesh_properties.cpp
   degenerate_input_properties.cpp
   reader_properties.cpp
+  intersection_agreement.cpp
   brute_indexed_large.cpp)
 
 add_executable(sdg_proptests ${SDG_PROPTEST_SOURCES} ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp

@@ -3,12 +3,13 @@
 // disk-like grid; and files read through certify_files get their SHA-256.
 #include "certify.hpp"
 #include "test_meshes.hpp"
-#include "sdg/testing/scratch_dir.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 using namespace sdg::verify;
@@ -73,7 +74,7 @@ TEST_CASE("a triangulated sphere and an octahedron are valid, genus 0") {
 
 TEST_CASE("a bumpy grid is a valid disk with one boundary loop") {
   const auto c = valid_certificate(t::grid(5, [](std::size_t i, std::size_t j) {
-    return sdg::Rational(static_cast<long>((i * 7 + j * 3) % 5), 20);
+    return sdg::verify::Rational(static_cast<long>((i * 7 + j * 3) % 5), 20);
   }));
   const auto& m = c.topology.components[0];
   CHECK(m.boundary_loops == 1);
@@ -99,8 +100,8 @@ TEST_CASE("two disjoint tori: two components, total Euler characteristic 0") {
 }
 
 TEST_CASE("certify_files reads the files, hashes them, and refuses unreadable input") {
-  const sdg::testing::ScratchDir scratch;
-  const std::string dir = scratch.path().string();
+  std::string dir = (std::filesystem::temp_directory_path() / "sdg-verify-test-XXXXXX").string();
+  REQUIRE(mkdtemp(dir.data()) != nullptr);  // a folder of its own: parallel runs never share a file
   const std::string mesh_path = dir + "/octahedron.off", points_path = dir + "/points.xyz";
   std::ofstream(mesh_path) << "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
                               "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n";
@@ -115,12 +116,13 @@ TEST_CASE("certify_files reads the files, hashes them, and refuses unreadable in
     CHECK(json.contains(key));
   CHECK(json["bounds"]["facepair_anglemin"] == "60");
   CHECK_THROWS_AS(certify_files(dir + "/sdg-verify-does-not-exist.off", std::nullopt, {}), sdg::InputError);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("bounds are parsed exactly and refused when unknown or out of range") {
   Bounds b;
   set_bound(b, "thin_triangle_anglemin=12.5");
-  CHECK(b.thin_triangle_anglemin == sdg::Rational(25, 2));
+  CHECK(b.thin_triangle_anglemin == sdg::verify::Rational(25, 2));
   CHECK_THROWS_AS(set_bound(b, "nonsense=1"), std::invalid_argument);
   CHECK_THROWS_AS(set_bound(b, "facepair_anglemin=200"), std::invalid_argument);
   CHECK_THROWS_AS(set_bound(b, "facepair_anglemin"), std::invalid_argument);
