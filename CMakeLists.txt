@@ -41,6 +41,22 @@ include(Catch)
 set(SDG_RC_SEED "seed=20261213")
 set(SDG_RC_PARAMS "${SDG_RC_SEED} max_success=100")
 
+# A time limit for every test (CTest's own default is 10^7 s), so that a hang
+# fails its test instead of blocking CI: each directory calls
+# sdg_default_test_timeouts() after its add_test()s, the Catch2 binaries pass
+# TIMEOUT ${SDG_TEST_TIMEOUT} to catch_discover_tests, and tests that need
+# longer (label long) set their own. A CTest checks that none is left without.
+set(SDG_TEST_TIMEOUT 300)
+function(sdg_default_test_timeouts)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(test IN LISTS tests)
+    get_test_property("${test}" TIMEOUT timeout)
+    if(NOT timeout)
+      set_tests_properties("${test}" PROPERTIES TIMEOUT ${SDG_TEST_TIMEOUT})
+    endif()
+  endforeach()
+endfunction()
+
 add_subdirectory(src)
 add_subdirectory(verify)
 add_subdirectory(proptests)

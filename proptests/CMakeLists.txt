@@ -15,8 +15,8 @@ add_executable(sdg_proptests ${SDG_PROPTEST_SOURCES} ${PROJECT_SOURCE_DIR}/tools
   ${PROJECT_SOURCE_DIR}/tools/examples/poisson_disk.cpp)  # the gallery's Poisson-disk sampler (generators.hpp)
 target_link_libraries(sdg_proptests PRIVATE sdg_core sdg_verify rapidcheck Catch2::Catch2)
 target_compile_definitions(sdg_proptests PRIVATE SDG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(sdg_proptests TEST_PREFIX "proptest: " EXTRA_ARGS -w NoTests -w NoAssertions
-  PROPERTIES LABELS proptest ENVIRONMENT "RC_PARAMS=${SDG_RC_PARAMS}")
+catch_discover_tests(sdg_proptests TEST_PREFIX "proptest: " EXTRA_ARGS -w NoTests
+  PROPERTIES LABELS proptest ENVIRONMENT "RC_PARAMS=${SDG_RC_PARAMS}" TIMEOUT ${SDG_TEST_TIMEOUT})
 
 add_test(NAME "proptest (long): all properties, 1000 cases, fresh seed" COMMAND sdg_proptests)
 set_tests_properties("proptest (long): all properties, 1000 cases, fresh seed"
@@ -32,7 +32,7 @@ file(GLOB SDG_READER_SOURCES ${PROJECT_SOURCE_DIR}/src/sdg/io/*.cpp)
 list(FILTER SDG_READER_SOURCES EXCLUDE REGEX "\\.test\\.cpp$|writers\\.cpp$|point_set\\.cpp$|atomic_file\\.cpp$")
 add_executable(sdg_reader_props_sanitized reader_properties.cpp ${SDG_READER_SOURCES}
   ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp)
-target_include_directories(sdg_reader_props_sanitized PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(sdg_reader_props_sanitized PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_compile_options(sdg_reader_props_sanitized PRIVATE -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer
   -fno-sanitize-recover=undefined)
 target_link_options(sdg_reader_props_sanitized PRIVATE -fsanitize=address,undefined)
@@ -40,3 +40,5 @@ target_link_libraries(sdg_reader_props_sanitized PRIVATE ${GMPXX_LIBRARY} gmp ra
 add_test(NAME "sanitize: reader properties under ASan and UBSan" COMMAND sdg_reader_props_sanitized)
 set_tests_properties("sanitize: reader properties under ASan and UBSan"
   PROPERTIES LABELS sanitize ENVIRONMENT "RC_PARAMS=${SDG_RC_SEED} max_success=300")
+
+sdg_default_test_timeouts()

@@ -40,7 +40,10 @@ file(GLOB SDG_UNIT_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/sdg/*/*.test.cpp)
 add_executable(sdg_unit_tests ${SDG_UNIT_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp)
 target_link_libraries(sdg_unit_tests PRIVATE sdg_core Catch2::Catch2 ${MPFR_LIBRARY})
-catch_discover_tests(sdg_unit_tests TEST_PREFIX "unit: " EXTRA_ARGS -w NoTests -w NoAssertions PROPERTIES LABELS unit)
+catch_discover_tests(sdg_unit_tests TEST_PREFIX "unit: " EXTRA_ARGS -w NoTests
+  PROPERTIES LABELS unit TIMEOUT ${SDG_TEST_TIMEOUT})
 
 # Install and export sdg::sdg (find_package(sdg CONFIG)); a consumer project test (issue 5, item 6).
 include(${PROJECT_SOURCE_DIR}/cmake/install.cmake)
+
+sdg_default_test_timeouts()

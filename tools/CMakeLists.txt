@@ -66,8 +66,8 @@ add_test(NAME "ablation: Fig. 11 without Rule 13, Fig. 12 without Rule 14"
 set_tests_properties("ablation: Fig. 11 without Rule 13, Fig. 12 without Rule 14" PROPERTIES LABELS ablation)
 add_executable(sdg_ablation_tests ablation/rule10_intersection.test.cpp catch_main.cpp)
 target_link_libraries(sdg_ablation_tests PRIVATE sdg_core sdg_verify Catch2::Catch2)
-catch_discover_tests(sdg_ablation_tests TEST_PREFIX "ablation: " EXTRA_ARGS -w NoTests -w NoAssertions
-  PROPERTIES LABELS ablation)
+catch_discover_tests(sdg_ablation_tests TEST_PREFIX "ablation: " EXTRA_ARGS -w NoTests
+  PROPERTIES LABELS ablation TIMEOUT ${SDG_TEST_TIMEOUT})
 
 # The extension example (a user-defined maximum edge length rule) built
 # against the installed package; it must keep Fig. 11's hole open without Rule 13.
@@ -102,3 +102,10 @@ set_tests_properties("cli: explain, diff, render" PROPERTIES LABELS explain)
 add_test(NAME "browser: sdg view" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.sh
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
 set_tests_properties("browser: sdg view" PROPERTIES LABELS browser SKIP_RETURN_CODE 77)
+
+# The suite itself: every test has a label and a time limit.
+add_test(NAME "suite: every test has a label and a time limit"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/suite_test.py ${CMAKE_CTEST_COMMAND} ${PROJECT_BINARY_DIR})
+set_tests_properties("suite: every test has a label and a time limit" PROPERTIES LABELS suite)
+
+sdg_default_test_timeouts()

@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
 # End-to-end checks of `sdg` on bad and good input (issue 2, items 5, 6, 10):
 # every bad input exits with status 2, prints one error line naming the file,
-# and leaves no output file; permuting the input lines gives the same EMST.
+# and leaves no output file; permuting the input lines gives the same EMST and
+# the same mesh (sdg sorts its input into the canonical order first, so this
+# checks that sort end to end; that the steps themselves do not depend on the
+# order is a property on unsorted data, proptests/pipeline_properties.cpp).
+# Every run whose output is compared must exit 0: two failed runs would
+# otherwise compare equal.
 set -u
 sdg=$1 sample=$2
 work=$(mktemp -d)
@@ -9,6 +14,15 @@ trap 'rm -rf "$work"' EXIT
 failures=0 passed=0
 
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# Runs a command whose output a check uses; a non-zero exit status is a
+# failure of the check NAME (stderr shown), and the command returns 1.
+run_ok() {  # name command [args...]
+  local name=$1; shift
+  local status=0
+  "$@" >"$work/run.out" 2>"$work/run.err" || status=$?
+  if [ $status -ne 0 ]; then fail "$name: exit status $status of $(basename "$1") ${2:-}: $(head -3 "$work/run.err")"; return 1; fi
+}
 
 expect_rejected() {  # name file [extra args...]
   local name=$1 file=$2; shift 2
@@ -69,28 +83,44 @@ else fail "duplicates: $(cat "$work/stderr")"; fi
     for c in $v; do if [ "$c" = 1 ]; then printf '\x3f\xf0\x00\x00\x00\x00\x00\x00'; else printf '\x00\x00\x00\x00\x00\x00\x00\x00'; fi; done
     printf '\x07'
   done; } >"$work/big.ply"
-"$sdg" reconstruct "$work/big.ply" --upto 1 -o "$work/big.obj" >/dev/null 2>&1
-"$sdg" reconstruct "$work/good.xyz" --upto 1 -o "$work/good.obj" >/dev/null 2>&1
-if cmp -s <(grep -v '^#' "$work/big.obj") <(grep -v '^#' "$work/good.obj"); then
-  echo "ok: binary big-endian PLY equals text"; passed=$((passed + 1))
-else fail "binary PLY differs from text"; fi
+if run_ok "binary PLY" "$sdg" reconstruct "$work/big.ply" --upto 1 -o "$work/big.obj" &&
+   run_ok "binary PLY" "$sdg" reconstruct "$work/good.xyz" --upto 1 -o "$work/good.obj"; then
+  if cmp -s <(grep -v '^#' "$work/big.obj") <(grep -v '^#' "$work/good.obj"); then
+    echo "ok: binary big-endian PLY equals text"; passed=$((passed + 1))
+  else fail "binary PLY differs from text"; fi
+fi
 
-# A connected sample: --stages-dir writes sdg1.obj with n-1 edges.
-"$sample" sphere 500 --seed 7 -o "$work/sphere.xyz"
-"$sdg" reconstruct "$work/sphere.xyz" --upto 1 --stages-dir "$work/stages" -o "$work/tree.obj" >/dev/null
-edges=$(grep -c '^l ' "$work/stages/sdg1.obj")
-if [ "$edges" -eq 499 ]; then echo "ok: sdg1.obj has n-1 = 499 edges"; passed=$((passed + 1))
-else fail "sdg1.obj has $edges edges, expected 499"; fi
+# A connected sample: --stages-dir writes sdg1.obj with n-1 edges, and the mesh.
+if run_ok "sample" "$sample" sphere 500 --seed 7 -o "$work/sphere.xyz" &&
+   run_ok "stages" "$sdg" reconstruct "$work/sphere.xyz" --stages-dir "$work/stages" -o "$work/mesh.obj"; then
+  edges=$(grep -c '^l ' "$work/stages/sdg1.obj")
+  if [ "$edges" -eq 499 ]; then echo "ok: sdg1.obj has n-1 = 499 edges"; passed=$((passed + 1))
+  else fail "sdg1.obj has $edges edges, expected 499"; fi
+fi
 
-# Permuting the input lines gives the same EMST (compared as coordinate pairs).
+# Permuting the input lines gives the same EMST and the same mesh (compared as
+# coordinate pairs and triples).
 edge_set() {  # obj -> sorted "coordsA | coordsB" lines
   awk '/^v /{v[++n]=$2" "$3" "$4} /^l /{a=v[$2]; b=v[$3]; if (a > b) {t=a; a=b; b=t}; print a" | "b}' "$1" | sort
 }
+face_set() {  # obj -> sorted "coordsA | coordsB | coordsC" lines, corners sorted
+  awk '/^v /{v[++n]=$2" "$3" "$4}
+       /^f /{a=v[$2]; b=v[$3]; c=v[$4]
+             if (a > b) {t=a; a=b; b=t}; if (b > c) {t=b; b=c; c=t}; if (a > b) {t=a; a=b; b=t}
+             print a" | "b" | "c}' "$1" | sort
+}
 shuf --random-source=<(yes) "$work/sphere.xyz" >"$work/shuffled.xyz"
-"$sdg" reconstruct "$work/shuffled.xyz" --upto 1 -o "$work/shuffled.obj" >/dev/null
-if cmp -s <(edge_set "$work/tree.obj") <(edge_set "$work/shuffled.obj"); then
-  echo "ok: permuted input gives the same EMST"; passed=$((passed + 1))
-else fail "permuted input gives a different EMST"; fi
+if [ -s "$work/stages/sdg1.obj" ] &&
+   run_ok "permutation" "$sdg" reconstruct "$work/shuffled.xyz" --stages-dir "$work/shuffled" -o "$work/shuffled.obj"; then
+  if cmp -s <(edge_set "$work/stages/sdg1.obj") <(edge_set "$work/shuffled/sdg1.obj"); then
+    echo "ok: permuted input gives the same EMST"; passed=$((passed + 1))
+  else fail "permuted input gives a different EMST"; fi
+  face_set "$work/mesh.obj" >"$work/faces.txt"
+  face_set "$work/shuffled.obj" >"$work/shuffled_faces.txt"
+  if [ -s "$work/faces.txt" ] && cmp -s "$work/faces.txt" "$work/shuffled_faces.txt"; then
+    echo "ok: permuted input gives the same mesh ($(grep -c '^f ' "$work/mesh.obj") faces)"; passed=$((passed + 1))
+  else fail "permuted input gives a different (or an empty) mesh"; fi
+fi
 
 echo "$passed passed, $failures failed"
 [ $failures -eq 0 ]

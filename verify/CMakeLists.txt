@@ -18,8 +18,8 @@ add_executable(sdg_verify_tests ${SDG_VERIFY_TEST_SOURCES} ${PROJECT_SOURCE_DIR}
 target_compile_options(sdg_verify_tests PRIVATE -Wall -Wextra)
 target_link_libraries(sdg_verify_tests PRIVATE sdg_verify CGAL::CGAL Catch2::Catch2 rapidcheck)
 # A fixed RapidCheck seed, as in proptests/, so a run is reproducible.
-catch_discover_tests(sdg_verify_tests TEST_PREFIX "verify: " EXTRA_ARGS -w NoTests -w NoAssertions
-  PROPERTIES LABELS verify ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100")
+catch_discover_tests(sdg_verify_tests TEST_PREFIX "verify: " EXTRA_ARGS -w NoTests
+  PROPERTIES LABELS verify ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100" TIMEOUT ${SDG_TEST_TIMEOUT})
 
 # Independence: verify/ includes no src/sdg header but the reader library's.
 add_test(NAME "verify: includes only the reader library" COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/include_test.sh
@@ -36,3 +36,5 @@ set_target_properties(sdg_afsr PROPERTIES OUTPUT_NAME sdg-afsr RUNTIME_OUTPUT_DI
 add_test(NAME "verify: sdg verify on testdata" COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:sdg>
          ${CMAKE_CURRENT_SOURCE_DIR}/testdata)
 set_tests_properties("verify: sdg verify on testdata" PROPERTIES LABELS verify)
+
+sdg_default_test_timeouts()
