@@ -17,6 +17,7 @@ file(GLOB SDG_VERIFY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_executable(sdg_verify_tests ${SDG_VERIFY_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp)
 target_compile_options(sdg_verify_tests PRIVATE -Wall -Wextra)
 target_link_libraries(sdg_verify_tests PRIVATE sdg_verify CGAL::CGAL Catch2::Catch2 rapidcheck)
+target_compile_definitions(sdg_verify_tests PRIVATE SDG_VERIFY_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
 # A fixed RapidCheck seed, as in proptests/, so a run is reproducible.
 catch_discover_tests(sdg_verify_tests TEST_PREFIX "verify: " EXTRA_ARGS -w NoTests
   PROPERTIES LABELS verify ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=100")

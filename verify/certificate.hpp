@@ -41,21 +41,42 @@ struct Violation {
   std::vector<nlohmann::json> witnesses;
 };
 
+// The mesh counts (definitions: docs/spec/mesh_counts.md).
 struct ComponentTopology {
   std::size_t faces = 0, edges = 0, vertices = 0;
-  std::size_t boundary_loops = 0;
-  long euler_characteristic = 0;
+  std::size_t boundary_loops = 0;       // of the split mesh
+  std::size_t bow_tie_vertices = 0;     // its vertices that have more than one fan
+  long euler_characteristic = 0;        // V − E + F
+  long split_euler_characteristic = 0;  // V′ − E + F, V′ its fans
   bool manifold = true;       // no edge with > 2 faces, no vertex with > 1 fan
   bool closed = false;        // manifold and no boundary edge
   bool orientable = true;     // faces can be oriented consistently across 2-face edges
   bool oriented = true;       // ... and already are, as given
-  std::optional<long> genus;  // orientable manifold components: (2 − χ − b)/2
+  std::optional<long> genus;  // orientable, no edge with > 2 faces: (2 − χ′ − b)/2
+};
+
+// A boundary loop of the split mesh: its vertex sequence (a cycle, first vertex
+// not repeated), or, for a piece that is no cycle (at a fin), its sorted vertices.
+struct BoundaryLoop {
+  std::size_t component = 0;
+  std::vector<std::size_t> vertices;
+  bool cycle = true;
+};
+
+// A vertex with more than one fan; each fan as its faces (file indices, ascending).
+struct BowTie {
+  std::size_t vertex = 0;
+  std::vector<std::vector<std::size_t>> fans;
 };
 
 struct Topology {
   std::vector<ComponentTopology> components;  // ordered by their smallest face index
   std::size_t boundary_loops = 0;
+  std::size_t bow_tie_vertices = 0;
+  std::size_t unused_points = 0;  // of the input points (with --points), else of the mesh's vertex list
   long euler_characteristic = 0;
+  std::vector<BoundaryLoop> loops;  // in the order of their start (vertex, fan)
+  std::vector<BowTie> bow_ties;     // by vertex
 };
 
 struct Interpolation {

@@ -43,12 +43,19 @@ nlohmann::json to_json(const Certificate& c) {
                           {"edges", t.edges},
                           {"vertices", t.vertices},
                           {"boundary_loops", t.boundary_loops},
+                          {"bow_tie_vertices", t.bow_tie_vertices},
                           {"euler_characteristic", t.euler_characteristic},
+                          {"split_euler_characteristic", t.split_euler_characteristic},
                           {"manifold", t.manifold},
                           {"closed", t.closed},
                           {"orientable", t.orientable},
                           {"oriented", t.oriented},
                           {"genus", t.genus ? json(*t.genus) : json(nullptr)}});
+  json loops = json::array();
+  for (const BoundaryLoop& l : c.topology.loops)
+    loops.push_back({{"component", l.component}, {"vertices", l.vertices}, {"cycle", l.cycle}});
+  json bow_ties = json::array();
+  for (const BowTie& b : c.topology.bow_ties) bow_ties.push_back({{"vertex", b.vertex}, {"fans", b.fans}});
   json interpolation = nullptr;
   if (c.interpolation.checked)
     interpolation = {{"input_points_read", c.interpolation.input_points_read},
@@ -63,8 +70,12 @@ nlohmann::json to_json(const Certificate& c) {
           {"topology",
            {{"components", c.topology.components.size()},
             {"boundary_loops", c.topology.boundary_loops},
+            {"bow_tie_vertices", c.topology.bow_tie_vertices},
+            {"unused_points", c.topology.unused_points},
             {"euler_characteristic", c.topology.euler_characteristic},
-            {"per_component", components}}},
+            {"per_component", components},
+            {"loops", loops},
+            {"bow_ties", bow_ties}}},
           {"interpolation", interpolation},
           {"mesh", {{"vertices", c.mesh_vertices}, {"faces", c.mesh_faces}}},
           {"smallest_dihedral", c.smallest_dihedral ? *c.smallest_dihedral : json(nullptr)},
@@ -99,6 +110,31 @@ std::string summary(const Certificate& c) {
       break;
     }
   }
+  // Abridged lists (the JSON certificate has them complete), numbered as there.
+  constexpr std::size_t kListed = 10, kVertices = 12;
+  if (!c.topology.loops.empty()) s << "boundary loops (split at bow-tie vertices): " << c.topology.loops.size() << '\n';
+  for (std::size_t i = 0; i < c.topology.loops.size() && i < kListed; ++i) {
+    const BoundaryLoop& l = c.topology.loops[i];
+    s << "  loop " << i << " (component " << l.component << ", " << l.vertices.size() << " vertices"
+      << (l.cycle ? "" : ", not a cycle") << "):";
+    for (std::size_t k = 0; k < l.vertices.size() && k < kVertices; ++k) s << ' ' << l.vertices[k];
+    if (l.vertices.size() > kVertices) s << " ...";
+    s << '\n';
+  }
+  if (c.topology.loops.size() > kListed) s << "  ... " << c.topology.loops.size() - kListed << " more loops\n";
+  if (!c.topology.bow_ties.empty()) s << "bow-tie vertices: " << c.topology.bow_ties.size() << '\n';
+  for (std::size_t i = 0; i < c.topology.bow_ties.size() && i < kListed; ++i) {
+    const BowTie& b = c.topology.bow_ties[i];
+    s << "  vertex " << b.vertex << ": " << b.fans.size() << " fans, faces";
+    for (std::size_t k = 0; k < b.fans.size(); ++k) {
+      s << (k ? " |" : "");
+      for (std::size_t j = 0; j < b.fans[k].size() && j < kVertices; ++j) s << ' ' << b.fans[k][j];
+      if (b.fans[k].size() > kVertices) s << " ...";
+    }
+    s << '\n';
+  }
+  if (c.topology.bow_ties.size() > kListed) s << "  ... " << c.topology.bow_ties.size() - kListed << " more bow-tie vertices\n";
+  s << "unused points: " << c.topology.unused_points << '\n';
   if (c.interpolation.checked)
     s << "interpolation: " << c.interpolation.used_points << " of " << c.interpolation.input_points
       << " distinct input points used, " << c.interpolation.extra_vertices << " extra vertices, "

@@ -24,6 +24,8 @@ Certificate certify(const RawMesh& mesh, const std::vector<Point3>* points, cons
     c.interpolation = check_interpolation(m, input, options, c.violations);
   }
   c.topology = compute_topology(m);
+  c.topology.unused_points = points ? c.interpolation.input_points - c.interpolation.used_points
+                                    : count_unused_points(m);
   c.valid = c.violations.empty();
   return c;
 }

@@ -10,12 +10,21 @@
 
 namespace sdg::verify {
 
+// The fans of the vertices (docs/spec/mesh_counts.md): the classes of a
+// vertex's triangles under "share an edge that contains the vertex". Fans are
+// numbered in the order of (vertex, smallest triangle), so the fans of one
+// vertex are consecutive and `number` counts them 0, 1, … per vertex.
+struct VertexFans {
+  std::vector<std::size_t> of_corner;  // per corner slot 3·triangle + k: its fan
+  std::vector<std::size_t> vertex;     // per fan: its vertex
+  std::vector<std::size_t> triangle;   // per fan: its smallest triangle
+  std::vector<std::size_t> number;     // per fan: its number among the fans of its vertex
+  std::vector<std::size_t> of_vertex;  // per fan: how many fans its vertex has
+};
+VertexFans vertex_fans(const TriangleMesh& mesh);
+
 // Rule 9: edges with more than two faces ("edge_multiple_faces") and vertices
 // whose faces form more than one fan ("non_manifold_vertex").
-// (vertex, fan) pairs, sorted, one per fan; a fan is named by one of its corner
-// slots 3·triangle + corner. More than one pair for a vertex: not a manifold vertex.
-std::vector<std::pair<std::size_t, std::size_t>> vertex_fans(const TriangleMesh& mesh);
-
 void check_manifold(const TriangleMesh& mesh, const CheckOptions& options, std::vector<Violation>& out);
 
 // Used vertices at the same position under different indices ("coincident_vertices").
@@ -44,8 +53,13 @@ void check_overlaying_faces(const TriangleMesh& mesh, const std::vector<ExactPoi
 Interpolation check_interpolation(const TriangleMesh& mesh, const std::vector<ExactPoint>& points,
                                   const CheckOptions& options, std::vector<Violation>& out);
 
-// Components (faces joined by edges), boundary loops, Euler characteristic,
-// orientability and genus.
+// The mesh counts of docs/spec/mesh_counts.md: components, boundary loops of
+// the split mesh, bow-tie vertices with their fans, Euler characteristics,
+// orientability and genus after splitting. unused_points is left 0 (see
+// count_unused_points).
 Topology compute_topology(const TriangleMesh& mesh);
+
+// Distinct positions of the mesh's vertex list at which no triangle has a vertex.
+std::size_t count_unused_points(const TriangleMesh& mesh);
 
 }  // namespace sdg::verify

@@ -10,28 +10,49 @@
 
 namespace sdg::verify {
 
-std::vector<std::pair<std::size_t, std::size_t>> vertex_fans(const TriangleMesh& m) {
+VertexFans vertex_fans(const TriangleMesh& m) {
   // Corner slots 3t+k; the slots of one vertex are joined through each edge at it.
   auto corner_of = [&](std::uint32_t t, std::size_t vertex) {
     const auto& v = m.triangles[t].v;
     return 3 * static_cast<std::size_t>(t) + static_cast<std::size_t>(std::find(v.begin(), v.end(), vertex) - v.begin());
   };
-  DisjointSets fans(3 * m.triangles.size());
+  DisjointSets joined(3 * m.triangles.size());
   for (const Edge& e : m.edges) {
     const std::uint32_t t0 = m.edge_triangles[e.first];
     for (std::uint32_t i = 1; i < e.count; ++i) {
       const std::uint32_t t = m.edge_triangles[e.first + i];
-      fans.unite(corner_of(t0, e.a), corner_of(t, e.a));
-      fans.unite(corner_of(t0, e.b), corner_of(t, e.b));
+      joined.unite(corner_of(t0, e.a), corner_of(t, e.a));
+      joined.unite(corner_of(t0, e.b), corner_of(t, e.b));
     }
   }
-  std::vector<std::pair<std::size_t, std::size_t>> vertex_fan;
-  vertex_fan.reserve(3 * m.triangles.size());
-  for (std::size_t t = 0; t < m.triangles.size(); ++t)
-    for (std::size_t k = 0; k < 3; ++k) vertex_fan.push_back({m.triangles[t].v[k], fans.find(3 * t + k)});
-  std::sort(vertex_fan.begin(), vertex_fan.end());
-  vertex_fan.erase(std::unique(vertex_fan.begin(), vertex_fan.end()), vertex_fan.end());
-  return vertex_fan;
+  // (vertex, smallest triangle, root) per class: the smallest triangle is the first slot met in slot order.
+  const std::size_t slots = 3 * m.triangles.size();
+  std::vector<std::size_t> first_slot_of_root(slots, slots);
+  for (std::size_t c = 0; c < slots; ++c) {
+    const std::size_t r = joined.find(c);
+    if (first_slot_of_root[r] == slots) first_slot_of_root[r] = c;
+  }
+  std::vector<std::size_t> firsts;  // the first slot of each fan
+  for (std::size_t r = 0; r < slots; ++r)
+    if (first_slot_of_root[r] != slots) firsts.push_back(first_slot_of_root[r]);
+  auto vertex_of_slot = [&](std::size_t c) { return m.triangles[c / 3].v[c % 3]; };
+  std::sort(firsts.begin(), firsts.end(), [&](std::size_t x, std::size_t y) {
+    return std::make_pair(vertex_of_slot(x), x) < std::make_pair(vertex_of_slot(y), y);
+  });
+  VertexFans fans;
+  std::vector<std::size_t> fan_of_root(slots);
+  for (std::size_t f = 0; f < firsts.size(); ++f) {
+    fan_of_root[joined.find(firsts[f])] = f;
+    fans.vertex.push_back(vertex_of_slot(firsts[f]));
+    fans.triangle.push_back(firsts[f] / 3);
+    fans.number.push_back(f > 0 && fans.vertex[f - 1] == fans.vertex[f] ? fans.number[f - 1] + 1 : 0);
+  }
+  fans.of_vertex.assign(firsts.size(), 0);
+  for (std::size_t f = firsts.size(); f-- > 0;)
+    fans.of_vertex[f] = f + 1 < firsts.size() && fans.vertex[f + 1] == fans.vertex[f] ? fans.of_vertex[f + 1] : fans.number[f] + 1;
+  fans.of_corner.resize(slots);
+  for (std::size_t c = 0; c < slots; ++c) fans.of_corner[c] = fan_of_root[joined.find(c)];
+  return fans;
 }
 
 void check_manifold(const TriangleMesh& m, const CheckOptions& options, std::vector<Violation>& out) {
@@ -42,13 +63,10 @@ void check_manifold(const TriangleMesh& m, const CheckOptions& options, std::vec
     for (std::uint32_t i = 0; i < e.count; ++i) faces.push_back(m.triangles[m.edge_triangles[e.first + i]].face);
     add_witness(edges, {{"edge", {e.a, e.b}}, {"faces", faces}}, options);
   }
-  const std::vector<std::pair<std::size_t, std::size_t>> vertex_fan = vertex_fans(m);
-  for (std::size_t i = 0; i < vertex_fan.size();) {
-    std::size_t j = i;
-    while (j < vertex_fan.size() && vertex_fan[j].first == vertex_fan[i].first) ++j;
-    if (j - i > 1) add_witness(vertices, {{"vertex", vertex_fan[i].first}, {"fans", j - i}}, options);
-    i = j;
-  }
+  const VertexFans fans = vertex_fans(m);
+  for (std::size_t f = 0; f < fans.vertex.size(); ++f)
+    if (fans.number[f] == 0 && fans.of_vertex[f] > 1)
+      add_witness(vertices, {{"vertex", fans.vertex[f]}, {"fans", fans.of_vertex[f]}}, options);
   if (edges.count) out.push_back(std::move(edges));
   if (vertices.count) out.push_back(std::move(vertices));
 }
