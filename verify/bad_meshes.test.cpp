@@ -104,12 +104,13 @@ TEST_CASE("two coplanar faces folded onto each other overlap (Rule 10) at a 0 de
 }
 
 TEST_CASE("a thin triangle: an angle below 10 degrees") {
-  // angle at vertex 0: atan(0.17 / 1) = 9.65°; the other face's angles are ≥ 10°.
-  const auto c = check(off("OFF\n3 1 0\n0 0 0\n1 0 0\n1 0.17 0\n3 0 1 2\n"));
+  // angle at vertex 0: atan(0.17 / 1) = 9.65°; the other face's angles are ≥ 10°. Vertex 3
+  // (unreferenced) sees the short edge 1-2 at 19.3°, so the thin face is not forced.
+  const auto c = check(off("OFF\n4 1 0\n0 0 0\n1 0 0\n1 0.17 0\n1.5 0.085 0\n3 0 1 2\n"));
   require_only(c, "thin_triangle", {c.violations.at(0).witnesses.at(0)});
   CHECK(c.violations[0].witnesses[0]["face"] == 0);
   CHECK(c.violations[0].witnesses[0]["vertex"] == 0);
-  CHECK(check(off("OFF\n3 1 0\n0 0 0\n1 0 0\n1 0.18 0\n3 0 1 2\n")).valid);  // 10.2°
+  CHECK(check(off("OFF\n4 1 0\n0 0 0\n1 0 0\n1 0.18 0\n1.5 0.09 0\n3 0 1 2\n")).valid);  // 10.2°
 }
 
 TEST_CASE("structure: repeated index, collinear corners, duplicate face, polygon") {
@@ -166,7 +167,7 @@ TEST_CASE("interpolation: a missing input point and an extra vertex") {
 TEST_CASE("Rule 11: a face that overlays an input point close above it") {
   const auto mesh = off("OFF\n3 1 0\n0 0 0\n4 0 0\n0 4 0\n3 0 1 2\n");
   std::vector<sdg::Point3> points = mesh.vertices;
-  points.push_back({1, 1, sdg::verify::Rational(1, 2)});  // 1/2 above, 1 from the two legs: atan(1/2) = 26.6° < 45°
+  points.push_back({1, 1, ratio(1, 2)});  // 1/2 above, 1 from the two legs: atan(1/2) = 26.6° < 45°
   auto c = check(mesh, &points);
   INFO(to_json(c).dump(2));
   REQUIRE(find_violation(c, "overlaying_face"));

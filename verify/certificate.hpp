@@ -27,6 +27,7 @@ void set_bound(Bounds& bounds, const std::string& assignment);
 struct CheckOptions {
   Bounds bounds;
   bool brute_force = false;        // O(F²) Rule 10 and O(F·P) Rule 11, for tests
+  bool allow_forced_thin = false;  // thin triangles forced by a close pair do not invalidate
   std::size_t max_witnesses = 20;  // witnesses kept per check (count is always complete)
 };
 
@@ -91,6 +92,8 @@ struct Interpolation {
 struct Certificate {
   bool valid = true;
   std::vector<Violation> violations;  // only checks that failed, in a fixed order
+  std::vector<Violation> allowed;     // findings that do not invalidate (thin_triangle_forced with allow_forced_thin)
+  bool allow_forced_thin = false;
   Topology topology;
   Interpolation interpolation;
   std::size_t mesh_vertices = 0, mesh_faces = 0;

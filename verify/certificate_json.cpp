@@ -34,9 +34,11 @@ const Violation* find_violation(const Certificate& c, const std::string& check) 
 
 nlohmann::json to_json(const Certificate& c) {
   using nlohmann::json;
-  json violations = json::array();
-  for (const Violation& v : c.violations)
-    violations.push_back({{"check", v.check}, {"count", v.count}, {"witnesses", v.witnesses}});
+  auto list = [](const std::vector<Violation>& found) {
+    json out = json::array();
+    for (const Violation& v : found) out.push_back({{"check", v.check}, {"count", v.count}, {"witnesses", v.witnesses}});
+    return out;
+  };
   json components = json::array();
   for (const ComponentTopology& t : c.topology.components)
     components.push_back({{"faces", t.faces},
@@ -66,7 +68,9 @@ nlohmann::json to_json(const Certificate& c) {
   auto optional_text = [](const std::string& s) { return s.empty() ? json(nullptr) : json(s); };
   return {{"certificate_version", 1},
           {"valid", c.valid},
-          {"violations", violations},
+          {"violations", list(c.violations)},
+          {"allowed", list(c.allowed)},
+          {"allow_forced_thin", c.allow_forced_thin},
           {"topology",
            {{"components", c.topology.components.size()},
             {"boundary_loops", c.topology.boundary_loops},
@@ -93,6 +97,11 @@ std::string summary(const Certificate& c) {
   s << (c.valid ? "VALID" : "INVALID") << ": " << c.mesh_faces << " faces, " << c.mesh_vertices << " vertices\n";
   for (const Violation& v : c.violations) {
     s << "  " << v.check << ": " << v.count;
+    if (!v.witnesses.empty()) s << "  e.g. " << v.witnesses.front().dump();
+    s << '\n';
+  }
+  for (const Violation& v : c.allowed) {
+    s << "allowed (--allow-forced-thin) " << v.check << ": " << v.count;
     if (!v.witnesses.empty()) s << "  e.g. " << v.witnesses.front().dump();
     s << '\n';
   }

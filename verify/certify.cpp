@@ -10,6 +10,7 @@ Certificate certify(const RawMesh& mesh, const std::vector<Point3>* points, cons
   Certificate c;
   c.bounds = options.bounds;
   c.brute_force = options.brute_force;
+  c.allow_forced_thin = options.allow_forced_thin;
   c.mesh_vertices = mesh.vertices.size();
   c.mesh_faces = mesh.faces.size();
   const TriangleMesh m = build_triangle_mesh(mesh, options, c.violations);
@@ -17,9 +18,11 @@ Certificate certify(const RawMesh& mesh, const std::vector<Point3>* points, cons
   check_manifold(m, options, c.violations);
   check_intersections(m, options, c.violations);
   c.smallest_dihedral = check_dihedral_angles(m, options, c.violations);
-  check_thin_triangles(m, options, c.violations);
+  std::vector<ExactPoint> input;
+  if (points) input = to_exact_points(*points);
+  // The point set: the input points, or else the mesh's own vertices.
+  check_thin_triangles(m, points ? input : m.vertices, options, c.violations, c.allowed);
   if (points) {
-    const std::vector<ExactPoint> input = to_exact_points(*points);
     check_overlaying_faces(m, input, options, c.violations);
     c.interpolation = check_interpolation(m, input, options, c.violations);
   }

@@ -39,8 +39,12 @@ void check_intersections(const TriangleMesh& mesh, const CheckOptions& options, 
 std::optional<nlohmann::json> check_dihedral_angles(const TriangleMesh& mesh, const CheckOptions& options,
                                                     std::vector<Violation>& out);
 
-// Rule 2's angle: triangle angles below thin_triangle_anglemin ("thin_triangle").
-void check_thin_triangles(const TriangleMesh& mesh, const CheckOptions& options, std::vector<Violation>& out);
+// Rule 2's angle: faces with an angle below thin_triangle_anglemin. A face whose
+// every such corner lies opposite a close pair of `point_set` (close_pairs.hpp)
+// is "thin_triangle_forced" (appended to `allowed` when
+// options.allow_forced_thin, else to `out`); the others are "thin_triangle".
+void check_thin_triangles(const TriangleMesh& mesh, const std::vector<ExactPoint>& point_set,
+                          const CheckOptions& options, std::vector<Violation>& out, std::vector<Violation>& allowed);
 
 // Rule 11 (with --points): a face over an input point that is not one of its
 // corners ("overlaying_face"); reading in docs/spec/certificate.md.

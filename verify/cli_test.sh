@@ -21,6 +21,9 @@ for mesh in "$dir"/*.off "$dir"/*.obj; do
     [ "$reported" = "$(cat "$name.expected")" ] || fail "$mesh: reported '$reported', expected '$(cat "$name.expected")'"
   fi
 done
+"$sdg" verify "$dir/forced_thin.off" --allow-forced-thin | grep -qx 'allowed (--allow-forced-thin) thin_triangle_forced: 2.*' ||
+  fail "forced_thin.off with --allow-forced-thin: expected exit 0 and the allowed line"
+"$sdg" verify "$dir/thin_triangle.off" --allow-forced-thin >/dev/null; [ $? -eq 1 ] || fail "thin_triangle.off: unforced, expected exit 1 with --allow-forced-thin"
 "$sdg" verify "$dir/does-not-exist.off" 2>/dev/null; [ $? -eq 2 ] || fail "missing file: expected exit 2"
 "$sdg" verify "$dir/torus.off" --bounds nonsense=1 2>/dev/null; [ $? -eq 2 ] || fail "bad bound: expected exit 2"
 "$sdg" verify "$dir/torus.off" --json /nonexistent-dir/cert.json 2>/dev/null; [ $? -eq 2 ] || fail "unwritable --json: expected exit 2"

@@ -14,6 +14,14 @@ namespace sdg::verify {
 
 using Rational = mpq_class;
 
+// n/d in canonical form (gmpxx's two-argument constructor does not
+// canonicalize, and GMP's equality and arithmetic assume canonical operands).
+inline Rational ratio(long n, long d) {
+  Rational q(n, d);
+  q.canonicalize();
+  return q;
+}
+
 struct ExactVector {
   Rational x, y, z;
 };

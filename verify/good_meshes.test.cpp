@@ -73,7 +73,7 @@ TEST_CASE("a triangulated sphere and an octahedron are valid, genus 0") {
 
 TEST_CASE("a bumpy grid is a valid disk with one boundary loop") {
   const auto c = valid_certificate(t::grid(5, [](std::size_t i, std::size_t j) {
-    return sdg::verify::Rational(static_cast<long>((i * 7 + j * 3) % 5), 20);
+    return ratio(static_cast<long>((i * 7 + j * 3) % 5), 20);
   }));
   const auto& m = c.topology.components[0];
   CHECK(m.boundary_loops == 1);
@@ -121,7 +121,7 @@ TEST_CASE("certify_files reads the files, hashes them, and refuses unreadable in
 TEST_CASE("bounds are parsed exactly and refused when unknown or out of range") {
   Bounds b;
   set_bound(b, "thin_triangle_anglemin=12.5");
-  CHECK(b.thin_triangle_anglemin == sdg::verify::Rational(25, 2));
+  CHECK(b.thin_triangle_anglemin == ratio(25, 2));
   CHECK_THROWS_AS(set_bound(b, "nonsense=1"), std::invalid_argument);
   CHECK_THROWS_AS(set_bound(b, "facepair_anglemin=200"), std::invalid_argument);
   CHECK_THROWS_AS(set_bound(b, "facepair_anglemin"), std::invalid_argument);

@@ -33,9 +33,9 @@ Sample random_valid_mesh() {
     s = {t::torus(*rc::gen::inRange<std::size_t>(12, 25), *rc::gen::inRange<std::size_t>(6, 13)), 1};
   } else {
     const auto heights = *rc::gen::container<std::vector<int>>(64, rc::gen::inRange(-3, 4));
-    s = {t::grid(7, [&](std::size_t i, std::size_t j) { return Rational(heights[(i * 8 + j) % 64], 20); }), 0};
+    s = {t::grid(7, [&](std::size_t i, std::size_t j) { return ratio(heights[(i * 8 + j) % 64], 20); }), 0};
   }
-  const Rational dx(*rc::gen::inRange(-1000, 1000), 7), dy(*rc::gen::inRange(-1000, 1000), 3);
+  const Rational dx = ratio(*rc::gen::inRange(-1000, 1000), 7), dy = ratio(*rc::gen::inRange(-1000, 1000), 3);
   for (auto& p : s.mesh.vertices) p.x += dx, p.y += dy;
   return s;
 }
@@ -76,7 +76,7 @@ TEST_CASE("moving a vertex through a neighbouring face is caught") {
     const ExactPoint centroid{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
     // From v's side of the plane of g to the other side, by t·|n| (t = 0: into the plane).
     const int side = sgn(dot(n, exact(v) - centroid)) >= 0 ? 1 : -1;
-    const Rational step(*rc::gen::inRange(0, 101), 1000);
+    const Rational step = ratio(*rc::gen::inRange(0, 101), 1000);
     const ExactVector offset = (-side * step) * n;
     m.vertices[v] = {centroid.x + offset.x, centroid.y + offset.y, centroid.z + offset.z};
     const Certificate cert = certify(m, &m.vertices, {});

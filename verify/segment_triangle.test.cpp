@@ -35,7 +35,7 @@ int rational_orient3(const ExactPoint& p, const ExactPoint& q, const ExactPoint&
 TEST_CASE("orient3 and orient2 agree with the rational determinant on coplanar-heavy decimals") {
   rc::prop("signs agree", [] {
     // Tenths: coplanar and collinear quadruples are frequent and no double is exact.
-    auto coordinate = [] { return Rational(*rc::gen::inRange(-3, 4), 10); };
+    auto coordinate = [] { return ratio(*rc::gen::inRange(-3, 4), 10); };
     std::vector<ExactPoint> p;
     for (int i = 0; i < 4; ++i) p.push_back({coordinate(), coordinate(), *rc::gen::arbitrary<bool>() ? 0 : coordinate()});
     const int exact3 = rational_orient3(p[0], p[1], p[2], p[3]);

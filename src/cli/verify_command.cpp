@@ -1,5 +1,5 @@
 // `sdg verify MESH [--points IN] [--json OUT] [--bounds k=v]... [--brute]
-//  [--max-witnesses N]`: certify a triangle mesh (issue 6, verify/).
+//  [--allow-forced-thin] [--max-witnesses N]`: certify a triangle mesh (issue 6, verify/).
 // Exit status: 0 valid, 1 invalid, 2 unreadable input, unwritable --json or bad usage.
 #include "cli/commands.hpp"
 
@@ -16,7 +16,7 @@ namespace {
 struct VerifyOptions {
   std::string mesh, points, json;
   std::vector<std::string> bounds;
-  bool brute = false;
+  bool brute = false, allow_forced_thin = false;
   std::size_t max_witnesses = 20;
 };
 
@@ -24,6 +24,7 @@ int run_verify(const VerifyOptions& o) {
   verify::CheckOptions options;
   for (const std::string& b : o.bounds) verify::set_bound(options.bounds, b);
   options.brute_force = o.brute;
+  options.allow_forced_thin = o.allow_forced_thin;
   options.max_witnesses = o.max_witnesses;
   const std::optional<std::string> points = o.points.empty() ? std::nullopt : std::optional<std::string>(o.points);
   const verify::Certificate certificate = verify::certify_files(o.mesh, points, options);
@@ -54,6 +55,8 @@ Runner add_verify_command(CLI::App& app) {
                   "name=value in degrees: facepair_anglemin (60), thin_triangle_anglemin (10), "
                   "overlay_anglemin (45)");
   sub->add_flag("--brute", o->brute, "All-pairs search for Rules 10 and 11 (slow; for tests)");
+  sub->add_flag("--allow-forced-thin", o->allow_forced_thin,
+                "Certify despite thin triangles that a close pair of points forces (thin_triangle_forced)");
   sub->add_option("--max-witnesses", o->max_witnesses, "Witnesses kept per check (default 20)");
   return [o] { return run_verify(*o); };
 }
