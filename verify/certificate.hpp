@@ -1,4 +1,4 @@
-// The certificate the checker issues for a triangle mesh (issue 6), and the
+// The certificate the checker issues for a triangle mesh, and the
 // options that choose what is checked. Schema: docs/spec/certificate.md.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Structure check (issue 6, item 2): non-triangles, out-of-range and repeated
+// Structure check: non-triangles, out-of-range and repeated
 // indices, collinear corners, duplicate faces; then the edge index.
 #include "triangle_mesh.hpp"
 

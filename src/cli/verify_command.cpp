@@ -1,5 +1,5 @@
 // `sdg verify MESH [--points IN] [--json OUT] [--bounds k=v]... [--brute]
-//  [--allow-forced-thin] [--max-witnesses N]`: certify a triangle mesh (issue 6, verify/).
+//  [--allow-forced-thin] [--max-witnesses N]`: certify a triangle mesh (verify/, docs/spec/certificate.md).
 // Exit status: 0 valid, 1 invalid, 2 unreadable input, unwritable --json or bad usage.
 #include "cli/commands.hpp"
 
