@@ -8,7 +8,7 @@
 // gives a mesh on most of its points; a set with no surface (collinear, a
 // solid lattice) gives no face. Below the floor, and on uniform random
 // samples, holes (input points in no face) and vertices whose faces form two
-// fans are tolerated, with the reason in kFloors. Planar rectangular grids
+// fans are tolerated, with the reason in floor_of(). Planar rectangular grids
 // (every length and angle tied many times), exactly rotated and moved,
 // certify completely, and so do the evenly spaced samples of
 // fixtures/certified/ that are not on its allowlist.
