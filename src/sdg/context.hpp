@@ -18,6 +18,10 @@ struct Context {
   // Worker threads for the parallel candidate evaluations (sdg/parallel.hpp);
   // the output is the same for every value.
   unsigned threads = 1;
+  // Whether run_pipeline may compute on the points scaled by a power of two
+  // (io/point_extent.hpp) when their coordinates are huge or tiny; the
+  // results are the same either way (canonical indices), only faster.
+  bool rescale = true;
 };
 
 }  // namespace sdg

@@ -1,5 +1,6 @@
 #include "sdg/pipeline.hpp"
 
+#include "sdg/io/point_extent.hpp"
 #include "sdg/steps/step1_emst.hpp"
 #include "sdg/steps/step2_leaf_extension.hpp"
 #include "sdg/steps/step3_features.hpp"
@@ -13,8 +14,15 @@
 
 namespace sdg {
 
-PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, const Progress& progress,
+PipelineResult run_pipeline(const Context& given, int upto, Trace& trace, const Progress& progress,
                             KeepStages keep) {
+  // Huge or tiny coordinates are computed on scaled by a power of two: the same
+  // decisions (every rule is invariant under scaling), with the double filters
+  // in range. A user rule may read absolute lengths, so then nothing is scaled.
+  const long k = given.rescale && given.rules.user_rules().empty() ? rescaling_exponent(given.points.points) : 0;
+  const PointSet scaled = k != 0 ? scaled_by_power_of_two(given.points, k) : PointSet{};
+  const Context context{k != 0 ? scaled : given.points, given.params, given.brute, given.rules, given.threads,
+                        given.rescale};
   if (upto < 1 || upto > kFinalStage)
     throw std::invalid_argument("--upto must lie in 1.." + std::to_string(kFinalStage));
   context.rules.check();
@@ -26,14 +34,14 @@ PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, cons
   trace.record(std::move(rule_set));
   PipelineResult result;
   auto timed = [&](int step, auto compute) {
-    if (progress) progress(step, 0);
+    if (progress) progress(step, 0, nullptr);
     const auto start = std::chrono::steady_clock::now();
     Sdg stage = compute();
     if (keep == KeepStages::kLast) result.stages.clear();
     result.stages.push_back(std::move(stage));
-    if (progress) progress(step, 1);
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
     result.timings.push_back({step, elapsed.count(), result.stages.back().edge_count()});
+    if (progress) progress(step, 1, &result.timings.back());
   };
   timed(1, [&] { return step1_emst(context, trace); });
   if (upto >= 2) timed(2, [&] { return step2_leaf_extension(context, result.stages.back(), trace); });
@@ -48,7 +56,7 @@ PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, cons
   if (upto >= 7)
     timed(7, [&] {
       Step7Result filled = step7_fill_triangles(context, result.stages.back(), trace, [&](double fraction) {
-        if (progress) progress(7, fraction);
+        if (progress) progress(7, fraction, nullptr);
       });
       result.faces = std::move(filled.faces);
       result.step7_pairs_considered = filled.pairs_considered;

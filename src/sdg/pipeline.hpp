@@ -40,9 +40,10 @@ struct PipelineResult {
   std::map<std::string, std::size_t> step7_verdicts;  // Step 7: edge pairs per verdict
 };
 
-// Called with (step, fraction done in [0, 1]) at the start and end of each step,
-// and by Step 7 as it goes.
-using Progress = std::function<void(int step, double fraction)>;
+// Called with (step, fraction done in [0, 1]) at the start of each step (0, no
+// timing), by Step 7 as it goes, and at the end of each step (1, with the
+// step's timing, already recorded in PipelineResult::timings).
+using Progress = std::function<void(int step, double fraction, const StageTiming* finished)>;
 
 // Computes SDG(1) .. SDG(upto) with the rule set of the context; throws
 // std::invalid_argument unless 1 <= upto <= 7 and the rule set passes RuleSet::check().

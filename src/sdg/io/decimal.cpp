@@ -17,6 +17,18 @@ mpz_class power_of_ten(unsigned long e) {
   return p;
 }
 
+// digits · 10^-places as "d.ddde±N" when |N| >= kScientificExponent, else "".
+std::string scientific(const std::string& digits, unsigned long places) {
+  if (digits == "0") return "";
+  std::size_t significant = digits.size();
+  while (significant > 1 && digits[significant - 1] == '0') --significant;
+  const long exponent = long(digits.size()) - 1 - long(places);
+  if (exponent > -kScientificExponent && exponent < kScientificExponent) return "";
+  std::string out = digits.substr(0, 1);
+  if (significant > 1) out += "." + digits.substr(1, significant - 1);
+  return out + "e" + std::to_string(exponent);
+}
+
 }  // namespace
 
 std::optional<Rational> parse_decimal(std::string_view s) {
@@ -65,6 +77,23 @@ std::optional<Rational> parse_decimal(std::string_view s) {
   return value;
 }
 
+std::string decimal_error(std::string_view text) {
+  std::string lower;
+  for (char c : text) lower += char(std::tolower(static_cast<unsigned char>(c)));
+  if (!lower.empty() && (lower[0] == '+' || lower[0] == '-')) lower.erase(0, 1);
+  if (lower == "nan" || lower == "inf" || lower == "infinity") return "NaN or infinity is not a coordinate";
+  if (text.find(',') != std::string_view::npos)
+    return "values separated by commas (expected columns separated by spaces, and '.' as the decimal point)";
+  const auto e_pos = text.find_first_of("eE");
+  if (e_pos != std::string_view::npos && parse_decimal(text.substr(0, e_pos))) {
+    std::string_view e = text.substr(e_pos + 1);
+    if (!e.empty() && (e[0] == '+' || e[0] == '-')) e.remove_prefix(1);
+    if (!e.empty() && all_digits(e))
+      return "exponent beyond the limit of " + std::to_string(kMaxDecimalExponent) + " (in absolute value)";
+  }
+  return "not a decimal number";
+}
+
 std::string to_decimal(const Rational& value) {
   mpz_class den = value.get_den();
   unsigned long twos = mpz_remove(den.get_mpz_t(), den.get_mpz_t(), mpz_class(2).get_mpz_t());
@@ -73,6 +102,7 @@ std::string to_decimal(const Rational& value) {
   const unsigned long places = std::max(twos, fives);
   const mpz_class scaled = value.get_num() * power_of_ten(places) / value.get_den();  // exact
   std::string digits = mpz_class(abs(scaled)).get_str();
+  if (const std::string e = scientific(digits, places); !e.empty()) return (sgn(scaled) < 0 ? "-" : "") + e;
   if (places > 0) {
     if (digits.size() <= places) digits.insert(0, places - digits.size() + 1, '0');
     digits.insert(digits.size() - places, ".");

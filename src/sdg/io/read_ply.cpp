@@ -171,7 +171,7 @@ class BodyReader {
     const std::string_view tok = lines_->tokens()[next_token_++];
     const auto value = parse_decimal(tok);
     const std::size_t line = line_base_ + lines_->line_number();
-    if (!value) throw input_error_at_line(name_, line, "not a finite decimal number: '" + std::string(tok) + "'");
+    if (!value) throw input_error_at_line(name_, line, decimal_error(tok) + ": " + printable_token(tok));
     if (is_integral(type) && value->get_den() != 1)
       throw input_error_at_line(name_, line, "expected an integer: '" + std::string(tok) + "'");
     return *value;
@@ -234,6 +234,9 @@ RawMesh read_ply(const std::string& name, const std::string& bytes) {
     }
     if (is_vertex) {
       if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) throw InputError(name + ": PLY vertex element lacks x, y or z");
+      for (std::size_t k = 0; k < e.properties.size(); ++k)
+        if (int(k) != xyz[0] && int(k) != xyz[1] && int(k) != xyz[2])
+          mesh.ignored += (mesh.ignored.empty() ? "vertex properties " : ", ") + e.properties[k].name;
       have_vertices = true;
       mesh.vertices.resize(e.count);
     }

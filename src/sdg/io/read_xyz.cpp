@@ -1,5 +1,6 @@
 // .xyz: one point per line, "x y z" followed by optional extra numeric columns
-// (normals, colours) that are ignored. '#' comments and blank lines are
+// (normals, colours) that are ignored and named in RawMesh::ignored; CGAL's
+// .pwn (x y z nx ny nz) is read the same way. '#' comments and blank lines are
 // allowed. Every data line must have the same number of columns (>= 3).
 // A first line holding a single integer is read as the point count (as in
 // CGAL's data sets) and checked against the number of points.
@@ -29,12 +30,15 @@ RawMesh read_xyz(const std::string& name, const std::string& bytes) {
     if (t.size() != columns)
       throw lines.error("expected " + std::to_string(columns) + " columns as on the first point line, found " +
                         std::to_string(t.size()));
+    Rational x = lines.number(0), y = lines.number(1), z = lines.number(2);
     for (std::size_t k = 3; k < t.size(); ++k) lines.number(k);  // extra columns must still be numbers
-    mesh.vertices.push_back({lines.number(0), lines.number(1), lines.number(2)});
+    mesh.vertices.push_back({std::move(x), std::move(y), std::move(z)});
   }
   if (declared_count && *declared_count != mesh.vertices.size())
     throw InputError(name + ": the first line declares " + std::to_string(*declared_count) + " points, the file has " +
                      std::to_string(mesh.vertices.size()));
+  if (columns > 3)
+    mesh.ignored = columns == 4 ? "column 4" : "columns 4.." + std::to_string(columns) + (columns == 6 ? " (normals)" : "");
   return mesh;
 }
 

@@ -29,19 +29,47 @@ bool TextLines::next() {
   return false;
 }
 
+std::string printable_token(std::string_view token) {
+  constexpr std::size_t kShown = 40;
+  std::string out;
+  for (std::size_t i = 0; i < token.size() && i < kShown; ++i) {
+    const auto c = static_cast<unsigned char>(token[i]);
+    if (std::isprint(c)) {
+      out += char(c);
+    } else {
+      static const char* const hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  if (token.size() > kShown) out += "...";
+  return "'" + out + "'";
+}
+
+namespace {
+
+// Why a token is no count: a hint for the common mistakes.
+std::string not_a_count(std::string_view t) {
+  if (t.find(',') != std::string_view::npos)
+    return "values separated by commas: " + printable_token(t) + " (expected columns separated by spaces)";
+  return "not a valid count or index: " + printable_token(t);
+}
+
+}  // namespace
+
 Rational TextLines::number(std::size_t k) const {
   const auto value = parse_decimal(tokens_.at(k));
-  if (!value) throw error("not a finite decimal number: '" + std::string(tokens_.at(k)) + "'");
+  if (!value) throw error(decimal_error(tokens_.at(k)) + ": " + printable_token(tokens_.at(k)));
   return *value;
 }
 
 std::size_t TextLines::count(std::size_t k) const {
   const std::string_view t = tokens_.at(k);
-  if (t.empty() || t.size() > 18) throw error("not a valid count or index: '" + std::string(t) + "'");
+  if (t.empty() || t.size() > 18) throw error(not_a_count(t));
   std::size_t n = 0;
   for (char c : t) {
-    if (!std::isdigit(static_cast<unsigned char>(c)))
-      throw error("not a valid count or index: '" + std::string(t) + "'");
+    if (!std::isdigit(static_cast<unsigned char>(c))) throw error(not_a_count(t));
     n = n * 10 + static_cast<std::size_t>(c - '0');
   }
   return n;

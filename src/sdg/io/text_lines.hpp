@@ -11,6 +11,10 @@
 
 namespace sdg {
 
+// A token as shown in an error: quoted, at most 40 characters, bytes that
+// are not printable ASCII written as \xNN.
+std::string printable_token(std::string_view token);
+
 class TextLines {
  public:
   TextLines(std::string name, const std::string& bytes) : name_(std::move(name)), bytes_(bytes) {}

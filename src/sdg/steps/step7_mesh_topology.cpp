@@ -46,18 +46,41 @@ MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& fa
     }
   for (bool u : used) t.vertices_without_face += u ? 0 : 1;
 
-  DisjointSets boundary(vertex_count);
-  std::vector<bool> on_boundary(vertex_count, false);
+  // Corner 3·id + k is face id at its vertex faces[id][k]; corners at one vertex
+  // are joined when their faces share an edge through it: the classes are the fans.
+  auto corner = [&](std::size_t id, std::size_t v) {
+    for (std::size_t k = 0; k < 3; ++k)
+      if (faces[id][k] == v) return 3 * id + k;
+    return 3 * id;  // unreachable: v is a corner of face id
+  };
+  DisjointSets fans(3 * faces.size());
   for (const auto& [e, ids] : at_edge) {
-    if (ids.size() == 1) {
-      ++t.boundary_edges;
-      on_boundary[e.first] = on_boundary[e.second] = true;
-      boundary.unite(e.first, e.second);
+    for (std::size_t i = 1; i < ids.size(); ++i) {
+      fans.unite(corner(ids[0], e.first), corner(ids[i], e.first));
+      fans.unite(corner(ids[0], e.second), corner(ids[i], e.second));
     }
     if (ids.size() > 2) ++t.non_manifold_edges;
   }
-  for (std::size_t v = 0; v < vertex_count; ++v)
-    if (on_boundary[v] && boundary.find(v) == v) ++t.boundary_loops;
+  std::vector<std::size_t> fan_of_vertex(vertex_count, 3 * faces.size());  // the first fan seen, or none
+  std::vector<bool> bowtie(vertex_count, false);
+  for (std::size_t c = 0; c < 3 * faces.size(); ++c) {
+    const std::size_t v = faces[c / 3][c % 3], fan = fans.find(c);
+    if (fan_of_vertex[v] == 3 * faces.size()) fan_of_vertex[v] = fan;
+    else if (fan_of_vertex[v] != fan) bowtie[v] = true;
+  }
+  for (bool b : bowtie) t.bowtie_vertices += b ? 1 : 0;
+  // Boundary loops: the boundary edges join the fans at their ends.
+  DisjointSets loops(3 * faces.size());
+  std::vector<bool> on_boundary(3 * faces.size(), false);
+  for (const auto& [e, ids] : at_edge) {
+    if (ids.size() != 1) continue;
+    ++t.boundary_edges;
+    const std::size_t a = fans.find(corner(ids[0], e.first)), b = fans.find(corner(ids[0], e.second));
+    on_boundary[a] = on_boundary[b] = true;
+    loops.unite(a, b);
+  }
+  for (std::size_t c = 0; c < 3 * faces.size(); ++c)
+    if (on_boundary[c] && loops.find(c) == c) ++t.boundary_loops;
 
   std::vector<bool> seen(faces.size(), false);
   t.component_of_face.assign(faces.size(), 0);

@@ -10,6 +10,13 @@
 // (impossible under Rule 9) do not propagate orientation. With the points
 // given, every closed orientable component is turned outward: its signed
 // volume Σ det(a, b, c) / 6 (exact) is made positive.
+//
+// Defects (the counts `sdg verify` gives, defined in docs/spec/certificate.md;
+// counted here independently of the checker): a vertex's fans are its faces
+// joined through the edges at it; a bow-tie vertex has more than one fan.
+// Boundary loops are counted after splitting every vertex into its fans: the
+// connected pieces of the boundary edges (one face), where two boundary edges
+// meet only at the same fan of a vertex.
 #pragma once
 
 #include "sdg/exact/rational.hpp"
@@ -27,7 +34,8 @@ struct MeshTopology {
   std::size_t non_orientable_components = 0;
   std::vector<std::size_t> non_orientable;  // their component ids
   std::size_t boundary_edges = 0;         // edges with one face
-  std::size_t boundary_loops = 0;         // connected components of the boundary edges
+  std::size_t boundary_loops = 0;         // pieces of the boundary edges, bow-tie vertices split into fans
+  std::size_t bowtie_vertices = 0;        // vertices with more than one fan
   std::size_t non_manifold_edges = 0;     // edges with more than two faces
   std::size_t vertices_without_face = 0;  // among the vertex_count points
 };
