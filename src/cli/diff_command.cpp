@@ -100,6 +100,7 @@ int run_diff(const DiffOptions& o) {
 
 Runner add_diff_command(CLI::App& app) {
   auto* sub = app.add_subcommand("diff", "Compare two reconstructions of the same points face by face");
+  sub->footer("Exit status: 0 the same faces, 1 different faces, 2 unreadable input or bad usage, 3 internal error.\nExample: sdg diff mesh.ply other.off --points points.xyz --trace trace.jsonl");
   auto o = std::make_shared<DiffOptions>();
   sub->add_option("a", o->a, "First mesh (.off, .ply, .obj)")->required();
   sub->add_option("b", o->b, "Second mesh")->required();

@@ -68,6 +68,7 @@ int run_explain(const ExplainOptions& o, const CLI::App& sub) {
 
 Runner add_explain_command(CLI::App& app) {
   auto* sub = app.add_subcommand("explain", "Tell the story of an edge, a face or a point through the stages");
+  sub->footer("Exit status: 0 success, 2 unreadable input or bad usage, 3 internal error.\nExample: sdg explain trace.jsonl --edge 233 750");
   auto o = std::make_shared<ExplainOptions>();
   sub->add_option("source", o->source, "A trace (.jsonl from reconstruct --trace) or a point file")->required();
   auto* edge = sub->add_option("--edge", o->edge, "The edge I J (input indices)")->expected(2);

@@ -86,7 +86,7 @@ nlohmann::json enabled_rules(const RuleSet& rules) {
 
 }  // namespace
 
-bool write_bundle(const BundleSource& source, const std::string& dir) {
+bool write_bundle(const BundleSource& source, const std::string& dir, unsigned threads) {
   Params params;
   for (const std::string& a : source.param_overrides) set_param_assignment(params, a);
   const std::string input_bytes = read_file_bytes(source.points_path);
@@ -96,7 +96,7 @@ bool write_bundle(const BundleSource& source, const std::string& dir) {
 
   Trace trace(true);
   const RuleSet rules = rule_set(source.disabled_rules);
-  const PipelineResult result = run_pipeline({points, params, false, rules}, kFinalStage, trace);
+  const PipelineResult result = run_pipeline({points, params, false, rules, threads}, kFinalStage, trace);
   const MeshTopology topology = mesh_topology(points.points, result.faces);
 
   std::filesystem::create_directories(dir);

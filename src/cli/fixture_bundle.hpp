@@ -21,7 +21,7 @@ struct BundleSource {
 
 // Runs the pipeline and writes the bundle into `dir` (created; existing bundle
 // files are replaced). Returns whether the certificate is valid.
-bool write_bundle(const BundleSource& source, const std::string& dir);
+bool write_bundle(const BundleSource& source, const std::string& dir, unsigned threads = 1);
 
 // The source recorded in the manifest of the bundle in `dir`; a scan is looked
 // up under `data_dir`. Throws InputError when the manifest is unreadable, or

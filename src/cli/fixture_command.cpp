@@ -16,7 +16,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <thread>
 #include <iostream>
 
 namespace sdg::cli {
@@ -30,6 +32,7 @@ struct FixtureOptions {
   std::string input, output, check, regenerate, data_dir;
   std::vector<std::string> compare, params;
   RuleOptions rules;
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
 };
 
 // `points` relative to `data_dir`, or an InputError when it does not lie under it.
@@ -60,13 +63,13 @@ int run_fixture(const FixtureOptions& o) {
     }
     const BundleSource source = bundle_source(dir, o.data_dir);
     if (!o.regenerate.empty()) {
-      const bool valid = write_bundle(source, dir);
+      const bool valid = write_bundle(source, dir, o.threads);
       std::cout << dir << ": regenerated, certificate " << (valid ? "valid" : "INVALID") << '\n';
       return 0;
     }
     const fs::path scratch = fs::temp_directory_path() / ("sdg-fixture-check-" + std::to_string(getpid()));
     fs::remove_all(scratch);
-    write_bundle(source, scratch.string());
+    write_bundle(source, scratch.string(), o.threads);
     const auto difference = first_bundle_difference(dir, scratch.string());
     fs::remove_all(scratch);
     return report_difference(difference, dir);
@@ -74,7 +77,7 @@ int run_fixture(const FixtureOptions& o) {
   if (o.input.empty() || o.output.empty()) throw InputError("sdg fixture needs IN -o DIR, --check, --regenerate or --compare");
   BundleSource source{o.input, o.data_dir.empty() ? "" : path_under(o.input, o.data_dir), o.params,
                       o.rules.resolve().disabled()};
-  const bool valid = write_bundle(source, o.output);
+  const bool valid = write_bundle(source, o.output, o.threads);
   std::cout << o.output << ": bundle written, certificate " << (valid ? "valid" : "INVALID") << '\n';
   return 0;
 }
@@ -84,12 +87,18 @@ int run_fixture(const FixtureOptions& o) {
 Runner add_fixture_command(CLI::App& app) {
   auto* sub = app.add_subcommand("fixture", "Write, check or regenerate a certified fixture bundle");
   auto o = std::make_shared<FixtureOptions>();
-  sub->add_option("input", o->input, "Points: .xyz, .ply, .off or .obj");
+  sub->add_option("input", o->input, "Points: .xyz, .pwn, .ply, .off or .obj");
   sub->add_option("-o,--output", o->output, "Bundle folder to write");
   sub->add_option("--param", o->params, "Set a parameter: name=value (recorded as an override)")->take_all();
   sub->add_option("--data-dir", o->data_dir,
                   "Folder of real scans (SDG_DATA_DIR): IN under it makes an index-only bundle");
   o->rules.add_to(*sub);
+  sub->add_option("--threads", o->threads, "Threads for the parallel candidate evaluations (the bundle is identical)")
+      ->check(CLI::Range(1u, 1024u));
+  sub->footer(
+      "Exit status: 0 written or identical, 1 --check found a difference, 2 unreadable input or bad usage,\n"
+      "3 internal error, 77 --check skipped (its scan is absent).\n"
+      "Example: sdg fixture points.xyz -o bundle/ ; sdg fixture --check bundle/");
   auto* check = sub->add_option("--check", o->check, "Regenerate the bundle DIR in a scratch folder and compare");
   auto* regenerate = sub->add_option("--regenerate", o->regenerate, "Rewrite the bundle DIR in place");
   auto* compare = sub->add_option("--compare", o->compare, "Compare bundle folders EXPECTED ACTUAL")->expected(2);

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
                "reconstruction"};
   app.set_version_flag("--version", std::string("sdg ") + SDG_VERSION);
   app.require_subcommand(1);
+  app.footer("Exit status: 0 success, 1 a mesh is invalid (verify, reconstruct --require-valid) or differs (diff,\n"
+             "fixture --check), 2 unreadable input, unwritable output or bad usage, 3 internal error.\n"
+             "Example: sdg reconstruct points.xyz -o mesh.ply && sdg verify mesh.ply --points points.xyz");
   std::map<const CLI::App*, sdg::cli::Runner> runners;
   auto remember = [&](sdg::cli::Runner r) { runners[app.get_subcommands({}).back()] = std::move(r); };
   remember(sdg::cli::add_reconstruct_command(app));

@@ -8,6 +8,7 @@ namespace sdg::cli {
 
 Runner add_params_command(CLI::App& app) {
   auto* sub = app.add_subcommand("params", "Print every parameter with its value, unit and source");
+  sub->footer("Exit status: 0 success, 2 a bad --param or --params, 3 internal error.\nExample: sdg params --param facepair_anglemin=50");
   auto options = std::make_shared<ParamOptions>();
   options->add_to(*sub);
   return [options] {

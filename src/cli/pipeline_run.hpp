@@ -13,16 +13,21 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <string>
+#include <thread>
 
 namespace sdg::cli {
 
 struct AlgorithmOptions {
   bool brute = false;
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   ParamOptions params;
   RuleOptions rules;
   void add_to(CLI::App& sub) {
     sub.add_flag("--brute", brute, "Run the literal brute-force form of every rule (when IN is a point file)");
+    sub.add_option("--threads", threads, "Threads for the parallel candidate evaluations (the result is identical)")
+        ->check(CLI::Range(1u, 1024u));
     params.add_to(sub);
     rules.add_to(sub);
   }

@@ -111,6 +111,7 @@ int run_render(const RenderOptions& o) {
 
 Runner add_render_command(CLI::App& app) {
   auto* sub = app.add_subcommand("render", "Draw every stage as a PNG in the style of the paper's figures");
+  sub->footer("Existing pictures in the folder are replaced.\nExit status: 0 success, 2 unreadable input or bad usage, 3 internal error.\nExample: sdg render stages/ -o pictures/");
   auto o = std::make_shared<RenderOptions>();
   sub->add_option("source", o->source, "A point file, or the folder of reconstruct --stages-dir")->required();
   sub->add_option("-o,--output", o->output, "Folder for the pictures")->required();

@@ -14,6 +14,7 @@ namespace sdg::cli {
 
 Runner add_rules_command(CLI::App& app) {
   auto* sub = app.add_subcommand("rules", "List the rules and definitions of the paper that --disable/--enable name");
+  sub->footer("Exit status: 0 success, 2 bad usage, 3 internal error.\nExample: sdg rules --json");
   auto json = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "Print the registry as JSON");
   return [json] {

@@ -2,6 +2,7 @@
 //  [--max-witnesses N]`: certify a triangle mesh (issue 6, verify/).
 // Exit status: 0 valid, 1 invalid, 2 unreadable input, unwritable --json or bad usage.
 #include "cli/commands.hpp"
+#include "cli/progress.hpp"
 
 #include "sdg/io/atomic_file.hpp"
 #include "sdg/io/input_error.hpp"
@@ -16,7 +17,7 @@ namespace {
 struct VerifyOptions {
   std::string mesh, points, json;
   std::vector<std::string> bounds;
-  bool brute = false;
+  bool brute = false, quiet = false;
   std::size_t max_witnesses = 20;
 };
 
@@ -26,8 +27,20 @@ int run_verify(const VerifyOptions& o) {
   options.brute_force = o.brute;
   options.max_witnesses = o.max_witnesses;
   const std::optional<std::string> points = o.points.empty() ? std::nullopt : std::optional<std::string>(o.points);
-  const verify::Certificate certificate = verify::certify_files(o.mesh, points, options);
+  const std::vector<std::string>& phases = verify::certify_phases();
+  std::vector<double> weights = {10, 5, 5, 5, 30, 5, 5, 30, 5, 5};
+  weights.resize(phases.size(), 5);
+  ProgressDisplay display(progress_style_for_stderr(o.quiet), "sdg verify", "check", phases, weights);
+  const verify::Certificate certificate =
+      verify::certify_files(o.mesh, points, options, [&](std::size_t phase, double seconds) {
+        display.finish(phase, seconds, "");
+        if (phase + 1 < phases.size()) display.update(phase + 1, 0);
+      });
+  display.close();
   const nlohmann::json json = verify::to_json(certificate);
+  const std::string full = verify::summary(certificate);
+  const std::string verdict = full.substr(0, full.find('\n') + 1);  // "VALID: ..." or "INVALID: ..."
+  if (!o.json.empty()) (o.json == "-" ? std::cerr : std::cout) << verdict;
   if (o.json == "-") {
     std::cout << json.dump(2) << '\n';
   } else if (!o.json.empty()) {
@@ -46,6 +59,10 @@ int run_verify(const VerifyOptions& o) {
 
 Runner add_verify_command(CLI::App& app) {
   auto* sub = app.add_subcommand("verify", "Certify a triangle mesh exactly (exit 0 valid, 1 invalid)");
+  sub->footer(
+      "Prints VALID or INVALID (with --json -: on stderr) and, without --json, the whole summary.\n"
+      "Exit status: 0 valid, 1 invalid, 2 unreadable input, unwritable --json or bad usage, 3 internal error.\n"
+      "Example: sdg verify mesh.ply --points points.xyz --json certificate.json");
   auto o = std::make_shared<VerifyOptions>();
   sub->add_option("mesh", o->mesh, "Mesh: .off, .ply or .obj")->required();
   sub->add_option("--points", o->points, "Input points: check interpolation and Rule 11");
@@ -55,6 +72,7 @@ Runner add_verify_command(CLI::App& app) {
                   "overlay_anglemin (45)");
   sub->add_flag("--brute", o->brute, "All-pairs search for Rules 10 and 11 (slow; for tests)");
   sub->add_option("--max-witnesses", o->max_witnesses, "Witnesses kept per check (default 20)");
+  sub->add_flag("--quiet", o->quiet, "No progress display on stderr");
   return [o] { return run_verify(*o); };
 }
 

@@ -139,6 +139,7 @@ int run_view(const ViewOptions& o) {
 
 Runner add_view_command(CLI::App& app) {
   auto* sub = app.add_subcommand("view", "Write a self-contained HTML viewer of the stages and the triangle filling");
+  sub->footer("Open a stage directly with FILE.html#stage=K (1..6) or #stage=mesh. An existing file is replaced.\nExit status: 0 success, 2 unreadable input or bad usage, 3 internal error.\nExample: sdg view points.xyz -o viewer.html");
   auto o = std::make_shared<ViewOptions>();
   sub->add_option("source", o->source, "A point file, or the folder of reconstruct --stages-dir")->required();
   sub->add_option("-o,--output", o->output, "The HTML file")->required();

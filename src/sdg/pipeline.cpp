@@ -16,12 +16,15 @@ namespace sdg {
 
 PipelineResult run_pipeline(const Context& given, int upto, Trace& trace, const Progress& progress,
                             KeepStages keep) {
-  // Huge or tiny coordinates are computed on scaled by a power of two: the same
-  // decisions (every rule is invariant under scaling), with the double filters
-  // in range. A user rule may read absolute lengths, so then nothing is scaled.
-  const long k = given.rescale && given.rules.user_rules().empty() ? rescaling_exponent(given.points.points) : 0;
-  const PointSet scaled = k != 0 ? scaled_by_power_of_two(given.points, k) : PointSet{};
-  const Context context{k != 0 ? scaled : given.points, given.params, given.brute, given.rules, given.threads,
+  // Huge or tiny coordinates are computed scaled (io/point_extent.hpp): the
+  // same decisions (every rule is invariant under scaling), on short numbers
+  // with the double filters in range. A user rule may read absolute lengths,
+  // so then nothing is scaled.
+  const Rational factor =
+      given.rescale && given.rules.user_rules().empty() ? rescaling_factor(given.points.points) : Rational(1);
+  const bool scale = factor != 1;
+  const PointSet scaled = scale ? scaled_point_set(given.points, factor) : PointSet{};
+  const Context context{scale ? scaled : given.points, given.params, given.brute, given.rules, given.threads,
                         given.rescale};
   if (upto < 1 || upto > kFinalStage)
     throw std::invalid_argument("--upto must lie in 1.." + std::to_string(kFinalStage));
