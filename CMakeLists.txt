@@ -27,6 +27,7 @@ find_package(TBB REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)  # sdg view packs its explanations
 find_package(Catch2 2 REQUIRED)
 find_package(rapidcheck REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)

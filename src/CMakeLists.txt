@@ -17,7 +17,7 @@ file(GLOB SDG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cp
 add_executable(sdg ${SDG_CLI_SOURCES})
 target_compile_options(sdg PRIVATE -Wall -Wextra)
 target_include_directories(sdg PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sdg PRIVATE sdg_core sdg_verify CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sdg PRIVATE sdg_core sdg_verify CLI11::CLI11 nlohmann_json::nlohmann_json ZLIB::ZLIB)
 set_target_properties(sdg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(sdg PRIVATE SDG_VERSION="${PROJECT_VERSION}"
   SDG_VIEWER_TEMPLATE="${PROJECT_BINARY_DIR}/viewer/viewer_template.html")  # built by tools/CMakeLists.txt

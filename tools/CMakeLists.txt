@@ -13,6 +13,26 @@ add_test(NAME "cli: bad input and invariance" COMMAND bash ${CMAKE_CURRENT_SOURC
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
 set_tests_properties("cli: bad input and invariance" PROPERTIES LABELS cli)
 
+# The command line as a user meets it: outputs checked first, progress, formats, degenerate and scaled input.
+add_test(NAME "cli: usage (outputs, progress, formats, degenerate, scale, defects, help)"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_test.sh $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
+set_tests_properties("cli: usage (outputs, progress, formats, degenerate, scale, defects, help)"
+                     PROPERTIES LABELS cli TIMEOUT 300)
+
+# The pipeline's mesh counts against the checker's definition (docs/spec/mesh_counts.md).
+add_executable(sdg_pipeline_counts counts/pipeline_counts.cpp)
+target_link_libraries(sdg_pipeline_counts PRIVATE sdg_core nlohmann_json::nlohmann_json)
+set_target_properties(sdg_pipeline_counts PROPERTIES OUTPUT_NAME sdg-pipeline-counts
+                      RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_test(NAME "counts: the pipeline's counts of the checker's test meshes"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/counts/counts_agree_test.sh meshes
+                 $<TARGET_FILE:sdg_pipeline_counts> ${PROJECT_SOURCE_DIR}/verify/testdata)
+set_tests_properties("counts: the pipeline's counts of the checker's test meshes" PROPERTIES LABELS cli)
+add_test(NAME "counts: reconstruct and verify agree on the five scans"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/counts/counts_agree_test.sh scans $<TARGET_FILE:sdg> ${SDG_DATA_DIR})
+set_tests_properties("counts: reconstruct and verify agree on the five scans"
+                     PROPERTIES LABELS "long;scans" SKIP_RETURN_CODE 77 TIMEOUT 900)
+
 # The output is the same on 1 and 2 threads and between runs (issue 10).
 add_test(NAME "threads: identical output on 1 and 2 threads and between runs"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)

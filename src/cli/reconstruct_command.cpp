@@ -45,6 +45,7 @@ struct ReconstructOptions {
 
 // Fails, before anything is read or computed, on an output that cannot be written.
 void check_outputs(const ReconstructOptions& o) {
+  check_output_file(o.output, "-o");
   try {
     if (o.upto == kFinalStage)
       mesh_output_format(o.output, o.output_format);
@@ -53,7 +54,6 @@ void check_outputs(const ReconstructOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(o.output == "-" || !o.output_format.empty() ? e.what() : std::string("-o ") + e.what());
   }
-  check_output_file(o.output, "-o");
   if (!o.report.empty()) check_output_file(o.report, "--report");
   if (!o.trace.empty()) check_output_file(o.trace, "--trace");
   if (!o.stages_dir.empty()) check_output_folder(o.stages_dir, "--stages-dir");

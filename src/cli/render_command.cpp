@@ -3,6 +3,7 @@
 // (cli/svg_picture.hpp): DIR/points.png, sdg1.png .. sdg6.png, mesh.png, and
 // with --fill N the mesh after 1/N, 2/N, .. of its faces in insertion order
 // (fill1.png ..). A second and further --view add "-view2" .. to the names.
+// The up axis comes from the data (svg_picture.hpp: choose_up_axis) unless --up names it.
 // IN_OR_STAGES is a point file (reconstructed here; --param/--params/--brute)
 // or the folder of `sdg reconstruct --stages-dir`. The SVG is rasterised by
 // rsvg-convert (Debian package librsvg2-bin), headless, no network.
@@ -29,6 +30,7 @@ struct RenderOptions {
   std::string source, output;
   std::vector<std::string> views;
   std::string size = "960x640";
+  std::string up = "auto";
   int fill = 0;
   bool keep_svg = false;
   AlgorithmOptions algorithm;
@@ -65,6 +67,8 @@ int run_render(const RenderOptions& o) {
   std::vector<View> views;
   for (const auto& v : o.views) views.push_back(parse_view(v));
   if (views.empty()) views.push_back(View{});
+  const int up = o.up == "auto" ? choose_up_axis(scene.points) : int(std::string("xyz").find(o.up));
+  for (View& v : views) v.up = up;
   PictureRequest request;
   const auto x = o.size.find('x');
   try {
@@ -115,7 +119,9 @@ Runner add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   sub->add_option("source", o->source, "A point file, or the folder of reconstruct --stages-dir")->required();
   sub->add_option("-o,--output", o->output, "Folder for the pictures")->required();
-  sub->add_option("--view", o->views, "View point AZIMUTH,ELEVATION in degrees (z up; repeatable; default 35,25)");
+  sub->add_option("--view", o->views, "View point AZIMUTH,ELEVATION in degrees about the up axis (repeatable; default 35,25)");
+  sub->add_option("--up", o->up, "The up axis: x, y, z, or auto (default: from the data's bounding box)")
+      ->check(CLI::IsMember({"auto", "x", "y", "z"}));
   sub->add_option("--size", o->size, "Picture size WIDTHxHEIGHT in pixels (default 960x640)");
   sub->add_option("--fill", o->fill, "Also draw the mesh after 1/(N+1) .. N/(N+1) of its faces (fill1.png ..)")
       ->check(CLI::Range(0, 20));

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -133,6 +134,80 @@ std::vector<std::array<std::size_t, 2>> border_edges(const std::vector<std::arra
   for (const auto& [e, c] : count)
     if (non_manifold ? c > 2 : c == 1) out.push_back(e);
   return out;
+}
+
+namespace {
+
+using Corners = std::vector<std::array<std::size_t, 3>>;
+
+// Faces per undirected edge.
+std::map<std::array<std::size_t, 2>, std::vector<std::size_t>> faces_at_edges(const Corners& faces) {
+  std::map<std::array<std::size_t, 2>, std::vector<std::size_t>> at;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t a = faces[f][i], b = faces[f][(i + 1) % 3];
+      at[{std::min(a, b), std::max(a, b)}].push_back(f);
+    }
+  return at;
+}
+
+std::size_t root(std::vector<std::size_t>& parent, std::size_t x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+// +1 when face f runs from a to b, -1 when from b to a.
+int direction(const std::array<std::size_t, 3>& f, std::size_t a, std::size_t b) {
+  for (int i = 0; i < 3; ++i)
+    if (f[i] == a) return f[(i + 1) % 3] == b ? 1 : -1;
+  return 0;
+}
+
+}  // namespace
+
+std::vector<std::size_t> bowtie_vertices(const Corners& faces) {
+  // Corner 3f+i; corners of one vertex joined across each edge through it.
+  std::vector<std::size_t> parent(3 * faces.size());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  auto corner = [&](std::size_t f, std::size_t v) {
+    for (std::size_t i = 0; i < 3; ++i)
+      if (faces[f][i] == v) return 3 * f + i;
+    return 3 * f;
+  };
+  for (const auto& [e, ids] : faces_at_edges(faces))
+    for (std::size_t k = 1; k < ids.size(); ++k)
+      for (std::size_t v : e) parent[root(parent, corner(ids[k], v))] = root(parent, corner(ids[0], v));
+  std::map<std::size_t, std::set<std::size_t>> fans;
+  for (std::size_t c = 0; c < parent.size(); ++c) fans[faces[c / 3][c % 3]].insert(root(parent, c));
+  std::vector<std::size_t> out;
+  for (const auto& [v, roots] : fans)
+    if (roots.size() > 1) out.push_back(v);
+  return out;
+}
+
+std::vector<std::array<std::size_t, 2>> fold_edges(const Corners& faces) {
+  const auto at = faces_at_edges(faces);
+  std::vector<int> sign(faces.size(), 0);
+  std::set<std::array<std::size_t, 2>> folds;
+  for (std::size_t start = 0; start < faces.size(); ++start) {
+    if (sign[start]) continue;
+    sign[start] = 1;
+    std::vector<std::size_t> queue{start};
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const std::size_t f = queue[q];
+      for (int i = 0; i < 3; ++i) {
+        const std::size_t a = faces[f][i], b = faces[f][(i + 1) % 3];
+        const std::array<std::size_t, 2> key = {std::min(a, b), std::max(a, b)};
+        const auto& ids = at.at(key);
+        if (ids.size() != 2) continue;
+        const std::size_t g = ids[0] == f ? ids[1] : ids[0];
+        const int wanted = -sign[f] * direction(faces[f], a, b) * direction(faces[g], a, b);
+        if (!sign[g]) sign[g] = wanted, queue.push_back(g);
+        else if (sign[g] != wanted) folds.insert(key);
+      }
+    }
+  }
+  return {folds.begin(), folds.end()};
 }
 
 }  // namespace sdg::cli

@@ -46,4 +46,12 @@ std::vector<SceneEdge> deleted_edges(const StageScene& scene, int k);
 std::vector<std::array<std::size_t, 2>> border_edges(const std::vector<std::array<std::size_t, 3>>& faces,
                                                      bool non_manifold = false);
 
+// Mesh vertices whose faces form more than one fan (joined through edges at the vertex).
+std::vector<std::size_t> bowtie_vertices(const std::vector<std::array<std::size_t, 3>>& faces);
+
+// Edges of two faces where orienting each piece breadth-first from its first
+// face meets a face turned the other way: where a non-orientable piece folds
+// (one seam of a Möbius strip; none on an orientable piece).
+std::vector<std::array<std::size_t, 2>> fold_edges(const std::vector<std::array<std::size_t, 3>>& faces);
+
 }  // namespace sdg::cli

@@ -12,6 +12,8 @@ const char* const kRingColour = "#ff8c00";
 const char* const kPathColour = "#008c1e";
 const char* const kDeletedColour = "#e0202a";
 const char* const kBorderColour = "#e0202a";
+const char* const kBowtieColour = "#ff8c00";
+const char* const kFoldColour = "#00a0a0";
 
 std::string step_colour(int step) {
   switch (step) {
@@ -59,9 +61,12 @@ struct Camera {
     const double r[3] = {-std::sin(az), std::cos(az), 0};
     const double u[3] = {-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az), std::cos(el)};
     const double t[3] = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
-    std::copy(r, r + 3, right);
-    std::copy(u, u + 3, up);
-    std::copy(t, t + 3, towards);
+    // r, u, t are written in a frame whose third axis is the up axis (a cyclic
+    // permutation of x, y, z, so the handedness is kept): slot i is world axis (up + 1 + i) % 3.
+    for (int i = 0; i < 3; ++i) {
+      const int world = (view.up + 1 + i) % 3;
+      right[world] = r[i], up[world] = u[i], towards[world] = t[i];
+    }
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for (const auto& p : points) {
       const double q[3] = {dot(right, p), dot(up, p), dot(towards, p)};
@@ -164,6 +169,13 @@ void draw_mesh(std::ostringstream& svg, const StageScene& scene, const Camera& c
   };
   for (const auto& e : border_edges(faces)) edge_item(e, kBorderColour);
   for (const auto& e : border_edges(faces, true)) edge_item(e, "#d000d0");
+  for (const auto& e : fold_edges(faces)) edge_item(e, kFoldColour);
+  for (std::size_t v : bowtie_vertices(faces)) {  // a ring around the vertex, over its faces
+    const Projected p = camera(scene.points[v]);
+    items.push_back({p.depth + 2e-9 * (camera.dmax - camera.dmin),
+                     "<circle cx='" + num(p.x) + "' cy='" + num(p.y) + "' r='4.5' fill='none' stroke='" + kBowtieColour +
+                         "' stroke-width='2.2'/>"});
+  }
   std::vector<bool> used(scene.points.size(), false);
   for (const auto& t : faces)
     for (std::size_t v : t) used[v] = true;
@@ -182,6 +194,19 @@ struct LegendLine {
 };
 
 }  // namespace
+
+int choose_up_axis(const std::vector<std::array<double, 3>>& points) {
+  if (points.empty()) return 2;
+  std::array<double, 3> lo = points[0], hi = points[0];
+  for (const auto& p : points)
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  std::array<int, 3> order = {0, 1, 2};  // by extent, smallest first
+  const auto extent = [&](int i) { return hi[i] - lo[i]; };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return extent(a) < extent(b); });
+  if (extent(order[0]) < 0.5 * extent(order[1])) return order[0];
+  if (extent(order[2]) >= 1.2 * extent(2)) return order[2];
+  return 2;
+}
 
 std::string stage_picture_svg(const StageScene& scene, const PictureRequest& request) {
   const int w = request.width, h = request.height;
@@ -231,6 +256,10 @@ std::string stage_picture_svg(const StageScene& scene, const PictureRequest& req
     legend.push_back({"#b4c3d7", "face (shaded)", false, false, true});
     legend.push_back({kBorderColour, "border edge (one face)"});
     if (!border_edges(faces, true).empty()) legend.push_back({"#d000d0", "edge of 3 or more faces"});
+    if (const auto b = bowtie_vertices(faces); !b.empty())
+      legend.push_back({kBowtieColour, std::to_string(b.size()) + " bow-tie vertex(es) (ringed)", false, true});
+    if (const auto f = fold_edges(faces); !f.empty())
+      legend.push_back({kFoldColour, "orientation fold (" + std::to_string(f.size()) + " edges)"});
     legend.push_back({"#303030", "point in no face", false, true});
     counts = std::to_string(shown) + (shown < scene.faces.size() ? " of " + std::to_string(scene.faces.size()) : "") +
              " faces, " + std::to_string(border_edges(faces).size()) + " border edges";
@@ -257,7 +286,8 @@ std::string stage_picture_svg(const StageScene& scene, const PictureRequest& req
     y += 24;
   }
   svg << "<text x='" << lx << "' y='" << h - 16 << "' font-size='11' fill='#777'>view: azimuth "
-      << num(request.view.azimuth) << "°, elevation " << num(request.view.elevation) << "° (z up)</text>\n";
+      << num(request.view.azimuth) << "°, elevation " << num(request.view.elevation) << "° ("
+      << "xyz"[request.view.up] << " up)</text>\n";
   svg << "</svg>\n";
   return svg.str();
 }

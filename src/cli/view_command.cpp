@@ -10,6 +10,7 @@
 // the trace's first line; docs/spec/rules.md).
 #include "cli/commands.hpp"
 #include "cli/explain_story.hpp"
+#include "cli/packed_text.hpp"
 #include "cli/pipeline_run.hpp"
 #include "cli/stage_scene.hpp"
 #include "cli/svg_picture.hpp"
@@ -62,8 +63,12 @@ nlohmann::json scene_data(const StageScene& scene) {
   for (const auto& f : scene.faces) faces.insert(faces.end(), f.begin(), f.end());
   data["faces"] = faces;
   data["stages"] = scene.stages.size();
+  data["up"] = choose_up_axis(scene.points);
   data["has_mesh"] = scene.has_mesh;
-  data["colours"] = {{"ring", kRingColour}, {"path", kPathColour}, {"deleted", kDeletedColour}, {"border", kBorderColour}};
+  data["colours"] = {{"ring", kRingColour},     {"path", kPathColour},     {"deleted", kDeletedColour},
+                     {"border", kBorderColour}, {"bowtie", kBowtieColour}, {"fold", kFoldColour}};
+  data["bowties"] = bowtie_vertices(scene.faces);
+  data["folds"] = fold_edges(scene.faces);
   for (int s = 0; s <= 7; ++s) {
     data["colours"]["steps"][std::to_string(s)] = step_colour(s);
     data["titles"].push_back(stage_title(s));
@@ -124,7 +129,7 @@ int run_view(const ViewOptions& o) {
     if (e.step == 0 && e.rule == "rule_set") data["rules"] = e.note;
   if (!std::filesystem::is_directory(o.source) || !o.trace.empty())
     index = std::make_unique<TraceIndex>(std::move(events));
-  if (index) data["explain"] = explanations(scene, *index);
+  if (index) data["explain_gz"] = gzip_base64(explanations(scene, *index).dump());  // unpacked by the page
   std::string json = data.dump();
   for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3) json.replace(at, 2, "<\\/");
   std::string page = read_file_bytes(path);

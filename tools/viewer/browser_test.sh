@@ -52,3 +52,17 @@ if (!r.pick.picked || r.pick.picked.kind !== 'point' || !/^point 0: EMST degree/
 else console.log('click on point 0: ' + r.pick.text.split('\n')[0]);
 process.exit(failures ? 1 : 0);
 JS
+status=$?
+[ $status -eq 0 ] || exit $status
+# viewer.html#stage=mesh opens at the mesh; #stage=2 at SDG(2).
+for hash in "stage=mesh:faces, " "stage=2:SDG(2)"; do
+  timeout 60 "$chromium" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+    --disable-background-networking --disable-component-update --disable-sync \
+    --user-data-dir="$work/profile" --virtual-time-budget=5000 \
+    --dump-dom "file://$work/viewer.html#${hash%%:*}" >"$work/dom2.html" 2>/dev/null
+  if ! grep -q "${hash#*:}" <(grep -o '<h1 id="title">[^<]*</h1>\|<div id="counts">[^<]*</div>' "$work/dom2.html"); then
+    echo "FAIL: #${hash%%:*} did not open at that stage: $(grep -o '<h1 id="title">[^<]*</h1>\|<div id="counts">[^<]*</div>' "$work/dom2.html")"
+    exit 1
+  fi
+  echo "ok: #${hash%%:*} opens at that stage"
+done

@@ -8,6 +8,15 @@
   window.addEventListener('error', (e) => errors.push(String(e.message)));
   const { mat4, vec3 } = glMatrix;
   const data = JSON.parse(document.getElementById('sdg-data').textContent);
+  // The explanations come packed (gzip, base64: explain_gz) and are unpacked
+  // once the page is up; a click before that says so and is answered after.
+  const packed = data.explain_gz;
+  delete data.explain_gz;
+  const explainReady = !packed ? Promise.resolve() : (async () => {
+    const bytes = Uint8Array.from(atob(packed), (c) => c.charCodeAt(0));
+    const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
+    data.explain = JSON.parse(await new Response(stream).text());
+  })().catch((e) => errors.push('explanations: ' + e));
   const P = data.points, n = P.length / 3;
   const E = data.edges;            // flat: a, b, step, features, stage mask (bit k-1: in SDG(k))
   const F = data.faces;            // flat: a, b, c in insertion order
@@ -29,15 +38,18 @@
   const centre = vec3.fromValues((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
   const radius = Math.max(1e-300, vec3.distance(vec3.fromValues(lo[0], lo[1], lo[2]), vec3.fromValues(hi[0], hi[1], hi[2])) / 2);
 
-  // Camera as in `sdg render`: rows right, up, towards (z up).
+  // Camera as in `sdg render`: rows right, up, towards, about the up axis the
+  // page was written with (data.up: 0 x, 1 y, 2 z; chosen from the data).
+  const upAxis = data.up === undefined ? 2 : data.up;
   function viewMatrix() {
     const az = state.az * Math.PI / 180, el = state.el * Math.PI / 180;
+    const slots = [  // the columns in the frame whose third axis is up
+      [-Math.sin(az), -Math.sin(el) * Math.cos(az), Math.cos(el) * Math.cos(az)],
+      [Math.cos(az), -Math.sin(el) * Math.sin(az), Math.cos(el) * Math.sin(az)],
+      [0, Math.cos(el), Math.sin(el)]];
+    const c = (w) => slots[(w - upAxis + 5) % 3];  // world axis w is slot (w - up - 1) mod 3
     const m = mat4.create();
-    mat4.set(m,
-      -Math.sin(az), -Math.sin(el) * Math.cos(az), Math.cos(el) * Math.cos(az), 0,
-      Math.cos(az), -Math.sin(el) * Math.sin(az), Math.cos(el) * Math.sin(az), 0,
-      0, Math.cos(el), Math.sin(el), 0,
-      0, 0, 0, 1);
+    mat4.set(m, ...c(0), 0, ...c(1), 0, ...c(2), 0, 0, 0, 0, 1);
     return m;
   }
   let screen = new Float64Array(3 * n);
@@ -110,6 +122,13 @@
         drawn.faces++;
       }
       for (const [a, b] of borderEdges(count)) { line(a, b, colours.border, 2.2, false); drawn.borders++; }
+      if (count === faceCount) {  // the defects of the whole mesh (sdg render marks them alike)
+        for (const [a, b] of data.folds || []) line(a, b, colours.fold, 2.2, false);
+        for (const v of data.bowties || []) {
+          ctx.globalAlpha = 1; ctx.strokeStyle = colours.bowtie; ctx.lineWidth = 2.2; ctx.setLineDash([]);
+          ctx.beginPath(); ctx.arc(screen[3 * v], screen[3 * v + 1], 4.5, 0, 2 * Math.PI); ctx.stroke();
+        }
+      }
     } else {
       for (let i = 0; i < n; i++) { dot(i, k === 0 ? 1.8 : 1.1, '#303030'); drawn.points++; }
       const list = [];
@@ -204,10 +223,13 @@
     }
     state.picked = best;
     document.getElementById('explain').textContent = best ? explanation(best) : 'Nothing here.';
+    if (best && packed && !data.explain)
+      explainReady.then(() => { if (state.picked === best) document.getElementById('explain').textContent = explanation(best); });
     draw();
     return best;
   }
   function explanation(p) {
+    if (packed && !data.explain) return 'unpacking the explanations …';
     const ids = p.kind === 'point' ? p.ids : [...p.ids].sort((a, b) => a - b);
     const key = ids.join(' ');
     const table = data.explain ? data.explain[p.kind] : null;
@@ -227,6 +249,15 @@
   function setStage(k) { state.stage = Math.max(0, Math.min(Number(stageInput.max), k)); stageInput.value = String(state.stage); draw(); }
   function setFaces(m) { state.faces = Math.max(0, Math.min(faceCount, m)); facesInput.value = String(state.faces); draw(); }
   stageInput.addEventListener('input', () => setStage(Number(stageInput.value)));
+  // viewer.html#stage=K (0 the points, 1..6 SDG(K)) or #stage=mesh opens at that stage.
+  function stageFromHash() {
+    const m = /^#stage=(mesh|\d+)$/.exec(location.hash);
+    if (!m) return;
+    const k = m[1] === 'mesh' ? meshStage : Number(m[1]);
+    if (k >= 0) { state.stage = Math.max(0, Math.min(Number(stageInput.max), k)); stageInput.value = String(state.stage); }
+  }
+  stageFromHash();
+  window.addEventListener('hashchange', () => { stageFromHash(); draw(); });
   facesInput.addEventListener('input', () => setFaces(Number(facesInput.value)));
   let timer = null;
   document.getElementById('play').addEventListener('click', () => {
@@ -262,7 +293,7 @@
   draw();
 
   // file:///…/viewer.html#selftest: step through every stage and write what was drawn into the page.
-  if (location.hash === '#selftest') {
+  if (location.hash === '#selftest') explainReady.then(() => {
     const result = { stages: [], errors };
     for (let k = 0; k <= Number(stageInput.max); k++) {
       setStage(k);
@@ -281,5 +312,5 @@
     pre.id = 'selftest-result';
     pre.textContent = JSON.stringify(result);
     document.body.append(pre);
-  }
+  });
 })();

@@ -35,3 +35,24 @@ TEST_CASE("rationals with denominators 2^a 5^b print as exact decimals", "[io]")
   for (const char* text : {"3.14159", "-2.5e-7", "6.0e5", "0.000123"})
     CHECK(*parse_decimal(to_decimal(*parse_decimal(text))) == *parse_decimal(text));
 }
+
+TEST_CASE("huge and tiny numbers print exactly in exponent form, and read back", "[io]") {
+  mpz_class e300;
+  mpz_ui_pow_ui(e300.get_mpz_t(), 10, 300);
+  const Rational big = Rational(125) * Rational(e300) / 100;  // 1.25e300
+  CHECK(to_decimal(big) == "1.25e300");
+  CHECK(*parse_decimal(to_decimal(big)) == big);
+  const Rational tiny = -ratio(mpz_class(3), e300);  // -3e-300
+  CHECK(to_decimal(tiny) == "-3e-300");
+  CHECK(*parse_decimal(to_decimal(tiny)) == tiny);
+  CHECK(to_decimal(Rational(mpz_class("1" + std::string(29, '0')))) == "1" + std::string(29, '0'));  // 1e29: plain
+  CHECK(to_decimal(Rational(mpz_class("1" + std::string(30, '0')))) == "1e30");
+}
+
+TEST_CASE("a refused number says why", "[io]") {
+  CHECK(decimal_error("1e999999").find("exponent") != std::string::npos);
+  CHECK(decimal_error("nan").find("NaN") != std::string::npos);
+  CHECK(decimal_error("-Inf").find("NaN or infinity") != std::string::npos);
+  CHECK(decimal_error("1,5").find("commas") != std::string::npos);
+  CHECK(decimal_error("x").find("not a decimal number") != std::string::npos);
+}

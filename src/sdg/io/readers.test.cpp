@@ -38,6 +38,26 @@ TEST_CASE("xyz: comments, blank lines, extra columns, count line", "[io]") {
   CHECK(message_of([] { read_xyz("b.xyz", "4\n0 0 0\n"); }) == "b.xyz: the first line declares 4 points, the file has 1");
   CHECK(message_of([] { read_xyz("c.xyz", "0 0 0\n0 0 0 nx\n"); }) == "c.xyz:2: expected 3 columns as on the first "
                                                                        "point line, found 4");
+  CHECK(m.ignored == "columns 4..6 (normals)");
+  CHECK(read_xyz("d.xyz", "0 0 0\n").ignored.empty());
+}
+
+TEST_CASE("xyz errors name the first bad token, show bytes safely, and say why", "[io]") {
+  CHECK(message_of([] { read_xyz("a.xyz", "0 0 0 1 1 1\n0 y 0 z 1 1\n"); }) ==
+        "a.xyz:2: not a decimal number: 'y'");
+  CHECK(message_of([] { read_xyz("b.xyz", "0 0 \x01\xff\n"); }) == "b.xyz:1: not a decimal number: '\\x01\\xff'");
+  CHECK(message_of([] { read_xyz("c.xyz", "1,2,3\n"); }).find("separated by commas") != std::string::npos);
+  CHECK(message_of([] { read_xyz("d.xyz", "1,2 3 4\n"); }).find("separated by commas") != std::string::npos);
+  CHECK(message_of([] { read_xyz("e.xyz", "1e999999 0 0\n"); }).find("exponent beyond the limit") != std::string::npos);
+}
+
+TEST_CASE("read_mesh_file: .pwn, --format, unknown extension", "[io]") {
+  CHECK(is_input_format("pwn"));
+  CHECK_FALSE(is_input_format("txt"));
+  CHECK(message_of([] { read_mesh_file("points.txt"); }).find("unknown file type (.txt") != std::string::npos);
+  CHECK(message_of([] { read_mesh_file("points"); }).find("no extension") != std::string::npos);
+  CHECK(message_of([] { read_mesh_file("points.xyz", "csv"); }).find("unknown input format 'csv'") !=
+        std::string::npos);
 }
 
 TEST_CASE("ply ascii with faces and ignored properties", "[io]") {
@@ -50,6 +70,7 @@ TEST_CASE("ply ascii with faces and ignored properties", "[io]") {
   CHECK(m.vertices[2].y == Rational(3, 2));
   REQUIRE(m.faces.size() == 1);
   CHECK(m.faces[0] == std::vector<std::size_t>{0, 1, 2});
+  CHECK(m.ignored == "vertex properties red");
   CHECK(message_of([&] { read_ply("b.ply", text + "7\n"); }).find("more data than the header declares") !=
         std::string::npos);
   std::string bad_index = text;
