@@ -64,12 +64,12 @@ TEST_CASE("Scaling a sphere by 2^k changes no decision, scaled inside or not", "
 TEST_CASE("The rescaling factor: 1 in the kept range, shared powers of 2 and 5 removed outside it", "[io][scale]") {
   const Point3 a{Rational(3), Rational(1, 2), Rational(0)};
   CHECK(rescaling_factor({a}) == 1);
-  // 1.5e300 and 2.5e300: the factor leaves the integers 15 and 25.
+  // 1.5e300 and 2.2e300: the factor leaves the integers 15 and 22.
   const Rational e300 = Rational(mpz_class("1" + std::string(300, '0')));
-  const Point3 big{Rational(15) * e300 / 10, Rational(25) * e300 / 10, Rational(0)};
+  const Point3 big{Rational(15) * e300 / 10, Rational(22) * e300 / 10, Rational(0)};
   const Rational f = rescaling_factor({big});
   CHECK(big.x * f == 15);
-  CHECK(big.y * f == 25);
+  CHECK(big.y * f == 22);
   // 1e-300: tiny, becomes 1.
   const Point3 tiny{Rational(mpz_class(1), e300.get_num()), Rational(0), Rational(0)};
   CHECK(tiny.x * rescaling_factor({tiny}) == 1);

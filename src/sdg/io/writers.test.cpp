@@ -38,7 +38,17 @@ TEST_CASE("meshes round-trip exactly through .off, .ply and .obj, in input order
     CHECK(back.faces[1] == std::vector<std::size_t>{0, 2, 4});
     std::remove(name);
   }
-  CHECK_THROWS_AS(write_mesh("writers_test_tmp.stl", points, faces), std::invalid_argument);
+  CHECK_THROWS_AS(write_mesh("writers_test_tmp.xyz", points, faces), std::invalid_argument);
+  CHECK_THROWS_AS(write_mesh("writers_test_tmp", points, faces), std::invalid_argument);
+  CHECK_THROWS_AS(write_mesh("-", points, faces), std::invalid_argument);  // standard output needs a format
+  write_mesh("writers_test_tmp.dat", points, faces, "stl");  // --output-format overrides the extension
+  const std::string stl = read_file_bytes("writers_test_tmp.dat");
+  std::remove("writers_test_tmp.dat");
+  CHECK(stl.rfind("solid sdg\n  facet normal ", 0) == 0);
+  std::size_t corners = 0;
+  for (std::size_t at = 0; (at = stl.find("      vertex ", at)) != std::string::npos; ++at) ++corners;
+  CHECK(corners == 3 * faces.size());
+  CHECK(stl.find("endsolid sdg\n") != std::string::npos);
 }
 
 TEST_CASE("stage graphs are written as grouped obj lines or a ply edge element", "[io]") {
