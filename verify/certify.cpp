@@ -53,11 +53,14 @@ Certificate certify(const RawMesh& mesh, const std::vector<Point3>* points, cons
   clock.done(5);
   check_thin_triangles(m, options, c.violations);
   clock.done(6);
-  if (points) check_overlaying_faces(m, *points, options, c.violations);
+  const std::vector<ExactPoint> input = points ? to_exact_points(*points) : std::vector<ExactPoint>{};
+  if (points) check_overlaying_faces(m, input, options, c.violations);
   clock.done(7);
-  if (points) c.interpolation = check_interpolation(m, *points, options, c.violations);
+  if (points) c.interpolation = check_interpolation(m, input, options, c.violations);
   clock.done(8);
   c.topology = compute_topology(m);
+  c.topology.unused_points = points ? c.interpolation.input_points - c.interpolation.used_points
+                                    : count_unused_points(m);
   clock.done(9);
   c.valid = c.violations.empty();
   return c;
