@@ -175,8 +175,7 @@ if command -v rsvg-convert >/dev/null; then
   if grep -q "bow-tie vertex(es) (ringed)" "$work/pics/mesh.svg" && grep -q "stroke='#ff8c00'" "$work/pics/mesh.svg"; then
     ok "render marks the bow-tie vertices"
   else fail "render: no bow-tie marks"; fi
-  "$sample" mobius 800 -o "$work/mobius.xyz" >/dev/null 2>&1
-  "$sdg" render "$work/mobius.xyz" -o "$work/picm" --svg >/dev/null 2>&1
+  "$sdg" render "$(dirname "$0")/../fixtures/certified/mobius/input.xyz" -o "$work/picm" --svg >/dev/null 2>&1
   if grep -q "orientation fold" "$work/picm/mesh.svg"; then ok "render marks the fold of a non-orientable mesh"
   else fail "render: no orientation fold on the Möbius strip"; fi
 else echo "skip: render (no rsvg-convert)"; fi
