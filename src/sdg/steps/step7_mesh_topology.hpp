@@ -11,7 +11,7 @@
 // given, every closed orientable component is turned outward: its signed
 // volume Σ det(a, b, c) / 6 (exact) is made positive.
 //
-// Defects (the counts `sdg verify` gives, defined in docs/spec/certificate.md;
+// Defects (the counts `sdg verify` gives, defined in docs/spec/mesh_counts.md;
 // counted here independently of the checker): a vertex's fans are its faces
 // joined through the edges at it; a bow-tie vertex has more than one fan.
 // Boundary loops are counted after splitting every vertex into its fans: the
