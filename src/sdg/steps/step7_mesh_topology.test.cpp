@@ -14,7 +14,7 @@ TEST_CASE("Mesh defects: two triangles touching at one vertex are a bow-tie with
   CHECK(t.vertices_without_face == 1);
 }
 
-TEST_CASE("Mesh defects: a fan around a vertex that closes is no bow-tie; an open one has one loop", "[step7]") {
+TEST_CASE("Mesh defects: a closed fan is no bow-tie, an open one has one loop", "[step7]") {
   // An octahedron: closed, no boundary.
   const std::vector<Face> octahedron = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
                                         {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
