@@ -17,11 +17,7 @@ namespace {
 struct VerifyOptions {
   std::string mesh, points, json;
   std::vector<std::string> bounds;
-<<<<<<< HEAD
-  bool brute = false, quiet = false;
-=======
-  bool brute = false, allow_forced_thin = false;
->>>>>>> main
+  bool brute = false, allow_forced_thin = false, quiet = false;
   std::size_t max_witnesses = 20;
 };
 
