@@ -1,4 +1,4 @@
-# Installs the library for programs that embed sdg (issue 5, item 6):
+# Installs the library for programs that embed sdg:
 #   find_package(sdg CONFIG REQUIRED)
 #   target_link_libraries(app PRIVATE sdg::sdg)
 # The public header is <sdg/sdg.hpp>; the headers it includes come along.
@@ -7,11 +7,9 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 add_library(sdg::sdg ALIAS sdg_core)
-set_target_properties(sdg_core PROPERTIES
-  EXPORT_NAME sdg
-  INTERFACE_INCLUDE_DIRECTORIES "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>;$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+set_target_properties(sdg_core PROPERTIES EXPORT_NAME sdg)
 
-install(TARGETS sdg_core EXPORT sdgTargets
+install(TARGETS sdg_core ${SDG_LAYERS} EXPORT sdgTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/sdg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}

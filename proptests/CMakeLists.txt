@@ -20,7 +20,7 @@ set_tests_properties("proptest (long): all properties, 1000 cases, fresh seed"
 
 # The readers and their properties again, under ASan and UBSan.
 file(GLOB SDG_READER_SOURCES ${PROJECT_SOURCE_DIR}/src/sdg/io/*.cpp)
-list(FILTER SDG_READER_SOURCES EXCLUDE REGEX "\\.test\\.cpp$|writers\\.cpp$|point_set\\.cpp$|atomic_file\\.cpp$")
+list(FILTER SDG_READER_SOURCES EXCLUDE REGEX "\\.test\\.cpp$|writers\\.cpp$|trace_writer\\.cpp$|params_text\\.cpp$|point_set\\.cpp$|atomic_file\\.cpp$")
 add_executable(sdg_reader_props_sanitized reader_properties.cpp ${SDG_READER_SOURCES}
   ${PROJECT_SOURCE_DIR}/tools/catch_main.cpp)
 target_include_directories(sdg_reader_props_sanitized PRIVATE ${PROJECT_SOURCE_DIR}/src)

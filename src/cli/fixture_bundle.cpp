@@ -4,8 +4,10 @@
 #include "sdg/io/atomic_file.hpp"
 #include "sdg/io/decimal.hpp"
 #include "sdg/io/input_error.hpp"
+#include "sdg/io/params_text.hpp"
 #include "sdg/io/point_set.hpp"
 #include "sdg/io/raw_mesh.hpp"
+#include "sdg/io/trace_writer.hpp"
 #include "sdg/io/writers.hpp"
 #include "sdg/pipeline.hpp"
 #include "sdg/rules/registry.hpp"
@@ -119,7 +121,7 @@ bool write_bundle(const BundleSource& source, const std::string& dir) {
   else
     write_mesh(dir + "/" + mesh_name, points, topology.oriented);
   files.push_back(mesh_name);
-  trace.write_json_lines(dir + "/trace.jsonl", points, !index_only);  // no numbers derived from a scan
+  write_trace(dir + "/trace.jsonl", trace, points, !index_only);  // no numbers derived from a scan
   files.push_back("trace.jsonl");
 
   // The certificate of `sdg verify MESH --points INPUT` with the parameters' bounds.

@@ -3,7 +3,7 @@
 // single assignments in command-line order.
 #pragma once
 
-#include "sdg/params.hpp"
+#include "sdg/io/params_text.hpp"
 
 #include <CLI/CLI.hpp>
 

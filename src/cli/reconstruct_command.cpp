@@ -6,13 +6,13 @@
 #include "cli/commands.hpp"
 #include "cli/param_options.hpp"
 #include "cli/rule_options.hpp"
-
+#include "sdg/graph/clustering.hpp"
 #include "sdg/io/atomic_file.hpp"
 #include "sdg/io/point_set.hpp"
 #include "sdg/io/raw_mesh.hpp"
+#include "sdg/io/trace_writer.hpp"
 #include "sdg/io/writers.hpp"
 #include "sdg/pipeline.hpp"
-#include "sdg/steps/step4_clustering.hpp"
 #include "sdg/steps/step7_mesh_topology.hpp"
 
 #include <nlohmann/json.hpp>
@@ -70,7 +70,7 @@ int run_reconstruct(const ReconstructOptions& o) {
     write_mesh(o.output, points, topology.oriented);
   else
     write_graph(o.output, points, result.stages.back());
-  if (!o.trace.empty()) trace.write_json_lines(o.trace, points);
+  if (!o.trace.empty()) write_trace(o.trace, trace, points);
 
   nlohmann::json report;
   report["input"] = o.input;

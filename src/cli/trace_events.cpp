@@ -50,7 +50,7 @@ std::vector<TraceEvent> trace_events(const Trace& trace, const PointSet& points)
     e.rule = d.rule;
     e.candidate = to_input(d.candidate);
     e.accepted = d.accepted;
-    e.witness_kind = d.witness_kind;
+    e.witness_kind = witness_kind_name(d.witness_kind);
     e.witness = to_input(d.witness);
     e.note = d.note;
     for (const auto& [name, value] : d.values) e.values[name] = value;

@@ -2,12 +2,12 @@
 // computed up to a requested stage, with the time of each step.
 #pragma once
 
-#include "sdg/context.hpp"
+#include "sdg/core/face.hpp"
+#include "sdg/graph/clustering.hpp"
 #include "sdg/graph/features.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
-#include "sdg/io/writers.hpp"
-#include "sdg/steps/step4_clustering.hpp"
+#include "sdg/steps/context.hpp"
 
 #include <functional>
 #include <map>

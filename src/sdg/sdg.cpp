@@ -1,5 +1,6 @@
 #include "sdg/sdg.hpp"
 
+#include "sdg/io/point_set.hpp"
 #include "sdg/pipeline.hpp"
 #include "sdg/steps/step7_mesh_topology.hpp"
 

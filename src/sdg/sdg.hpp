@@ -13,17 +13,16 @@
 // duplicates are merged: their first occurrence is the mesh vertex.
 #pragma once
 
-#include "sdg/context.hpp"
+#include "sdg/core/face.hpp"
+#include "sdg/core/params.hpp"
+#include "sdg/core/point_set.hpp"
+#include "sdg/core/rule_context.hpp"
+#include "sdg/core/verdict.hpp"
 #include "sdg/exact/rational.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
-#include "sdg/io/point_set.hpp"
-#include "sdg/io/writers.hpp"
-#include "sdg/params.hpp"
 #include "sdg/rules/registry.hpp"
 #include "sdg/rules/rule_set.hpp"
-#include "sdg/rules/verdict.hpp"
-#include "sdg/steps/step7_face_set.hpp"
 
 #include <map>
 #include <string>

@@ -6,8 +6,9 @@
 // independent checker (`sdg verify`'s certify) reports their intersection —
 // the checker and the rule agree. On the pipeline's own graphs Rules 11 and 14
 // refuse such triangles first (the ablation table), hence a hand-made SDG(6).
+#include "sdg/core/face_set.hpp"
+#include "sdg/io/point_set.hpp"
 #include "sdg/steps/step7_fill_triangles.hpp"
-#include "sdg/steps/step7_face_set.hpp"
 #include "verify/certify.hpp"
 
 #include <catch2/catch.hpp>
@@ -68,7 +69,7 @@ TEST_CASE("Rule 10 refuses the second of two crossing triangles and without it s
     for (const Decision& d : trace.decisions())
       if (d.step == 7 && !d.accepted) CHECK((d.rule == "rule10" || d.rule == "face_exists"));
     CHECK(canonical_face(refusal->candidate[0], refusal->candidate[1], refusal->candidate[2]) == crossing.face(0, 1, 2));
-    CHECK(refusal->witness_kind == "face");
+    CHECK(refusal->witness_kind == WitnessKind::kFace);
     CHECK(canonical_face(refusal->witness[0], refusal->witness[1], refusal->witness[2]) == crossing.face(3, 4, 5));
     CHECK(intersection(crossing.certificate(kept.faces)) == nullptr);
 

@@ -21,9 +21,9 @@ namespace {
 sdg::UserRule<sdg::EdgeRule> max_edge_length_rule(const sdg::Rational& max_length) {
   const sdg::Rational limit = max_length * max_length;
   return {"max_edge_length", "a new edge is at most L long", {2, 5, 6, 7},
-          [limit](const sdg::Context& context, const sdg::EdgeCandidate& c) {
+          [limit](const sdg::RuleContext& context, const sdg::EdgeCandidate& c) {
             const auto& p = context.points.points;
-            if (sdg::squared_distance(p[c.edge.first], p[c.edge.second]) > limit) return sdg::Verdict{false, "", {}};
+            if (sdg::squared_distance(p[c.edge.first], p[c.edge.second]) > limit) return sdg::Verdict::reject();
             return sdg::Verdict::accept();
           }};
 }

@@ -24,9 +24,9 @@
 //    and fails. This rejects every zig-zag (alternating turns).
 #pragma once
 
+#include "sdg/core/params.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/features.hpp"
-#include "sdg/params.hpp"
 
 #include <vector>
 

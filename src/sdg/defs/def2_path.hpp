@@ -11,8 +11,8 @@
 // once as a closed path instead of as its m maximal open sub-paths.
 #pragma once
 
+#include "sdg/core/params.hpp"
 #include "sdg/exact/angle_predicates.hpp"
-#include "sdg/params.hpp"
 
 namespace sdg {
 

@@ -9,8 +9,8 @@
 // is never almost perpendicular to anything.
 #pragma once
 
+#include "sdg/core/params.hpp"
 #include "sdg/exact/angle_predicates.hpp"
-#include "sdg/params.hpp"
 
 namespace sdg {
 

@@ -7,9 +7,9 @@
 // α > 180° − θ. A degenerate edge (zero vector) is parallel to nothing.
 #pragma once
 
+#include "sdg/core/params.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/exact/interval.hpp"
-#include "sdg/params.hpp"
 
 namespace sdg {
 

@@ -35,9 +35,10 @@
 // measured counts). The exhaustive form visits every admissible completion.
 #pragma once
 
+#include "sdg/core/face.hpp"
 #include "sdg/defs/def5_angle_sum.hpp"
+#include "sdg/exact/triangle_intersection.hpp"
 #include "sdg/graph/sdg.hpp"
-#include "sdg/rules/rule10_triangle_intersection.hpp"
 
 #include <array>
 #include <cstdint>

@@ -5,11 +5,11 @@
 // result never depends on insertion history) and parallel edges are impossible.
 #pragma once
 
+#include "sdg/core/edge_key.hpp"
+
 #include <boost/graph/adjacency_list.hpp>
 
 #include <cstddef>
-#include <functional>
-#include <utility>
 #include <vector>
 
 namespace sdg {
@@ -24,17 +24,6 @@ struct EdgeInfo {
 
 using SdgGraph = boost::adjacency_list<boost::setS, boost::vecS, boost::undirectedS, boost::no_property, EdgeInfo>;
 using Vertex = SdgGraph::vertex_descriptor;
-using EdgeKey = std::pair<std::size_t, std::size_t>;  // (smaller, larger) canonical index
-
-inline EdgeKey edge_key(std::size_t a, std::size_t b) { return a < b ? EdgeKey{a, b} : EdgeKey{b, a}; }
-
-// For hashed containers keyed by edges.
-struct EdgeKeyHash {
-  std::size_t operator()(const EdgeKey& e) const {
-    return std::hash<std::size_t>()(e.first * 0x9E3779B97F4A7C15ull ^ e.second);
-  }
-};
-
 class Sdg {
  public:
   explicit Sdg(std::size_t vertex_count = 0) : graph_(vertex_count) {}

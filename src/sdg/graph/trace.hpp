@@ -5,8 +5,11 @@
 // (a point, an edge or a face), with an optional note and named values: the
 // numbers behind the verdict, as approximations for the reader (they are
 // computed after the exact decision and never take part in it).
-// Written as JSON Lines with input-file point indices (docs/spec/trace.md).
+// Written as JSON Lines with input-file point indices by write_trace
+// (io/trace_writer.hpp, docs/spec/trace.md).
 #pragma once
+
+#include "sdg/core/verdict.hpp"
 
 #include <cstddef>
 #include <string>
@@ -15,14 +18,12 @@
 
 namespace sdg {
 
-struct PointSet;
-
 struct Decision {
   int step = 0;
   std::string rule;
   std::vector<std::size_t> candidate;
   bool accepted = false;
-  std::string witness_kind;              // "", "point", "edge", "face", "cycle"
+  WitnessKind witness_kind = WitnessKind::kNone;
   std::vector<std::size_t> witness;
   std::string note;
   std::vector<std::pair<std::string, double>> values;  // e.g. {"length", 0.12}; written as a JSON object
@@ -36,11 +37,6 @@ class Trace {
     if (enabled_) decisions_.push_back(std::move(d));
   }
   const std::vector<Decision>& decisions() const { return decisions_; }
-
-  // One JSON object per line; candidate and witness indices are input indices.
-  // with_values = false leaves out the numbers (an index-only fixture of a
-  // real scan must carry nothing derived from its coordinates).
-  void write_json_lines(const std::string& path, const PointSet& points, bool with_values = true) const;
 
  private:
   bool enabled_;

@@ -3,16 +3,14 @@
 // user can match output vertex i with input line i. Every writer is atomic.
 #pragma once
 
+#include "sdg/core/face.hpp"
+#include "sdg/core/point_set.hpp"
 #include "sdg/graph/sdg.hpp"
-#include "sdg/io/point_set.hpp"
 
-#include <array>
 #include <string>
 #include <vector>
 
 namespace sdg {
-
-using Face = std::array<std::size_t, 3>;  // canonical indices
 
 // A stage graph: .obj with 'l' elements grouped by the step that added the
 // edge and its feature ("g step2", "g ring", "g path", "g ring_path" for an

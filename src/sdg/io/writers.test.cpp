@@ -1,6 +1,7 @@
 #include "sdg/io/writers.hpp"
 
 #include "sdg/io/atomic_file.hpp"
+#include "sdg/io/point_set.hpp"
 #include "sdg/io/raw_mesh.hpp"
 
 #include <catch2/catch.hpp>

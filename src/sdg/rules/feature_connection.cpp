@@ -61,4 +61,11 @@ bool FeatureIndex::connects_ring_and_path(std::size_t a, std::size_t b) const {
   return one_way(a, b) || one_way(b, a);
 }
 
+Verdict rejected_by_rings(const FeatureIndex& features, const std::pair<std::size_t, std::size_t>& rings) {
+  std::vector<std::size_t> witness = features.features().rings[rings.first].vertices;
+  const auto& second = features.features().rings[rings.second].vertices;
+  witness.insert(witness.end(), second.begin(), second.end());
+  return Verdict::rejected_by(WitnessKind::kRings, std::move(witness));
+}
+
 }  // namespace sdg

@@ -7,6 +7,7 @@
 // A ring chord (a, b on the same ring) connects nothing.
 #pragma once
 
+#include "sdg/core/verdict.hpp"
 #include "sdg/graph/features.hpp"
 #include "sdg/graph/sdg.hpp"
 
@@ -34,5 +35,9 @@ class FeatureIndex {
   std::vector<std::vector<std::size_t>> rings_at_, paths_at_;   // vertex → feature indices, sorted
   std::vector<std::vector<EdgeKey>> ring_edges_, path_edges_;   // feature → its edges, sorted
 };
+
+// Rejected with witness_kind "rings": the vertices of the first ring of the
+// pair followed by those of the second (Rules 4 and 8).
+Verdict rejected_by_rings(const FeatureIndex& features, const std::pair<std::size_t, std::size_t>& rings);
 
 }  // namespace sdg

@@ -13,7 +13,7 @@
 namespace sdg {
 
 // A null index means the brute form. The references must outlive the rules.
-std::vector<BuiltinRule<EdgeCandidate>> rules01_02(const Context& context, const Rule01& rule01,
+std::vector<BuiltinRule<EdgeCandidate>> rules01_02(const RuleContext& context, const Rule01& rule01,
                                                    const EdgeBoxTree* overlay_index, const Rule02& rule02,
                                                    const PointKdTree* points_index);
 

@@ -1,6 +1,6 @@
 #include "sdg/rules/registry.hpp"
 
-#include "sdg/params.hpp"
+#include "sdg/core/params.hpp"
 #include "sdg/rules/rule_set.hpp"
 
 #include <catch2/catch.hpp>
@@ -101,14 +101,14 @@ TEST_CASE("RuleSet: an enabled rule that needs a disabled one is refused", "[reg
 
 TEST_CASE("RuleSet: user-defined rules need a name of their own and a step they can apply to", "[registry]") {
   RuleSet rules;
-  const EdgeRule accept_all = [](const Context&, const EdgeCandidate&) { return Verdict::accept(); };
+  const EdgeRule accept_all = [](const RuleContext&, const EdgeCandidate&) { return Verdict::accept(); };
   rules.add_edge_rule({"max_edge_length", "edges up to a length", {2, 5, 6, 7}, accept_all});
   CHECK(rules.user_rules() == std::vector<std::string>{"max_edge_length"});
   CHECK(rules.summary() == "with max_edge_length");
   CHECK_THROWS_AS(rules.add_edge_rule({"max_edge_length", "again", {2}, accept_all}), std::invalid_argument);
   CHECK_THROWS_AS(rules.add_edge_rule({"rule01", "a built-in name", {2}, accept_all}), std::invalid_argument);
   CHECK_THROWS_AS(rules.add_edge_rule({"other", "no such step", {3}, accept_all}), std::invalid_argument);
-  const TriangleRule accept_triangles = [](const Context&, const TriangleCandidate&) { return Verdict::accept(); };
+  const TriangleRule accept_triangles = [](const RuleContext&, const TriangleCandidate&) { return Verdict::accept(); };
   CHECK_THROWS_AS(rules.add_triangle_rule({"t", "not Step 6", {6}, accept_triangles}), std::invalid_argument);
   rules.add_triangle_rule({"t", "Step 7", {7}, accept_triangles});
   rules.disable("max_edge_length");

@@ -89,7 +89,7 @@ Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const
   return Verdict::accept();
 }
 
-Verdict rule01_overlaying_edges(const Context& context, const Sdg& graph, const EdgeKey& candidate,
+Verdict rule01_overlaying_edges(const RuleContext& context, const Sdg& graph, const EdgeKey& candidate,
                                 const Rule01& rule, const EdgeBoxTree* index) {
   const auto& points = context.points.points;
   return context.brute || index == nullptr ? rule01_overlaying_edges_brute(points, graph, candidate, rule)

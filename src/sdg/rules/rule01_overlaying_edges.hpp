@@ -23,10 +23,10 @@
 // return the same witness.
 #pragma once
 
-#include "sdg/context.hpp"
+#include "sdg/core/rule_context.hpp"
+#include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/sdg.hpp"
-#include "sdg/rules/verdict.hpp"
 #include "sdg/spatial/edge_box_tree.hpp"
 
 #include <vector>
@@ -61,7 +61,7 @@ Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const
                                         const EdgeKey& candidate, const Rule01& rule, const EdgeBoxTree& index);
 
 // Brute when context.brute or index == nullptr, indexed otherwise.
-Verdict rule01_overlaying_edges(const Context& context, const Sdg& graph, const EdgeKey& candidate,
+Verdict rule01_overlaying_edges(const RuleContext& context, const Sdg& graph, const EdgeKey& candidate,
                                 const Rule01& rule, const EdgeBoxTree* index);
 
 }  // namespace sdg

@@ -1,6 +1,7 @@
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 
 #include "sdg/testing/random_points.hpp"
+#include "sdg/testing/test_sets.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -34,7 +35,7 @@ TEST_CASE("Rule 1: parallel edges side by side and a flat fan do not violate", "
   CHECK_FALSE(overlay({0, 0, 0}, {1, 0, 0}, {0, q(1, 10), 0}, {1, q(1, 10), 0}));
   // A fan: edges sharing a point are outside the rule; disjoint fan edges never cross.
   const std::vector<Point3> fan = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
-  const PointSet set = make_point_set(fan, "fan");
+  const PointSet set = testing::point_set(fan, "fan");
   Sdg graph(set.size());
   const std::size_t centre = set.canonical_of_input[0];
   for (std::size_t i = 2; i < 5; ++i) graph.add_edge(centre, set.canonical_of_input[i], 1);
@@ -80,7 +81,7 @@ TEST_CASE("Rule 1: the indexed form returns the brute form's witness", "[rule01]
   std::vector<Point3> raw;
   for (int i = 0; i < 400; ++i) raw.push_back(testing::RandomPoints::point(random.uniform(0, 1), random.uniform(0, 1),
                                                                           random.uniform(0, 0.05)));
-  const PointSet set = make_point_set(raw, "random");
+  const PointSet set = testing::point_set(raw, "random");
   // A random pair of points at most 0.2 apart.
   auto near_pair = [&]() -> EdgeKey {
     for (;;) {

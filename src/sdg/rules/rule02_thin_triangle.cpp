@@ -60,7 +60,7 @@ Verdict rule02_thin_triangle_indexed(const std::vector<Point3>& points, const Ed
   return Verdict::accept();
 }
 
-Verdict rule02_thin_triangle(const Context& context, const EdgeKey& candidate, const Rule02& rule,
+Verdict rule02_thin_triangle(const RuleContext& context, const EdgeKey& candidate, const Rule02& rule,
                              const PointKdTree* index) {
   const auto& points = context.points.points;
   return context.brute || index == nullptr ? rule02_thin_triangle_brute(points, candidate, rule)

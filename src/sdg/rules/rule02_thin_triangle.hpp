@@ -17,10 +17,10 @@
 // order and report the first violator.
 #pragma once
 
-#include "sdg/context.hpp"
+#include "sdg/core/rule_context.hpp"
+#include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/sdg.hpp"
-#include "sdg/rules/verdict.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 
 #include <vector>
@@ -46,7 +46,7 @@ Verdict rule02_thin_triangle_indexed(const std::vector<Point3>& points, const Ed
                                      const PointKdTree& index);
 
 // Brute when context.brute or index == nullptr, indexed otherwise.
-Verdict rule02_thin_triangle(const Context& context, const EdgeKey& candidate, const Rule02& rule,
+Verdict rule02_thin_triangle(const RuleContext& context, const EdgeKey& candidate, const Rule02& rule,
                              const PointKdTree* index);
 
 }  // namespace sdg

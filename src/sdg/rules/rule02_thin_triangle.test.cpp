@@ -1,6 +1,7 @@
 #include "sdg/rules/rule02_thin_triangle.hpp"
 
 #include "sdg/testing/random_points.hpp"
+#include "sdg/testing/test_sets.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -48,7 +49,7 @@ TEST_CASE("Rule 2 at its threshold: an angle equal to thin_triangle_anglemin pas
 
 TEST_CASE("Rule 2: the indexed form returns the brute form's witness", "[rule02]") {
   testing::RandomPoints random(11);
-  const PointSet set = make_point_set(random.sphere(600), "sphere");
+  const PointSet set = testing::point_set(random.sphere(600), "sphere");
   for (const Rational& theta : {Rational(10), Rational(30), Rational(90)}) {
     Params params;
     params.thin_triangle_anglemin = theta;

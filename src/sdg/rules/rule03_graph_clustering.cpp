@@ -104,7 +104,7 @@ bool rule03_length_holds_at(const std::vector<Point3>& points, const Sdg& graph,
   return compare_with_average_length(points, ab, nbhd, rule.factor) != CGAL::LARGER;
 }
 
-Verdict rule03_graph_clustering(const Context& context, const Sdg& graph, const FeatureIndex& features,
+Verdict rule03_graph_clustering(const RuleContext& context, const Sdg& graph, const FeatureIndex& features,
                                 const EdgeKey& ab, const Rule03& rule, const PointKdTree* index,
                                 const Adjacency* adjacency) {
   const auto& points = context.points.points;

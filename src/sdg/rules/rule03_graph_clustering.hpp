@@ -22,11 +22,11 @@
 // end points is in the ball.
 #pragma once
 
-#include "sdg/context.hpp"
+#include "sdg/core/rule_context.hpp"
+#include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/rules/feature_connection.hpp"
-#include "sdg/rules/verdict.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 
 #include <vector>
@@ -63,7 +63,7 @@ bool rule03_length_holds_at(const std::vector<Point3>& points, const Sdg& graph,
 // Rule 3 for the edge ab of `graph`: accepted, or rejected with the end point
 // (a first, then b) where condition 1 fails (and condition 2 does not hold).
 // Brute when context.brute or index == nullptr.
-Verdict rule03_graph_clustering(const Context& context, const Sdg& graph, const FeatureIndex& features,
+Verdict rule03_graph_clustering(const RuleContext& context, const Sdg& graph, const FeatureIndex& features,
                                 const EdgeKey& ab, const Rule03& rule, const PointKdTree* index,
                                 const Adjacency* adjacency = nullptr);
 

@@ -1,7 +1,6 @@
 #include "sdg/rules/rule03_graph_clustering.hpp"
 
 #include "sdg/testing/random_points.hpp"
-
 #include "sdg/testing/test_sets.hpp"
 
 #include <catch2/catch.hpp>
@@ -55,12 +54,12 @@ TEST_CASE("Rule 3: a long edge is deleted unless it connects two rings or a ring
   const FeatureIndex no_features(none, 8);
   const PointKdTree kd(set.points);
   for (bool brute : {true, false}) {
-    const Context context{set, params, brute};
+    const RuleContext context{set, params, brute};
     // Nbhd(3) for radius 10: points 0..4 (4 at distance exactly 10), edges 01 12 23 34 45:
     // k = 5, Σ = 14, 5·10 > 3·14.
     const Verdict bridge = rule03_graph_clustering(context, g, no_features, {3, 4}, rule, &kd);
     CHECK_FALSE(bridge.accepted);
-    CHECK(bridge.witness_kind == "point");
+    CHECK(bridge.witness_kind == WitnessKind::kPoint);
     CHECK(bridge.witness == std::vector<std::size_t>{3});
     CHECK(rule03_graph_clustering(context, g, no_features, {0, 1}, rule, &kd).accepted);
   }
@@ -70,7 +69,7 @@ TEST_CASE("Rule 3: a long edge is deleted unless it connects two rings or a ring
   f.paths.push_back({{0, 1, 2, 3}, false});
   f.rings.push_back({{4, 5, 6}, {0, 0, 1}, {14, 0, 0}});
   const FeatureIndex features(f, 8);
-  const Context context{set, params, false};
+  const RuleContext context{set, params, false};
   CHECK(rule03_graph_clustering(context, g, features, {3, 4}, rule, &kd).accepted);
   // A path only on both sides is not enough.
   Features paths_only;
@@ -95,7 +94,7 @@ TEST_CASE("Rule 3: the flat adjacency lists each point's neighbours in increasin
 
 TEST_CASE("Rule 3: brute and indexed neighbourhoods agree on random graphs", "[rule03]") {
   testing::RandomPoints random(7);
-  const PointSet set = make_point_set(random.blobs(400), "blobs");
+  const PointSet set = testing::point_set(random.blobs(400), "blobs");
   const std::size_t n = set.size();
   Sdg g(n);
   for (std::size_t i = 0; i < 12 * n; ++i) {

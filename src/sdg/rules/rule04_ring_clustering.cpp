@@ -37,12 +37,7 @@ std::optional<std::pair<std::size_t, std::size_t>> rule04_violating_rings(const 
 Verdict rule04_ring_clustering(const std::vector<Point3>& points, const FeatureIndex& features, const EdgeKey& ab,
                                const Rule04& rule) {
   const auto pair = rule04_violating_rings(points, features, ab, rule);
-  if (!pair) return Verdict::accept();
-  const auto& rings = features.features().rings;
-  Verdict v{false, "rings", rings[pair->first].vertices};
-  const auto& second = rings[pair->second].vertices;
-  v.witness.insert(v.witness.end(), second.begin(), second.end());
-  return v;
+  return pair ? rejected_by_rings(features, *pair) : Verdict::accept();
 }
 
 }  // namespace sdg

@@ -16,10 +16,10 @@
 //    (closed segments; "exceeds": strict), compared squared, exactly.
 #pragma once
 
+#include "sdg/core/verdict.hpp"
 #include "sdg/defs/def3_almost_perpendicular.hpp"
 #include "sdg/graph/features.hpp"
 #include "sdg/rules/feature_connection.hpp"
-#include "sdg/rules/verdict.hpp"
 
 #include <optional>
 #include <utility>

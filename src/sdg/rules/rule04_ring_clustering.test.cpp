@@ -1,7 +1,6 @@
 #include "sdg/rules/rule04_ring_clustering.hpp"
 
 #include "sdg/spatial/segment_distance.hpp"
-
 #include "sdg/testing/test_sets.hpp"
 
 #include <catch2/catch.hpp>
@@ -54,7 +53,7 @@ TEST_CASE("Rule 4: rings side by side in one tangent plane are separated", "[rul
   const EdgeKey bridge = edge_key(r1[1], r2[0]);  // (1/2, 0, −1/2) to (5/2, 0, −1/2)
   const Verdict v = rule04_ring_clustering(pts, index, bridge, rule);
   CHECK_FALSE(v.accepted);
-  CHECK(v.witness_kind == "rings");
+  CHECK(v.witness_kind == WitnessKind::kRings);
   CHECK(v.witness.size() == 8);
   // An edge along ring 1 connects nothing.
   CHECK(rule04_ring_clustering(pts, index, edge_key(r1[0], r1[1]), rule).accepted);

@@ -18,7 +18,7 @@ Verdict rule05_path_connection(const std::vector<Point3>& points, const PathEnd&
     return Verdict::rejected_by_edge(p.point, p.inner);
   if (!path_angle_holds(points[p.point], points[c.point], points[c.inner], rule.def2))
     return Verdict::rejected_by_edge(c.point, c.inner);
-  if (!rule05_length_holds(points, p, c, rule)) return {false, "", {}};
+  if (!rule05_length_holds(points, p, c, rule)) return Verdict::reject();
   return Verdict::accept();
 }
 

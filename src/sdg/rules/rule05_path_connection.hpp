@@ -17,9 +17,9 @@
 //    different points.
 #pragma once
 
+#include "sdg/core/verdict.hpp"
 #include "sdg/defs/def2_path.hpp"
 #include "sdg/graph/sdg.hpp"
-#include "sdg/rules/verdict.hpp"
 
 #include <vector>
 

@@ -21,7 +21,7 @@ TEST_CASE("Rule 5: path definition at both ends and the length bound", "[rule05]
   pts = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {Rational(5, 2), Rational(1, 4), 0}};  // angle at 2 ≈ 153°
   const Verdict kink = rule05_path_connection(pts, p, c, rule);
   CHECK_FALSE(kink.accepted);
-  CHECK(kink.witness_kind == "edge");
+  CHECK(kink.witness_kind == WitnessKind::kEdge);
   CHECK(kink.witness == std::vector<std::size_t>{2, 3});
   // A kink at p instead: the new edge leaves 1 at an angle.
   pts = {{0, 0, 0}, {1, 0, 0}, {2, Rational(1, 2), 0}, {3, Rational(1, 2), 0}};

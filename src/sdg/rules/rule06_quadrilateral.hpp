@@ -10,10 +10,10 @@
 // and indexed forms coincide.
 #pragma once
 
+#include "sdg/core/params.hpp"
+#include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/sdg.hpp"
-#include "sdg/params.hpp"
-#include "sdg/rules/verdict.hpp"
 
 #include <vector>
 

@@ -11,10 +11,10 @@
 // Equal midpoints (v = 0): no direction, not in the search space.
 #pragma once
 
+#include "sdg/core/params.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/exact/interval.hpp"
 #include "sdg/graph/sdg.hpp"
-#include "sdg/params.hpp"
 
 #include <vector>
 

@@ -16,9 +16,9 @@
 // during Step 6.
 #pragma once
 
+#include "sdg/core/verdict.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/rules/feature_connection.hpp"
-#include "sdg/rules/verdict.hpp"
 
 #include <utility>
 #include <vector>

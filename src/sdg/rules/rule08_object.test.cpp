@@ -13,11 +13,11 @@ TEST_CASE("Rule 8: no edge between objects or between rings separated in Step 4"
   Rule08 rule{{0, 0, 0, 0, 0, 0, 0, 0, 0, 9}, {{0, 1}}, &index};
   const Verdict objects = rule08_object(rule, {0, 9});
   CHECK_FALSE(objects.accepted);
-  CHECK(objects.witness_kind == "objects");
+  CHECK(objects.witness_kind == WitnessKind::kObjects);
   CHECK(objects.witness == std::vector<std::size_t>{0, 9});
   const Verdict rings = rule08_object(rule, {2, 4});
   CHECK_FALSE(rings.accepted);
-  CHECK(rings.witness_kind == "rings");
+  CHECK(rings.witness_kind == WitnessKind::kRings);
   CHECK(rings.witness == std::vector<std::size_t>{0, 1, 2, 3, 4, 5});
   CHECK(rule08_object(rule, {2, 6}).accepted);  // rings 0 and 2 were not separated
   CHECK(rule08_object(rule, {0, 1}).accepted);  // along a ring

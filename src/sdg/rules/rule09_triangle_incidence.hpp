@@ -4,8 +4,8 @@
 // Precondition: the candidate is not yet in FT.
 #pragma once
 
-#include "sdg/rules/verdict.hpp"
-#include "sdg/steps/step7_face_set.hpp"
+#include "sdg/core/face_set.hpp"
+#include "sdg/core/verdict.hpp"
 
 namespace sdg {
 

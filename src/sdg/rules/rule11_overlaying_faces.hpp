@@ -18,10 +18,11 @@
 // index and report the first violator.
 #pragma once
 
+#include "sdg/core/edge_key.hpp"
+#include "sdg/core/face.hpp"
+#include "sdg/core/params.hpp"
+#include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
-#include "sdg/io/writers.hpp"
-#include "sdg/params.hpp"
-#include "sdg/rules/verdict.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 
 #include <vector>

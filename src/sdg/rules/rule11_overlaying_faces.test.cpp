@@ -1,6 +1,6 @@
 #include "sdg/rules/rule11_overlaying_faces.hpp"
 
-#include "sdg/steps/step7_face_set.hpp"
+#include "sdg/core/face_set.hpp"
 #include "sdg/testing/random_points.hpp"
 
 #include <catch2/catch.hpp>

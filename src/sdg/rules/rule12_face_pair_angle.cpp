@@ -20,7 +20,7 @@ Verdict rule12_face_pair_angle(const std::vector<Point3>& points, const FaceSet&
       const Face& f = faces.faces()[id];
       const std::size_t w = third(f, x, y);
       if (compare_dihedral_angle(points[x], points[y], points[z], points[w], facepair_anglemin) == CGAL::SMALLER)
-        return {false, "face", {f[0], f[1], f[2]}};
+        return Verdict::rejected_by_face(f);
     }
   }
   return Verdict::accept();

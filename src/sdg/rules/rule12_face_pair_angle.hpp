@@ -10,9 +10,9 @@
 // canonical order, faces in increasing id).
 #pragma once
 
+#include "sdg/core/face_set.hpp"
+#include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
-#include "sdg/rules/verdict.hpp"
-#include "sdg/steps/step7_face_set.hpp"
 
 #include <vector>
 

@@ -18,7 +18,7 @@ TEST_CASE("Rule 12: a fold-over is refused, flat and 60° pass", "[rule12]") {
   CHECK(rule12_face_pair_angle(pts, faces, {0, 1, 5}, sixty).accepted);
   const Verdict fold = rule12_face_pair_angle(pts, faces, {0, 1, 6}, sixty);
   CHECK_FALSE(fold.accepted);
-  CHECK(fold.witness_kind == "face");
+  CHECK(fold.witness_kind == WitnessKind::kFace);
   CHECK(fold.witness == std::vector<std::size_t>{0, 1, 2});
   CHECK_FALSE(rule12_face_pair_angle(pts, faces, {0, 1, 4}, sixty).accepted);
   CHECK(rule12_face_pair_angle(pts, faces, {0, 1, 4}, AngleThreshold(45)).accepted);  // exactly 45°: not less

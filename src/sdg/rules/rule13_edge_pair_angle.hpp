@@ -6,8 +6,8 @@
 // (docs/spec/rule13.md). A refusal has no witness: the pair itself is too open.
 #pragma once
 
+#include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
-#include "sdg/rules/verdict.hpp"
 
 #include <vector>
 

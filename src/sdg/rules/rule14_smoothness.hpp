@@ -12,8 +12,8 @@
 // and bound (def5_optimal_triangulation.hpp). Both give the same verdict.
 #pragma once
 
+#include "sdg/core/verdict.hpp"
 #include "sdg/defs/def5_optimal_triangulation.hpp"
-#include "sdg/rules/verdict.hpp"
 
 namespace sdg {
 

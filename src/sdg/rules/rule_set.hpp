@@ -2,8 +2,8 @@
 // definitions (registry.hpp) are enabled, and the user-defined rules added
 // through the library — the extension point of the paper's "open framework".
 //
-// A user-defined rule has the shape of the built-in ones (DESIGN §7): it looks
-// at a candidate and returns Verdict::accept() or the witness that rejects it.
+// A user-defined rule has the shape of the built-in ones: it looks at a
+// candidate and returns Verdict::accept() or the witness that rejects it.
 //   EdgeRule      a candidate edge: one to be inserted (Steps 2, 5, 6 and the
 //                 closing edge of a Step 7 triangle when it is not yet in the
 //                 graph) or one of SDG(3) that Step 4 keeps (rejected: deleted).
@@ -15,11 +15,15 @@
 //   sdg::RuleSet rules;
 //   rules.disable("rule13");                               // no border detection
 //   rules.add_edge_rule({"max_edge_length", "edges of at most 1/10", {2, 5, 6, 7},
-//                        [](const sdg::Context& c, const sdg::EdgeCandidate& e) { ... }});
+//                        [](const sdg::RuleContext& c, const sdg::EdgeCandidate& e) { ... }});
 //   sdg::Options options;  options.rules = rules;  sdg::reconstruct(points, params, options);
 #pragma once
 
-#include "sdg/rules/verdict.hpp"
+#include "sdg/core/edge_key.hpp"
+#include "sdg/core/face_set.hpp"
+#include "sdg/core/rule_context.hpp"
+#include "sdg/core/verdict.hpp"
+#include "sdg/graph/sdg.hpp"
 
 #include <array>
 #include <functional>
@@ -31,16 +35,12 @@
 
 namespace sdg {
 
-struct Context;
-class Sdg;
-class FaceSet;
-
 struct EdgeCandidate {
   int step;                                 // 2, 4, 5, 6 or 7
   const Sdg& graph;                         // the current graph (Step 4: SDG(3), containing the edge)
-  std::pair<std::size_t, std::size_t> edge;  // (smaller, larger) canonical point index
+  EdgeKey edge;                             // (smaller, larger) canonical point index
   // Step 6: the other new side of the quadrilateral, inserted together with this one.
-  std::optional<std::pair<std::size_t, std::size_t>> partner;
+  std::optional<EdgeKey> partner;
 };
 
 struct TriangleCandidate {
@@ -50,8 +50,8 @@ struct TriangleCandidate {
   std::array<std::size_t, 3> face;           // the triangle pab, sorted
 };
 
-using EdgeRule = std::function<Verdict(const Context&, const EdgeCandidate&)>;
-using TriangleRule = std::function<Verdict(const Context&, const TriangleCandidate&)>;
+using EdgeRule = std::function<Verdict(const RuleContext&, const EdgeCandidate&)>;
+using TriangleRule = std::function<Verdict(const RuleContext&, const TriangleCandidate&)>;
 
 template <class Rule>
 struct UserRule {

@@ -9,8 +9,8 @@
 // otherwise Epeck (interval filters on the rationals, GMP fallback).
 #pragma once
 
+#include "sdg/core/edge_key.hpp"
 #include "sdg/exact/rational.hpp"
-#include "sdg/graph/sdg.hpp"
 
 #include <vector>
 

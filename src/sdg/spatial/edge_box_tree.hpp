@@ -10,7 +10,7 @@
 // the insertion order, its answer does not: the result is sorted.
 #pragma once
 
-#include "sdg/graph/sdg.hpp"
+#include "sdg/core/edge_key.hpp"
 #include "sdg/spatial/box.hpp"
 
 #include <memory>

@@ -3,8 +3,8 @@
 // larger end). With it the EMST is unique (DESIGN §3, docs/spec/step1.md).
 #pragma once
 
+#include "sdg/core/edge_key.hpp"
 #include "sdg/exact/rational.hpp"
-#include "sdg/graph/sdg.hpp"
 
 #include <vector>
 

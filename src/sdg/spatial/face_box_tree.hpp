@@ -4,8 +4,8 @@
 // it does not return is disjoint from the query box (spatial/box.hpp).
 #pragma once
 
+#include "sdg/core/face.hpp"
 #include "sdg/exact/rational.hpp"
-#include "sdg/io/writers.hpp"
 #include "sdg/spatial/edge_box_tree.hpp"
 
 #include <vector>

@@ -33,7 +33,7 @@ void record(Trace& trace, const EdgeKey& e, bool accepted) {
   d.rule = "emst";
   d.candidate = {e.first, e.second};
   d.accepted = accepted;
-  if (!accepted) d.witness_kind = "cycle";
+  if (!accepted) d.witness_kind = WitnessKind::kCycle;
   trace.record(std::move(d));
 }
 

@@ -8,9 +8,9 @@
 // which the EMST is unique, so both return the same tree edge for edge.
 #pragma once
 
-#include "sdg/context.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
+#include "sdg/steps/context.hpp"
 
 namespace sdg {
 

@@ -1,5 +1,6 @@
 #include "sdg/steps/step1_emst.hpp"
 
+#include "sdg/io/point_set.hpp"
 #include "sdg/testing/random_points.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,11 +1,10 @@
 #include "sdg/steps/step2_leaf_extension.hpp"
 
+#include "sdg/exact/interval.hpp"
 #include "sdg/rules/new_edge_rules.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/rule02_thin_triangle.hpp"
 #include "sdg/spatial/box.hpp"
-
-#include "sdg/exact/interval.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 
 #include <algorithm>
@@ -98,7 +97,7 @@ Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
   if (!context.brute) overlay_index = rule01_index(points, graph, rule01);
   const PointKdTree* points_index = kd_tree ? &*kd_tree : nullptr;
   const StepRules<EdgeCandidate> rules =
-      bind_step_rules(context, 2, rules01_02(context, rule01, overlay_index ? &*overlay_index : nullptr, rule02, points_index),
+      bind_step_rules(context.rules, context, 2, rules01_02(context, rule01, overlay_index ? &*overlay_index : nullptr, rule02, points_index),
                       context.rules.edge_rules());
 
   for (std::size_t leaf : leaves_by_edge_length(points, graph)) {

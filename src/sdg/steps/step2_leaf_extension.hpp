@@ -20,12 +20,12 @@
 //   skipped. Edges are only added, so no new leaves can arise.
 #pragma once
 
-#include "sdg/context.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
 #include "sdg/spatial/angle_filter.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
+#include "sdg/steps/context.hpp"
 
 #include <optional>
 

@@ -1,5 +1,6 @@
 #include "sdg/steps/step2_leaf_extension.hpp"
 
+#include "sdg/io/point_set.hpp"
 #include "sdg/pipeline.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/rule02_thin_triangle.hpp"

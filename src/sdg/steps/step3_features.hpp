@@ -19,10 +19,10 @@
 // kPathSearchExpansionsMax (truncations counted as for rings).
 #pragma once
 
-#include "sdg/context.hpp"
 #include "sdg/graph/features.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
+#include "sdg/steps/context.hpp"
 
 namespace sdg {
 

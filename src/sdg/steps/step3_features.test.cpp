@@ -1,7 +1,7 @@
 #include "sdg/steps/step3_features.hpp"
 
 #include "sdg/defs/def2_path.hpp"
-
+#include "sdg/io/point_set.hpp"
 #include "sdg/testing/random_points.hpp"
 
 #include <catch2/catch.hpp>

@@ -44,40 +44,6 @@ void add_rule04_values(const std::vector<Point3>& points, const Ring& r1, const 
 
 }  // namespace
 
-std::vector<std::size_t> component_labels(const Sdg& graph) {
-  const std::size_t n = graph.vertex_count();
-  std::vector<std::size_t> label(n, n);
-  std::vector<std::size_t> stack;
-  for (std::size_t s = 0; s < n; ++s) {
-    if (label[s] != n) continue;
-    label[s] = s;
-    stack.push_back(s);
-    while (!stack.empty()) {
-      const std::size_t v = stack.back();
-      stack.pop_back();
-      for (std::size_t w : graph.neighbours(v))
-        if (label[w] == n) {
-          label[w] = s;
-          stack.push_back(w);
-        }
-    }
-  }
-  return label;
-}
-
-ObjectCount count_objects(const Sdg& graph) {
-  const std::vector<std::size_t> label = component_labels(graph);
-  ObjectCount count;
-  for (std::size_t v = 0; v < label.size(); ++v) {
-    if (label[v] != v) continue;  // count each component at its smallest vertex
-    if (graph.degree(v) == 0)
-      ++count.isolated_points;
-    else
-      ++count.with_edges;
-  }
-  return count;
-}
-
 Sdg step4_clustering(const Context& context, Sdg graph, const Features& features, Clustering& clustering,
                      Trace& trace) {
   const auto& points = context.points.points;
@@ -94,7 +60,7 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
   // Rule 4's violating rings of the edge under test (set by its test, read for the note).
   std::optional<std::pair<std::size_t, std::size_t>> rings;
   const StepRules<EdgeCandidate> rules = bind_step_rules<EdgeCandidate>(
-      context, 4,
+      context.rules, context, 4,
       {{"rule03",
         {"rule03_graph_clustering",
          [&](const EdgeCandidate& c) {

@@ -17,32 +17,14 @@
 //   rings whose connecting edge Rule 4 deleted is reported in Clustering.
 #pragma once
 
-#include "sdg/context.hpp"
+#include "sdg/graph/clustering.hpp"
 #include "sdg/graph/features.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
+#include "sdg/steps/context.hpp"
 
-#include <utility>
-#include <vector>
 
 namespace sdg {
-
-struct ObjectCount {
-  std::size_t with_edges = 0;       // connected components with at least one edge
-  std::size_t isolated_points = 0;  // vertices of degree 0
-  std::size_t objects() const { return with_edges + isolated_points; }
-};
-
-// Label of each vertex: the smallest vertex index of its connected component.
-std::vector<std::size_t> component_labels(const Sdg& graph);
-
-ObjectCount count_objects(const Sdg& graph);
-
-// What Step 4 hands on besides SDG(4).
-struct Clustering {
-  std::vector<std::pair<std::size_t, std::size_t>> separated_rings;  // ring index pairs (smaller, larger), sorted
-  ObjectCount objects;                                               // of SDG(4)
-};
 
 // SDG(4) from SDG(3) and Step 3's features. Records every deletion (rule03 with
 // the end point whose neighbourhood it fails, rule04 with the two rings) and a

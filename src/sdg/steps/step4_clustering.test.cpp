@@ -1,12 +1,12 @@
 #include "sdg/steps/step4_clustering.hpp"
 
+#include "sdg/io/point_set.hpp"
 #include "sdg/rules/rule03_graph_clustering.hpp"
 #include "sdg/rules/rule04_ring_clustering.hpp"
 #include "sdg/steps/step1_emst.hpp"
 #include "sdg/steps/step2_leaf_extension.hpp"
 #include "sdg/steps/step3_features.hpp"
 #include "sdg/testing/random_points.hpp"
-
 #include "sdg/testing/test_sets.hpp"
 
 #include <catch2/catch.hpp>
@@ -96,7 +96,7 @@ TEST_CASE("Step 4 scenario (Fig. 6, tori): two tori apart, the EMST bridge betwe
   bool traced = false;
   for (const Decision& d : trace.decisions())
     traced = traced || (d.rule == "rule03_graph_clustering" && d.candidate == std::vector<std::size_t>{bridge.first, bridge.second} &&
-                        !d.accepted && d.witness_kind == "point");
+                        !d.accepted && d.witness_kind == WitnessKind::kPoint);
   CHECK(traced);
   CHECK(clustering.objects.with_edges == 2);
   CHECK(trace.decisions().back().rule == "objects");
@@ -164,7 +164,7 @@ TEST_CASE("Step 4 scenario (Fig. 6, spiral with inner torus): ring-to-ring bridg
     CHECK(clustering.objects.with_edges == 2);
     CHECK(clustering.separated_rings.size() == bridges.size());
     std::size_t rule04 = 0;
-    for (const Decision& d : trace.decisions()) rule04 += d.rule == "rule04_ring_clustering" && d.witness_kind == "rings";
+    for (const Decision& d : trace.decisions()) rule04 += d.rule == "rule04_ring_clustering" && d.witness_kind == WitnessKind::kRings;
     CHECK(rule04 == bridges.size());
   }
 }

@@ -125,7 +125,7 @@ Sdg step5_path_connection(const Context& context, Sdg graph, const Features& fea
     overlay_index = rule01_index(points, graph, rule01);
   }
   const StepRules<EdgeCandidate> rules =
-      bind_step_rules(context, 5,
+      bind_step_rules(context.rules, context, 5,
                       rules01_02(context, rule01, overlay_index ? &*overlay_index : nullptr, rule02,
                                  kd_tree ? &*kd_tree : nullptr),
                       context.rules.edge_rules());

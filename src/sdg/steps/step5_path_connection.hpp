@@ -26,11 +26,11 @@
 //   order and of the order in which paths were reported.
 #pragma once
 
-#include "sdg/context.hpp"
 #include "sdg/graph/features.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
 #include "sdg/rules/rule05_path_connection.hpp"
+#include "sdg/steps/context.hpp"
 
 #include <vector>
 

@@ -1,8 +1,8 @@
 #include "sdg/steps/step5_path_connection.hpp"
 
+#include "sdg/io/point_set.hpp"
 #include "sdg/steps/step3_features.hpp"
 #include "sdg/testing/random_points.hpp"
-
 #include "sdg/testing/test_sets.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,12 +1,11 @@
 #include "sdg/steps/step6_associated_edges.hpp"
 
-#include "sdg/parallel.hpp"
-
 #include "sdg/rules/feature_connection.hpp"
 #include "sdg/rules/new_edge_rules.hpp"
 #include "sdg/rules/rule06_quadrilateral.hpp"
 #include "sdg/rules/rule08_object.hpp"
 #include "sdg/spatial/edge_length_order.hpp"
+#include "sdg/steps/parallel.hpp"
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
@@ -176,7 +175,7 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
   for (auto& r : rules01_02(context, rule01, overlay_index ? &*overlay_index : nullptr, rule02,
                             kd_tree ? &*kd_tree : nullptr))
     builtins.push_back(std::move(r));
-  const StepRules<EdgeCandidate> rules = bind_step_rules(context, 6, std::move(builtins), context.rules.edge_rules());
+  const StepRules<EdgeCandidate> rules = bind_step_rules(context.rules, context, 6, std::move(builtins), context.rules.edge_rules());
 
   // e in increasing exact squared length, ties by (smaller, larger) index: an
   // order that rotations keep (step6.md). partners.edges is sorted by key.

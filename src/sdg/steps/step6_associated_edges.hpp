@@ -37,15 +37,15 @@
 //   over the qualifying edges, whatever the visiting order.
 #pragma once
 
-#include "sdg/context.hpp"
 #include "sdg/defs/def4_almost_parallel.hpp"
+#include "sdg/graph/clustering.hpp"
 #include "sdg/graph/features.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
 #include "sdg/rules/rule07_search_space.hpp"
 #include "sdg/spatial/box.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
-#include "sdg/steps/step4_clustering.hpp"
+#include "sdg/steps/context.hpp"
 
 #include <optional>
 #include <utility>

@@ -1,8 +1,10 @@
 #include "sdg/steps/step6_associated_edges.hpp"
 
+#include "sdg/io/point_set.hpp"
 #include "sdg/steps/step1_emst.hpp"
 #include "sdg/steps/step2_leaf_extension.hpp"
 #include "sdg/steps/step3_features.hpp"
+#include "sdg/steps/step4_clustering.hpp"
 #include "sdg/steps/step5_path_connection.hpp"
 #include "sdg/testing/random_points.hpp"
 
@@ -99,7 +101,7 @@ TEST_CASE("Step 6 scenario: an edge between two separated objects is refused by 
   for (const Decision& d : trace.decisions())
     if (d.rule == "rule08_object") {
       ++refused;
-      CHECK(d.witness_kind == "objects");
+      CHECK(d.witness_kind == WitnessKind::kObjects);
       CHECK(d.witness == std::vector<std::size_t>{l.at(0, 0), l.at(0, 1)});
     }
   CHECK(refused == 10);  // every rail edge's quadrilateral

@@ -1,5 +1,6 @@
 #include "sdg/steps/step7_fill_triangles.hpp"
 
+#include "sdg/core/face_set.hpp"
 #include "sdg/defs/def5_optimal_triangulation.hpp"
 #include "sdg/exact/interval.hpp"
 #include "sdg/graph/trace_numbers.hpp"
@@ -14,7 +15,6 @@
 #include "sdg/rules/step_rules.hpp"
 #include "sdg/spatial/face_box_tree.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
-#include "sdg/steps/step7_face_set.hpp"
 
 #include <algorithm>
 #include <deque>
@@ -197,13 +197,13 @@ class Filler {
   void bind_rules() {
     auto closing_is_old = [this](const TriangleCandidate& t) { return graph_.has_edge(t.a, t.b); };
     rules_ = bind_step_rules<TriangleCandidate>(
-        context_, 7,
+        context_.rules, 7,
         {{"rule13",
           {"rule13", [this](const TriangleCandidate& t) { return rule13_edge_pair_angle(points_, t.p, t.a, t.b, edgepair_); }}},
          {"degenerate",
           {"degenerate",
            [this](const TriangleCandidate& t) {
-             return collinear(points_[t.p], points_[t.a], points_[t.b]) ? Verdict{false, "", {}} : Verdict::accept();
+             return collinear(points_[t.p], points_[t.a], points_[t.b]) ? Verdict::reject() : Verdict::accept();
            }}},
          {"rule09", {"rule09", [this](const TriangleCandidate& t) { return rule09_triangle_incidence(faces_, t.face); }}},
          {"rule12",
@@ -245,7 +245,7 @@ class Filler {
                           return f(context_, EdgeCandidate{7, graph_, edge_key(t.a, t.b), std::nullopt});
                         }});
     }
-    append_user_rules(context_, 7, context_.rules.triangle_rules(), rules_);
+    append_user_rules(context_.rules, context_, 7, context_.rules.triangle_rules(), rules_);
     refusals_.assign(rules_.size(), 0);
   }
 

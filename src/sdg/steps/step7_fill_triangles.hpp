@@ -27,10 +27,10 @@
 // - Definition 5 for Rule 14 sees the current G (N(p)) and the faces of FT at p.
 #pragma once
 
-#include "sdg/context.hpp"
+#include "sdg/core/face.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
-#include "sdg/io/writers.hpp"
+#include "sdg/steps/context.hpp"
 
 #include <functional>
 #include <map>

@@ -1,9 +1,10 @@
 #include "sdg/steps/step7_fill_triangles.hpp"
 
+#include "sdg/core/face_set.hpp"
+#include "sdg/io/point_set.hpp"
 #include "sdg/steps/step1_emst.hpp"
 #include "sdg/steps/step2_leaf_extension.hpp"
 #include "sdg/steps/step7_mesh_topology.hpp"
-#include "sdg/steps/step7_face_set.hpp"
 #include "sdg/testing/random_points.hpp"
 
 #include <catch2/catch.hpp>
@@ -142,7 +143,7 @@ TEST_CASE("Step 7: a fold-over is refused by Rule 12", "[step7]") {
   const Decision* d = run.decision_for(0, 1, 2);
   REQUIRE(d != nullptr);
   CHECK(d->rule == "rule12");
-  CHECK(d->witness_kind == "face");
+  CHECK(d->witness_kind == WitnessKind::kFace);
   const Face f = run.face(0, 1, 3);
   CHECK(d->witness == std::vector<std::size_t>(f.begin(), f.end()));
   Params permissive;

@@ -12,8 +12,8 @@
 // volume Σ det(a, b, c) / 6 (exact) is made positive.
 #pragma once
 
+#include "sdg/core/face.hpp"
 #include "sdg/exact/rational.hpp"
-#include "sdg/io/writers.hpp"
 
 #include <vector>
 

@@ -1,7 +1,7 @@
 // DESIGN §5: the literal (--brute) and indexed forms of Steps 1–3 must give
 // identical graphs, edge classes and features on random inputs.
+#include "sdg/io/point_set.hpp"
 #include "sdg/pipeline.hpp"
-
 #include "sdg/testing/random_points.hpp"
 
 #include <catch2/catch.hpp>

@@ -6,9 +6,16 @@
 
 #include <catch2/catch.hpp>
 
+#include <string>
 #include <vector>
 
 namespace sdg::testing {
+
+// The canonical point set of any points (io/point_set.hpp), for tests of
+// layers that do not read input themselves.
+inline PointSet point_set(std::vector<Point3> pts, const std::string& name) {
+  return make_point_set(std::move(pts), name);
+}
 
 // A point set from points already in canonical (lexicographic) order, so that
 // the canonical indices are the given ones.

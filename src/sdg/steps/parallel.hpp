@@ -1,4 +1,4 @@
-// Deterministic parallel evaluation (issue 10, docs/performance.md "Threads").
+// Deterministic parallel evaluation (docs/performance.md, "Threads").
 //
 // for_each_index(threads, n, f) calls f(i) once for every i in [0, n): in
 // order on the calling thread when threads <= 1, else on a TBB arena of

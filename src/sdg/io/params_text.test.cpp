@@ -1,4 +1,4 @@
-#include "sdg/params.hpp"
+#include "sdg/io/params_text.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -7,20 +7,8 @@
 
 using namespace sdg;
 
-TEST_CASE("parameters carry the paper's names and defaults", "[params]") {
-  const Params p;
-  CHECK(p.edge_overlay_anglemin == 25);
-  CHECK(p.thin_triangle_anglemin == 10);
-  CHECK(p.ring_classifier_anglemin == 135);
-  CHECK(p.path_classifier_anglemin == 170);
-  CHECK(p.almost_perpendicular_classifier_anglemin == 60);
-  CHECK(p.almost_parallel_classifier_anglemax == 30);
-  CHECK(p.search_space_anglemin == 45);
-  CHECK(p.overlay_anglemin == 45);
-  CHECK(p.facepair_anglemin == 60);
-  CHECK(p.edgepair_anglemax == 120);
-  CHECK(param_descriptors().size() == 16);
-  CHECK(params_table(p).find("edge_overlay_anglemin") != std::string::npos);
+TEST_CASE("the parameter table names every parameter", "[params]") {
+  CHECK(params_table(Params()).find("edge_overlay_anglemin") != std::string::npos);
 }
 
 TEST_CASE("set_param is exact and validates", "[params]") {

@@ -4,20 +4,14 @@
 // (sorted) index triple; face ids are the order of insertion.
 #pragma once
 
-#include "sdg/graph/sdg.hpp"
-#include "sdg/io/writers.hpp"
+#include "sdg/core/edge_key.hpp"
+#include "sdg/core/face.hpp"
 
 #include <algorithm>
 #include <unordered_map>
 #include <vector>
 
 namespace sdg {
-
-inline Face canonical_face(std::size_t a, std::size_t b, std::size_t c) {
-  Face f{a, b, c};
-  std::sort(f.begin(), f.end());
-  return f;
-}
 
 class FaceSet {
  public:

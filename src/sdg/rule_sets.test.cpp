@@ -1,5 +1,5 @@
-#include "sdg/rules/step_rules.hpp"
-
+// Rule sets end to end: ablations, user-defined edge and triangle rules.
+#include "sdg/io/point_set.hpp"
 #include "sdg/pipeline.hpp"
 #include "sdg/testing/random_points.hpp"
 
@@ -56,7 +56,7 @@ TEST_CASE("Rule sets: a user-defined edge rule judges every new edge of Steps 2,
   RuleSet rules;
   std::map<int, std::size_t> asked;
   rules.add_edge_rule({"no_new_edges", "refuses every new edge", {2, 5, 6, 7},
-                       [&asked](const Context&, const EdgeCandidate& c) {
+                       [&asked](const RuleContext&, const EdgeCandidate& c) {
                          ++asked[c.step];
                          return Verdict::rejected_by_edge(c.edge.first, c.edge.second);
                        }});
@@ -79,8 +79,8 @@ TEST_CASE("Rule sets: a user-defined triangle rule and a Step 4 edge rule", "[re
   const PointSet set = make_point_set(random.sphere(200), "sphere");
   RuleSet no_faces;
   no_faces.add_triangle_rule({"no_faces", "refuses every triangle", {7},
-                              [](const Context&, const TriangleCandidate& t) {
-                                return Verdict{false, "face", {t.face[0], t.face[1], t.face[2]}};
+                              [](const RuleContext&, const TriangleCandidate& t) {
+                                return Verdict::rejected_by_face(t.face);
                               }});
   Trace trace;
   const PipelineResult r = run(set, no_faces, false, trace);
@@ -91,7 +91,7 @@ TEST_CASE("Rule sets: a user-defined triangle rule and a Step 4 edge rule", "[re
 
   RuleSet delete_all;
   delete_all.add_edge_rule({"delete_all", "Step 4 deletes every edge", {4},
-                            [](const Context&, const EdgeCandidate&) { return Verdict{false, "", {}}; }});
+                            [](const RuleContext&, const EdgeCandidate&) { return Verdict::reject(); }});
   const PipelineResult deleted = run(set, delete_all, false, trace);
   CHECK(deleted.stages[3].edge_count() == 0);
   CHECK(deleted.clustering.objects.isolated_points == set.size());

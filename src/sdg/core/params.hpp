@@ -7,7 +7,6 @@
 
 #include "sdg/exact/rational.hpp"
 
-#include <string>
 #include <vector>
 
 namespace sdg {
@@ -49,17 +48,5 @@ struct ParamDescriptor {
 };
 
 const std::vector<ParamDescriptor>& param_descriptors();
-
-// Sets one parameter from its decimal text. Throws std::invalid_argument with
-// a clear message for an unknown name, a non-number or an out-of-range value.
-void set_param(Params& params, const std::string& name, const std::string& value_text);
-// "name=value".
-void set_param_assignment(Params& params, const std::string& assignment);
-// A JSON object {"name": value, ...}; values may be numbers or strings and are
-// read from their text exactly. Throws std::invalid_argument naming the file.
-void set_params_from_json_file(Params& params, const std::string& path);
-
-// The table printed by `sdg params`.
-std::string params_table(const Params& params);
 
 }  // namespace sdg

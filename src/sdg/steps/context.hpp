@@ -1,0 +1,24 @@
+// What every step reads: what its rules read (core/rule_context.hpp), the rule
+// set of the run (which rules are enabled, user-defined rules;
+// rules/rule_set.hpp), and how many threads may evaluate candidates.
+#pragma once
+
+#include "sdg/core/rule_context.hpp"
+#include "sdg/rules/rule_set.hpp"
+
+#include <utility>
+
+namespace sdg {
+
+struct Context : RuleContext {
+  Context(const PointSet& points, const Params& params, bool brute = false, RuleSet rules = {},
+          unsigned threads = 1)
+      : RuleContext{points, params, brute}, rules(std::move(rules)), threads(threads) {}
+
+  RuleSet rules;
+  // Worker threads for the parallel candidate evaluations (steps/parallel.hpp);
+  // the output is the same for every value.
+  unsigned threads;
+};
+
+}  // namespace sdg
