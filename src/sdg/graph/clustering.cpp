@@ -1,24 +1,20 @@
 #include "sdg/graph/clustering.hpp"
 
+#include <boost/graph/connected_components.hpp>
+
 namespace sdg {
 
 std::vector<std::size_t> component_labels(const Sdg& graph) {
   const std::size_t n = graph.vertex_count();
-  std::vector<std::size_t> label(n, n);
-  std::vector<std::size_t> stack;
-  for (std::size_t s = 0; s < n; ++s) {
-    if (label[s] != n) continue;
-    label[s] = s;
-    stack.push_back(s);
-    while (!stack.empty()) {
-      const std::size_t v = stack.back();
-      stack.pop_back();
-      for (std::size_t w : graph.neighbours(v))
-        if (label[w] == n) {
-          label[w] = s;
-          stack.push_back(w);
-        }
-    }
+  std::vector<std::size_t> component(n);
+  boost::connected_components(graph.graph(), component.data());
+  // Boost numbers the components as its search meets them, from vertex 0 up:
+  // the first vertex of each component seen here is its smallest.
+  std::vector<std::size_t> smallest(n, n), label(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    std::size_t& first = smallest[component[v]];
+    if (first == n) first = v;
+    label[v] = first;
   }
   return label;
 }

@@ -3,29 +3,12 @@
 #include "sdg/spatial/delaunay_edges.hpp"
 #include "sdg/spatial/edge_length_order.hpp"
 
-#include <numeric>
+#include <boost/pending/disjoint_sets.hpp>
+
+#include <vector>
 
 namespace sdg {
 namespace {
-
-class DisjointSets {
- public:
-  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), std::size_t{0}); }
-  std::size_t find(std::size_t v) {
-    while (parent_[v] != v) v = parent_[v] = parent_[parent_[v]];
-    return v;
-  }
-  bool unite(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    parent_[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-
- private:
-  std::vector<std::size_t> parent_;
-};
 
 void record(Trace& trace, const EdgeKey& e, bool accepted) {
   Decision d;
@@ -45,10 +28,17 @@ Sdg step1_emst(const Context& context, Trace& trace) {
   std::vector<EdgeKey> candidates = delaunay_edges(points);
   sort_by_length(points, candidates);
   Sdg tree(points.size());
-  DisjointSets components(points.size());
+  // Kruskal: an edge joins the tree when its end points lie in different components so far.
+  std::vector<std::size_t> rank(points.size()), parent(points.size());
+  boost::disjoint_sets<std::size_t*, std::size_t*> components(rank.data(), parent.data());
+  for (std::size_t v = 0; v < points.size(); ++v) components.make_set(v);
   for (const EdgeKey& e : candidates) {
-    const bool joins = components.unite(e.first, e.second);
-    if (joins) tree.add_edge(e.first, e.second, 1);
+    const std::size_t a = components.find_set(e.first), b = components.find_set(e.second);
+    const bool joins = a != b;
+    if (joins) {
+      components.link(a, b);
+      tree.add_edge(e.first, e.second, 1);
+    }
     record(trace, e, joins);
     if (tree.edge_count() + 1 == points.size()) break;
   }

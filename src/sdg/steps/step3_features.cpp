@@ -4,6 +4,7 @@
 #include "sdg/defs/def2_path.hpp"
 #include "sdg/spatial/angle_filter.hpp"
 #include "sdg/spatial/edge_length_order.hpp"
+#include "sdg/steps/step3_continuations.hpp"
 
 #include <CGAL/Interval_nt.h>
 
@@ -13,115 +14,6 @@
 
 namespace sdg {
 namespace {
-
-// For every vertex v and every neighbour u = nb[v][k]: the neighbours w of v
-// that may follow the directed edge u → v (an angle test at v).
-struct Continuations {
-  std::vector<std::vector<std::size_t>> nb;
-  std::vector<std::vector<std::vector<std::size_t>>> next;
-
-  template <class Allowed>
-  Continuations(const Sdg& graph, Allowed allowed) : nb(graph.vertex_count()), next(graph.vertex_count()) {
-    for (std::size_t v = 0; v < nb.size(); ++v) nb[v] = graph.neighbours(v);
-    for (std::size_t v = 0; v < nb.size(); ++v) {
-      next[v].resize(nb[v].size());
-      for (std::size_t k = 0; k < nb[v].size(); ++k)
-        for (std::size_t w : nb[v])
-          if (w != nb[v][k] && allowed(nb[v][k], v, w)) next[v][k].push_back(w);
-    }
-  }
-  // The continuations after u → v.
-  const std::vector<std::size_t>& after(std::size_t u, std::size_t v) const {
-    const auto k = std::size_t(std::lower_bound(nb[v].begin(), nb[v].end(), u) - nb[v].begin());
-    return next[v][k];
-  }
-  bool allows(std::size_t u, std::size_t v, std::size_t w) const {
-    const auto& a = after(u, v);
-    return std::binary_search(a.begin(), a.end(), w);
-  }
-};
-
-// The strongly connected components of the continuation graph, whose nodes are
-// the directed edges u → v and whose arcs are the allowed continuations. Every
-// closed walk (every ring) lies inside one non-trivial component, so a walk
-// never needs to leave the component of its first directed edge, and directed
-// edges in trivial components (open curves, dead ends) start no walk at all.
-// This keeps long open chains from costing a walk per vertex (Tarjan, iterative).
-struct ContinuationComponents {
-  std::vector<std::size_t> first;      // node (u → v) = first[v] + position of u in nb[v]
-  std::vector<std::size_t> component;  // per node
-  std::vector<std::size_t> size;       // per component
-  std::vector<char> single_cycle;      // per component: every node has exactly one successor inside it
-  std::vector<std::size_t> head;       // per node: that successor, for nodes of single-cycle components
-
-  explicit ContinuationComponents(const Continuations& c) {
-    const std::size_t n = c.nb.size();
-    first.assign(n + 1, 0);
-    for (std::size_t v = 0; v < n; ++v) first[v + 1] = first[v] + c.nb[v].size();
-    const std::size_t nodes = first[n];
-    std::vector<std::vector<std::size_t>> succ(nodes);
-    for (std::size_t v = 0; v < n; ++v)
-      for (std::size_t k = 0; k < c.nb[v].size(); ++k)
-        for (std::size_t w : c.next[v][k]) succ[first[v] + k].push_back(node(c, v, w));
-    constexpr std::size_t kNone = std::size_t(-1);
-    std::vector<std::size_t> index(nodes, kNone), low(nodes, 0), stack;
-    std::vector<char> on_stack(nodes, 0);
-    component.assign(nodes, kNone);
-    std::size_t counter = 0;
-    std::vector<std::pair<std::size_t, std::size_t>> calls;  // (node, next successor position)
-    for (std::size_t root = 0; root < nodes; ++root) {
-      if (index[root] != kNone) continue;
-      auto enter = [&](std::size_t x) {
-        index[x] = low[x] = counter++;
-        stack.push_back(x);
-        on_stack[x] = 1;
-        calls.emplace_back(x, 0);
-      };
-      enter(root);
-      while (!calls.empty()) {
-        auto& [x, i] = calls.back();
-        if (i < succ[x].size()) {
-          const std::size_t y = succ[x][i++];
-          if (index[y] == kNone) {
-            enter(y);
-          } else if (on_stack[y]) {
-            low[x] = std::min(low[x], index[y]);
-          }
-          continue;
-        }
-        const std::size_t done = x;
-        calls.pop_back();
-        if (low[done] == index[done]) {
-          const std::size_t id = size.size();
-          size.push_back(0);
-          std::size_t y;
-          do {
-            y = stack.back();
-            stack.pop_back();
-            on_stack[y] = 0;
-            component[y] = id;
-            ++size[id];
-          } while (y != done);
-        }
-        if (!calls.empty()) low[calls.back().first] = std::min(low[calls.back().first], low[done]);
-      }
-    }
-    single_cycle.assign(size.size(), 1);
-    head.assign(nodes, kNone);
-    for (std::size_t x = 0; x < nodes; ++x) {
-      std::size_t inside = 0;
-      for (std::size_t y : succ[x])
-        if (component[y] == component[x]) {
-          ++inside;
-          head[x] = y;
-        }
-      if (inside != 1) single_cycle[component[x]] = 0;
-    }
-  }
-  std::size_t node(const Continuations& c, std::size_t u, std::size_t v) const {
-    return first[v] + std::size_t(std::lower_bound(c.nb[v].begin(), c.nb[v].end(), u) - c.nb[v].begin());
-  }
-};
 
 Decision feature_decision(const char* rule, std::vector<std::size_t> candidate, bool accepted, std::string note) {
   Decision d;

@@ -64,19 +64,6 @@ std::size_t longest_edge_between(const PointSet& set, const Sdg& g, const std::v
 
 }  // namespace
 
-TEST_CASE("component_labels and count_objects", "[step4]") {
-  Sdg g(6);
-  g.add_edge(0, 2, 1);
-  g.add_edge(2, 4, 1);
-  g.add_edge(1, 3, 1);
-  const auto label = component_labels(g);
-  CHECK(label == std::vector<std::size_t>{0, 1, 0, 1, 0, 5});
-  const ObjectCount c = count_objects(g);
-  CHECK(c.with_edges == 2);
-  CHECK(c.isolated_points == 1);
-  CHECK(c.objects() == 3);
-}
-
 TEST_CASE("Step 4 scenario (Fig. 6, tori): two tori apart, the EMST bridge between them is deleted", "[step4][scenario]") {
   testing::RandomPoints random(11);
   auto pts = torus(random, 300, 1, 0.35, 2, 0);

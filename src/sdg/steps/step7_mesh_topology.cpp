@@ -2,27 +2,13 @@
 
 #include "sdg/graph/sdg.hpp"
 
-#include <unordered_map>
-#include <numeric>
+#include <boost/pending/disjoint_sets.hpp>
+
 #include <queue>
+#include <unordered_map>
 
 namespace sdg {
 namespace {
-
-struct DisjointSets {
-  explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t{0}); }
-  std::size_t find(std::size_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  }
-  bool unite(std::size_t a, std::size_t b) {
-    a = find(a), b = find(b);
-    if (a == b) return false;
-    parent[a] = b;
-    return true;
-  }
-  std::vector<std::size_t> parent;
-};
 
 // True when f runs from u to v (u directly followed by v, cyclically).
 bool runs(const Face& f, std::size_t u, std::size_t v) {
@@ -46,18 +32,21 @@ MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& fa
     }
   for (bool u : used) t.vertices_without_face += u ? 0 : 1;
 
-  DisjointSets boundary(vertex_count);
+  // The boundary loops: the components of the boundary edges (Boost's disjoint sets).
+  std::vector<std::size_t> rank(vertex_count), parent(vertex_count);
+  boost::disjoint_sets<std::size_t*, std::size_t*> boundary(rank.data(), parent.data());
+  for (std::size_t v = 0; v < vertex_count; ++v) boundary.make_set(v);
   std::vector<bool> on_boundary(vertex_count, false);
   for (const auto& [e, ids] : at_edge) {
     if (ids.size() == 1) {
       ++t.boundary_edges;
       on_boundary[e.first] = on_boundary[e.second] = true;
-      boundary.unite(e.first, e.second);
+      boundary.union_set(e.first, e.second);
     }
     if (ids.size() > 2) ++t.non_manifold_edges;
   }
   for (std::size_t v = 0; v < vertex_count; ++v)
-    if (on_boundary[v] && boundary.find(v) == v) ++t.boundary_loops;
+    if (on_boundary[v] && boundary.find_set(v) == v) ++t.boundary_loops;
 
   std::vector<bool> seen(faces.size(), false);
   t.component_of_face.assign(faces.size(), 0);
