@@ -8,6 +8,7 @@ include(CMakePackageConfigHelpers)
 
 add_library(sdg::sdg ALIAS sdg_core)
 set_target_properties(sdg_core PROPERTIES EXPORT_NAME sdg)
+set_target_properties(sdg_io PROPERTIES EXPORT_NAME io)
 
 install(TARGETS sdg_core ${SDG_LAYERS} EXPORT sdgTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

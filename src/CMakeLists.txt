@@ -24,16 +24,20 @@ sdg_layer(sdg_exact exact)
 target_link_libraries(sdg_exact PUBLIC ${GMPXX_LIBRARY} CGAL::CGAL PRIVATE ${MPFR_LIBRARY})
 # core/: the shared vocabulary (edges, faces, face sets, verdicts, point sets, parameters).
 sdg_layer(sdg_vocabulary core)
-target_link_libraries(sdg_vocabulary PUBLIC sdg_exact PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sdg_vocabulary PUBLIC sdg_exact)
 # graph/: the surface description graph (Boost.Graph), Step 3's features, the trace.
 sdg_layer(sdg_graph graph)
 target_link_libraries(sdg_graph PUBLIC sdg_vocabulary Boost::graph)
-# io/: the readers (points and meshes from files) ...
-sdg_layer(sdg_readers io EXCLUDE REGEX "/(writers|trace_writer)\\.cpp$")
-target_link_libraries(sdg_readers PUBLIC sdg_vocabulary)
-# ... and the writers (stage graphs, meshes, the trace).
-sdg_layer(sdg_writers io INCLUDE REGEX "/(writers|trace_writer)\\.cpp$")
-target_link_libraries(sdg_writers PUBLIC sdg_graph sdg_readers PRIVATE nlohmann_json::nlohmann_json)
+# io/: the readers (sdg_io: exact decimal text, points and meshes from files,
+# the canonical point set; all that the independent checker verify/ shares
+# with the pipeline, so it links nothing but GMP) ...
+set(SDG_IO_READERS "/(decimal|text_lines|point_set|read_[a-z_]+)\\.cpp$")
+sdg_layer(sdg_io io INCLUDE REGEX ${SDG_IO_READERS})
+target_link_libraries(sdg_io PUBLIC ${GMPXX_LIBRARY} gmp)
+# ... and the pipeline's own files (sdg_files): stage graphs, meshes, the
+# trace, parameter text.
+sdg_layer(sdg_files io EXCLUDE REGEX ${SDG_IO_READERS})
+target_link_libraries(sdg_files PUBLIC sdg_graph sdg_io PRIVATE nlohmann_json::nlohmann_json)
 # spatial/: boxes, trees and the Delaunay edges the indexed rules query.
 sdg_layer(sdg_spatial spatial)
 target_link_libraries(sdg_spatial PUBLIC sdg_vocabulary)
@@ -52,8 +56,8 @@ add_library(sdg_core STATIC ${CMAKE_CURRENT_SOURCE_DIR}/sdg/sdg.cpp ${CMAKE_CURR
 target_include_directories(sdg_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_compile_options(sdg_core PRIVATE -Wall -Wextra)
-target_link_libraries(sdg_core PUBLIC sdg_steps sdg_writers sdg_readers)
-set(SDG_LAYERS sdg_exact sdg_vocabulary sdg_graph sdg_readers sdg_writers sdg_spatial sdg_defs sdg_rules sdg_steps)
+target_link_libraries(sdg_core PUBLIC sdg_steps sdg_files sdg_io)
+set(SDG_LAYERS sdg_exact sdg_vocabulary sdg_graph sdg_io sdg_files sdg_spatial sdg_defs sdg_rules sdg_steps)
 
 # The command line tool, built as build/sdg.
 file(GLOB SDG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -10,6 +10,7 @@ Certificate certify(const RawMesh& mesh, const std::vector<Point3>* points, cons
   Certificate c;
   c.bounds = options.bounds;
   c.brute_force = options.brute_force;
+  c.allow_forced_thin = options.allow_forced_thin;
   c.mesh_vertices = mesh.vertices.size();
   c.mesh_faces = mesh.faces.size();
   const TriangleMesh m = build_triangle_mesh(mesh, options, c.violations);
@@ -17,12 +18,17 @@ Certificate certify(const RawMesh& mesh, const std::vector<Point3>* points, cons
   check_manifold(m, options, c.violations);
   check_intersections(m, options, c.violations);
   c.smallest_dihedral = check_dihedral_angles(m, options, c.violations);
-  check_thin_triangles(m, options, c.violations);
+  std::vector<ExactPoint> input;
+  if (points) input = to_exact_points(*points);
+  // The point set: the input points, or else the mesh's own vertices.
+  check_thin_triangles(m, points ? input : m.vertices, options, c.violations, c.allowed);
   if (points) {
-    check_overlaying_faces(m, *points, options, c.violations);
-    c.interpolation = check_interpolation(m, *points, options, c.violations);
+    check_overlaying_faces(m, input, options, c.violations);
+    c.interpolation = check_interpolation(m, input, options, c.violations);
   }
   c.topology = compute_topology(m);
+  c.topology.unused_points = points ? c.interpolation.input_points - c.interpolation.used_points
+                                    : count_unused_points(m);
   c.valid = c.violations.empty();
   return c;
 }
