@@ -5,8 +5,7 @@
 # Prints every include of an sdg/ header that a file's layer may not use and
 # exits 1 when there is one. Test files (*.test.cpp) may also include the
 # test builders of sdg/testing/; outside rules/ and defs/ they may read their
-# inputs through io/, and step tests may run the pipeline to get their input
-# stage.
+# inputs through io/ and run the pipeline (sdg/*.hpp) to get their input.
 set -euo pipefail
 if [ "${1:-}" = "--self-test" ]; then
   tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -45,7 +44,7 @@ while IFS= read -r file; do
   ok=" ${allowed[$layer]} "
   case "$rel" in *.test.cpp)
     ok="$ok testing "
-    case "$layer" in rules | defs) ;; steps) ok="$ok io top " ;; *) ok="$ok io " ;; esac ;;
+    case "$layer" in rules | defs) ;; *) ok="$ok io top " ;; esac ;;
   esac
   while IFS=: read -r line include; do
     target="${include#sdg/}"

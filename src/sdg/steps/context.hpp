@@ -12,13 +12,17 @@ namespace sdg {
 
 struct Context : RuleContext {
   Context(const PointSet& points, const Params& params, bool brute = false, RuleSet rules = {},
-          unsigned threads = 1)
-      : RuleContext{points, params, brute}, rules(std::move(rules)), threads(threads) {}
+          unsigned threads = 1, bool rescale = true)
+      : RuleContext{points, params, brute}, rules(std::move(rules)), threads(threads), rescale(rescale) {}
 
   RuleSet rules;
   // Worker threads for the parallel candidate evaluations (steps/parallel.hpp);
   // the output is the same for every value.
   unsigned threads;
+  // Whether run_pipeline may compute on the points scaled by a power of two
+  // (io/point_extent.hpp) when their coordinates are huge or tiny; the
+  // results are the same either way (canonical indices), only faster.
+  bool rescale;
 };
 
 }  // namespace sdg

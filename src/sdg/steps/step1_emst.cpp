@@ -1,9 +1,8 @@
 #include "sdg/steps/step1_emst.hpp"
 
+#include "sdg/graph/partition.hpp"
 #include "sdg/spatial/delaunay_edges.hpp"
 #include "sdg/spatial/edge_length_order.hpp"
-
-#include <boost/pending/disjoint_sets.hpp>
 
 #include <vector>
 
@@ -29,16 +28,10 @@ Sdg step1_emst(const Context& context, Trace& trace) {
   sort_by_length(points, candidates);
   Sdg tree(points.size());
   // Kruskal: an edge joins the tree when its end points lie in different components so far.
-  std::vector<std::size_t> rank(points.size()), parent(points.size());
-  boost::disjoint_sets<std::size_t*, std::size_t*> components(rank.data(), parent.data());
-  for (std::size_t v = 0; v < points.size(); ++v) components.make_set(v);
+  Partition components(points.size());
   for (const EdgeKey& e : candidates) {
-    const std::size_t a = components.find_set(e.first), b = components.find_set(e.second);
-    const bool joins = a != b;
-    if (joins) {
-      components.link(a, b);
-      tree.add_edge(e.first, e.second, 1);
-    }
+    const bool joins = components.unite(e.first, e.second);
+    if (joins) tree.add_edge(e.first, e.second, 1);
     record(trace, e, joins);
     if (tree.edge_count() + 1 == points.size()) break;
   }
