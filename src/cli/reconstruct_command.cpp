@@ -12,15 +12,15 @@
 #include "cli/param_options.hpp"
 #include "cli/progress.hpp"
 #include "cli/rule_options.hpp"
-
+#include "sdg/graph/clustering.hpp"
 #include "sdg/io/atomic_file.hpp"
 #include "sdg/io/input_error.hpp"
 #include "sdg/io/point_extent.hpp"
 #include "sdg/io/point_set.hpp"
 #include "sdg/io/raw_mesh.hpp"
+#include "sdg/io/trace_writer.hpp"
 #include "sdg/io/writers.hpp"
 #include "sdg/pipeline.hpp"
-#include "sdg/steps/step4_clustering.hpp"
 #include "sdg/steps/step7_mesh_topology.hpp"
 #include "verify/certify.hpp"
 
@@ -115,7 +115,7 @@ int run_reconstruct(const ReconstructOptions& o) {
     write_mesh(o.output, points, topology.oriented, o.output_format);
   else
     write_graph(o.output, points, result.stages.back(), o.output_format);
-  if (!o.trace.empty()) trace.write_json_lines(o.trace, points);
+  if (!o.trace.empty()) write_trace(o.trace, trace, points);
 
   // The summary goes to stdout, unless stdout carries an output.
   std::ostream& say = o.output == "-" || o.report == "-" || o.trace == "-" ? std::cerr : std::cout;

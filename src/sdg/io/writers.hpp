@@ -3,16 +3,14 @@
 // user can match output vertex i with input line i. Every writer is atomic.
 #pragma once
 
+#include "sdg/core/face.hpp"
+#include "sdg/core/point_set.hpp"
 #include "sdg/graph/sdg.hpp"
-#include "sdg/io/point_set.hpp"
 
-#include <array>
 #include <string>
 #include <vector>
 
 namespace sdg {
-
-using Face = std::array<std::size_t, 3>;  // canonical indices
 
 // The format a graph ("obj", "ply") or a mesh ("off", "ply", "obj", "stl") is
 // written in: `format` when given, else the extension of `path`. Throws

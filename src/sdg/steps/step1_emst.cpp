@@ -1,31 +1,13 @@
 #include "sdg/steps/step1_emst.hpp"
 
+#include "sdg/graph/partition.hpp"
 #include "sdg/spatial/delaunay_edges.hpp"
 #include "sdg/spatial/edge_length_order.hpp"
 
-#include <numeric>
+#include <vector>
 
 namespace sdg {
 namespace {
-
-class DisjointSets {
- public:
-  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), std::size_t{0}); }
-  std::size_t find(std::size_t v) {
-    while (parent_[v] != v) v = parent_[v] = parent_[parent_[v]];
-    return v;
-  }
-  bool unite(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    parent_[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-
- private:
-  std::vector<std::size_t> parent_;
-};
 
 void record(Trace& trace, const EdgeKey& e, bool accepted) {
   Decision d;
@@ -33,7 +15,7 @@ void record(Trace& trace, const EdgeKey& e, bool accepted) {
   d.rule = "emst";
   d.candidate = {e.first, e.second};
   d.accepted = accepted;
-  if (!accepted) d.witness_kind = "cycle";
+  if (!accepted) d.witness_kind = WitnessKind::kCycle;
   trace.record(std::move(d));
 }
 
@@ -45,7 +27,8 @@ Sdg step1_emst(const Context& context, Trace& trace) {
   std::vector<EdgeKey> candidates = delaunay_edges(points);
   sort_by_length(points, candidates);
   Sdg tree(points.size());
-  DisjointSets components(points.size());
+  // Kruskal: an edge joins the tree when its end points lie in different components so far.
+  Partition components(points.size());
   for (const EdgeKey& e : candidates) {
     const bool joins = components.unite(e.first, e.second);
     if (joins) tree.add_edge(e.first, e.second, 1);

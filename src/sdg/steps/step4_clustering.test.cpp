@@ -1,12 +1,12 @@
 #include "sdg/steps/step4_clustering.hpp"
 
+#include "sdg/io/point_set.hpp"
 #include "sdg/rules/rule03_graph_clustering.hpp"
 #include "sdg/rules/rule04_ring_clustering.hpp"
 #include "sdg/steps/step1_emst.hpp"
 #include "sdg/steps/step2_leaf_extension.hpp"
 #include "sdg/steps/step3_features.hpp"
 #include "sdg/testing/random_points.hpp"
-
 #include "sdg/testing/test_sets.hpp"
 
 #include <catch2/catch.hpp>
@@ -64,19 +64,6 @@ std::size_t longest_edge_between(const PointSet& set, const Sdg& g, const std::v
 
 }  // namespace
 
-TEST_CASE("component_labels and count_objects", "[step4]") {
-  Sdg g(6);
-  g.add_edge(0, 2, 1);
-  g.add_edge(2, 4, 1);
-  g.add_edge(1, 3, 1);
-  const auto label = component_labels(g);
-  CHECK(label == std::vector<std::size_t>{0, 1, 0, 1, 0, 5});
-  const ObjectCount c = count_objects(g);
-  CHECK(c.with_edges == 2);
-  CHECK(c.isolated_points == 1);
-  CHECK(c.objects() == 3);
-}
-
 TEST_CASE("Step 4 scenario (Fig. 6, tori): two tori apart, the EMST bridge between them is deleted", "[step4][scenario]") {
   testing::RandomPoints random(11);
   auto pts = torus(random, 300, 1, 0.35, 2, 0);
@@ -96,7 +83,7 @@ TEST_CASE("Step 4 scenario (Fig. 6, tori): two tori apart, the EMST bridge betwe
   bool traced = false;
   for (const Decision& d : trace.decisions())
     traced = traced || (d.rule == "rule03_graph_clustering" && d.candidate == std::vector<std::size_t>{bridge.first, bridge.second} &&
-                        !d.accepted && d.witness_kind == "point");
+                        !d.accepted && d.witness_kind == WitnessKind::kPoint);
   CHECK(traced);
   CHECK(clustering.objects.with_edges == 2);
   CHECK(trace.decisions().back().rule == "objects");
@@ -164,7 +151,7 @@ TEST_CASE("Step 4 scenario (Fig. 6, spiral with inner torus): ring-to-ring bridg
     CHECK(clustering.objects.with_edges == 2);
     CHECK(clustering.separated_rings.size() == bridges.size());
     std::size_t rule04 = 0;
-    for (const Decision& d : trace.decisions()) rule04 += d.rule == "rule04_ring_clustering" && d.witness_kind == "rings";
+    for (const Decision& d : trace.decisions()) rule04 += d.rule == "rule04_ring_clustering" && d.witness_kind == WitnessKind::kRings;
     CHECK(rule04 == bridges.size());
   }
 }

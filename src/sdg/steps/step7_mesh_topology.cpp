@@ -1,28 +1,13 @@
 #include "sdg/steps/step7_mesh_topology.hpp"
 
+#include "sdg/graph/partition.hpp"
 #include "sdg/graph/sdg.hpp"
 
-#include <unordered_map>
-#include <numeric>
 #include <queue>
+#include <unordered_map>
 
 namespace sdg {
 namespace {
-
-struct DisjointSets {
-  explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t{0}); }
-  std::size_t find(std::size_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  }
-  bool unite(std::size_t a, std::size_t b) {
-    a = find(a), b = find(b);
-    if (a == b) return false;
-    parent[a] = b;
-    return true;
-  }
-  std::vector<std::size_t> parent;
-};
 
 // True when f runs from u to v (u directly followed by v, cyclically).
 bool runs(const Face& f, std::size_t u, std::size_t v) {
@@ -53,7 +38,7 @@ MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& fa
       if (faces[id][k] == v) return 3 * id + k;
     return 3 * id;  // unreachable: v is a corner of face id
   };
-  DisjointSets fans(3 * faces.size());
+  Partition fans(3 * faces.size());
   for (const auto& [e, ids] : at_edge) {
     for (std::size_t i = 1; i < ids.size(); ++i) {
       fans.unite(corner(ids[0], e.first), corner(ids[i], e.first));
@@ -70,7 +55,7 @@ MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& fa
   }
   for (bool b : bowtie) t.bowtie_vertices += b ? 1 : 0;
   // Boundary loops: the boundary edges join the fans at their ends.
-  DisjointSets loops(3 * faces.size());
+  Partition loops(3 * faces.size());
   std::vector<bool> on_boundary(3 * faces.size(), false);
   for (const auto& [e, ids] : at_edge) {
     if (ids.size() != 1) continue;

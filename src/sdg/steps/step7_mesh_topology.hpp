@@ -19,8 +19,8 @@
 // meet only at the same fan of a vertex.
 #pragma once
 
+#include "sdg/core/face.hpp"
 #include "sdg/exact/rational.hpp"
-#include "sdg/io/writers.hpp"
 
 #include <vector>
 
