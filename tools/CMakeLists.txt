@@ -93,3 +93,11 @@ set_tests_properties("cli: explain, diff, render" PROPERTIES LABELS explain)
 add_test(NAME "browser: sdg view" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.sh
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
 set_tests_properties("browser: sdg view" PROPERTIES LABELS browser SKIP_RETURN_CODE 77)
+
+# The conformance kit (docs/spec/conformance.md): sdg conform against planted
+# differences and the float implementation of Steps 1-2 in tools/conformance/.
+add_test(NAME "conform: planted differences and the float implementation of Steps 1-2"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/conformance/conform_test.sh $<TARGET_FILE:sdg>
+                 $<TARGET_FILE:sdg_sample> ${CMAKE_CURRENT_SOURCE_DIR}/conformance
+                 ${PROJECT_SOURCE_DIR}/fixtures/certified/torus)
+set_tests_properties("conform: planted differences and the float implementation of Steps 1-2" PROPERTIES LABELS cli)

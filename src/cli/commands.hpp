@@ -19,5 +19,6 @@ Runner add_render_command(CLI::App& app);
 Runner add_view_command(CLI::App& app);
 Runner add_rules_command(CLI::App& app);
 Runner add_fixture_command(CLI::App& app);
+Runner add_conform_command(CLI::App& app);
 
 }  // namespace sdg::cli

@@ -2,6 +2,7 @@
 // first differing stage and element (docs/spec/fixtures.md). Elements are
 // named by 0-based input indices in every form (.obj "l"/"f" lines are 1-based).
 #include "cli/fixture_bundle.hpp"
+#include "cli/stage_files.hpp"
 
 #include "sdg/io/input_error.hpp"
 #include "sdg/io/raw_mesh.hpp"
@@ -18,7 +19,7 @@
 namespace sdg::cli {
 namespace {
 
-using Edge = std::pair<long, long>;
+using Edge = IndexEdge;
 
 std::vector<std::string> lines_of(const std::string& bytes) {
   std::vector<std::string> out;
@@ -29,48 +30,6 @@ std::vector<std::string> lines_of(const std::string& bytes) {
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// Edge -> group of a stage file (.obj: "g name" then "l a b", 1-based; .edges: "g name" then "a b", 0-based).
-std::map<Edge, std::string> stage_edges(const std::string& bytes, bool one_based) {
-  std::map<Edge, std::string> out;
-  std::string group;
-  for (const std::string& line : lines_of(bytes)) {
-    std::istringstream in(line);
-    std::string head;
-    if (!(in >> head) || head == "#" || head == "v") continue;
-    if (head == "g") {
-      in >> group;
-      continue;
-    }
-    long a = 0, b = 0;
-    if (head == "l")
-      in >> a >> b;
-    else {
-      a = std::stol(head);
-      in >> b;
-    }
-    if (one_based) --a, --b;
-    out[{a, b}] = group;
-  }
-  return out;
-}
-
-// Faces in file order (.obj: "f a b c", 1-based; .faces: "a b c", 0-based).
-std::vector<std::vector<long>> mesh_faces(const std::string& bytes, bool one_based) {
-  std::vector<std::vector<long>> out;
-  for (const std::string& line : lines_of(bytes)) {
-    std::istringstream in(line);
-    std::string head;
-    if (!(in >> head) || head == "#" || head == "v") continue;
-    std::vector<long> face;
-    if (head != "f") face.push_back(std::stol(head));
-    for (long v; in >> v;) face.push_back(v);
-    if (one_based)
-      for (long& v : face) --v;
-    out.push_back(face);
-  }
-  return out;
 }
 
 std::string face_text(const std::vector<long>& f) {
@@ -95,7 +54,7 @@ std::string describe(const std::string& file, const std::string& expected, const
   const bool obj = ends_with(file, ".obj");
   if (file.rfind("sdg", 0) == 0 && (obj || ends_with(file, ".edges"))) {
     const std::string stage = "stage SDG(" + file.substr(3, file.find('.') - 3) + ") (" + file + ")";
-    const auto e = stage_edges(expected, obj), a = stage_edges(actual, obj);
+    const auto e = parse_stage_edges(expected, obj), a = parse_stage_edges(actual, obj);
     std::set<Edge> all;
     for (const auto& [edge, group] : e) all.insert(edge);
     for (const auto& [edge, group] : a) all.insert(edge);
@@ -111,7 +70,7 @@ std::string describe(const std::string& file, const std::string& expected, const
     return first_line_difference(stage, "vertex or comment line", expected, actual);
   }
   if (file.rfind("mesh.", 0) == 0) {
-    const auto e = mesh_faces(expected, obj), a = mesh_faces(actual, obj);
+    const auto e = parse_mesh_faces(expected, obj), a = parse_mesh_faces(actual, obj);
     // Is it the face set, or only the order or orientation of the faces?
     auto face_set = [](std::vector<std::vector<long>> faces) {
       for (auto& f : faces) std::sort(f.begin(), f.end());
