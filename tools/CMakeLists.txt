@@ -101,3 +101,10 @@ add_test(NAME "conform: planted differences and the float implementation of Step
                  $<TARGET_FILE:sdg_sample> ${CMAKE_CURRENT_SOURCE_DIR}/conformance
                  ${PROJECT_SOURCE_DIR}/fixtures/certified/torus)
 set_tests_properties("conform: planted differences and the float implementation of Steps 1-2" PROPERTIES LABELS cli)
+
+# The corpus workflow (docs/corpus.md) on five small inputs: complete, a re-run
+# does nothing, a new input runs only its own jobs.
+add_test(NAME "corpus: the Snakemake workflow on five inputs, resumable"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/corpus_test.sh $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+set_tests_properties("corpus: the Snakemake workflow on five inputs, resumable" PROPERTIES LABELS corpus)
