@@ -123,6 +123,21 @@ add_test(NAME "browser: sdg view" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewe
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
 set_tests_properties("browser: sdg view" PROPERTIES LABELS browser SKIP_RETURN_CODE 77)
 
+# The conformance kit (docs/spec/conformance.md): sdg conform against planted
+# differences and the float implementation of Steps 1-2 in tools/conformance/.
+add_test(NAME "conform: planted differences and the float implementation of Steps 1-2"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/conformance/conform_test.sh $<TARGET_FILE:sdg>
+                 $<TARGET_FILE:sdg_sample> ${CMAKE_CURRENT_SOURCE_DIR}/conformance
+                 ${PROJECT_SOURCE_DIR}/fixtures/certified/torus)
+set_tests_properties("conform: planted differences and the float implementation of Steps 1-2" PROPERTIES LABELS cli)
+
+# The corpus workflow (docs/corpus.md) on five small inputs: complete, a re-run
+# does nothing, a new input runs only its own jobs.
+add_test(NAME "corpus: the Snakemake workflow on five inputs, resumable"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/corpus_test.sh $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+set_tests_properties("corpus: the Snakemake workflow on five inputs, resumable" PROPERTIES LABELS corpus)
+
 # The suite itself: every test has a label and a time limit.
 add_test(NAME "suite: every test has a label and a time limit"
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/suite_test.py ${CMAKE_CTEST_COMMAND} ${PROJECT_BINARY_DIR})
