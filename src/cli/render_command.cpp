@@ -1,13 +1,22 @@
 // `sdg render IN_OR_STAGES -o DIR [--view AZ,EL]... [--size WxH] [--fill N]
-//  [--svg]`: one PNG per stage, in the style of the paper's figures
-// (cli/svg_picture.hpp): DIR/points.png, sdg1.png .. sdg6.png, mesh.png, and
-// with --fill N the mesh after 1/N, 2/N, .. of its faces in insertion order
-// (fill1.png ..). A second and further --view add "-view2" .. to the names.
-// IN_OR_STAGES is a point file (reconstructed here; --param/--params/--brute)
-// or the folder of `sdg reconstruct --stages-dir`. The SVG is rasterised by
-// rsvg-convert (Debian package librsvg2-bin), headless, no network.
+//  [--svg] [--stage S]... [--trace T] [--decision D] [--highlight E]...
+//  [--witness E]... [--around E [--radius R]] [--index-labels] [--label I=NAME]...
+//  [--new-only] [--no-occlude] [--slides] [--title T] [--story S]...`:
+// one PNG per stage, in the style of the paper's figures (cli/svg_picture.hpp):
+// DIR/points.png, sdg1.png .. sdg6.png, mesh.png, and with --fill N the mesh
+// after 1/(N+1), 2/(N+1), .. of its faces in insertion order (fill1.png ..).
+// A second and further --view add "-view2" .. to the names. --slides draws
+// them at 1280x720 with the paper's description of every step and also writes
+// DIR/slides.pdf, one page each. IN_OR_STAGES is a point file (reconstructed
+// here; --param/--params/--brute/--disable/--enable), the folder of `sdg
+// reconstruct --stages-dir` (with --trace for the rule set and decisions), or
+// a scenario fixture (fixtures/scenarios/*.json: DIR/NAME.png). The SVG is
+// rasterised by rsvg-convert (Debian package librsvg2-bin), headless, no network.
 #include "cli/commands.hpp"
+#include "cli/decision_picture.hpp"
+#include "cli/picture_caption.hpp"
 #include "cli/pipeline_run.hpp"
+#include "cli/scenario_scene.hpp"
 #include "cli/svg_picture.hpp"
 
 #include "sdg/io/atomic_file.hpp"
@@ -15,6 +24,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -26,11 +36,12 @@ namespace sdg::cli {
 namespace {
 
 struct RenderOptions {
-  std::string source, output;
-  std::vector<std::string> views;
-  std::string size = "960x640";
+  std::string source, output, trace, decision, around, title;
+  std::vector<std::string> views, stages, highlights, witnesses, labels, story;
+  std::string size;
+  double radius = 0;
   int fill = 0;
-  bool keep_svg = false;
+  bool keep_svg = false, index_labels = false, new_only = false, no_occlude = false, slides = false;
   AlgorithmOptions algorithm;
 };
 
@@ -44,37 +55,136 @@ View parse_view(const std::string& text) {
   }
 }
 
-void rasterise(const std::string& svg, const std::string& png) {
-  const char* argv[] = {"rsvg-convert", "-o", png.c_str(), svg.c_str(), nullptr};
+void run_program(std::vector<std::string> args, const std::string& what) {
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
   pid_t pid = 0;
-  if (posix_spawnp(&pid, "rsvg-convert", nullptr, nullptr, const_cast<char**>(argv), environ) != 0)
+  if (posix_spawnp(&pid, args[0].c_str(), nullptr, nullptr, argv.data(), environ) != 0)
     throw std::runtime_error("rsvg-convert not found (Debian package librsvg2-bin; tools/setup installs it)");
   int status = 0;
   waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("rsvg-convert failed on " + svg);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("rsvg-convert failed on " + what);
+}
+
+// "points", "1".."6" (or "sdg3"), "mesh", "fill": the pictures asked for (empty: all).
+bool wanted(const std::vector<std::string>& stages, const std::string& name) {
+  if (stages.empty()) return true;
+  for (std::string s : stages) {
+    if (s.size() == 1 && std::isdigit(static_cast<unsigned char>(s[0]))) s = "sdg" + s;
+    if (s == name || (s == "fill" && name.rfind("fill", 0) == 0)) return true;
+  }
+  return false;
+}
+
+void check_index(const StageScene& scene, const std::vector<std::size_t>& ids, const std::string& option) {
+  for (std::size_t i : ids)
+    if (i >= scene.points.size())
+      throw std::invalid_argument(option + ": point " + std::to_string(i) + " out of range (" +
+                                  std::to_string(scene.points.size()) + " points)");
 }
 
 int run_render(const RenderOptions& o) {
   StageScene scene;
-  if (std::filesystem::is_directory(o.source)) {
+  PictureRequest request;
+  std::vector<TraceEvent> events;
+  std::string base_name;  // a scenario's picture name
+  const bool need_trace = !o.decision.empty();
+  if (is_scenario_file(o.source)) {
+    ScenarioPicture picture = scenario_picture(o.source);
+    scene = std::move(picture.scene);
+    request = std::move(picture.request);
+    base_name = std::filesystem::path(o.source).stem().string();
+  } else if (std::filesystem::is_directory(o.source)) {
     scene = scene_from_stages_dir(o.source);
+    if (!o.trace.empty()) events = read_trace_file(o.trace);
+    else if (need_trace) throw std::invalid_argument("--decision with a stages folder needs --trace");
   } else {
-    const PipelineRun run = run_on_input(o.source, o.algorithm, false);
+    const PipelineRun run = run_on_input(o.source, o.algorithm, need_trace || !o.trace.empty());
     scene = scene_from_pipeline(run.points, run.result);
+    events = trace_events(run.trace, run.points);
+    request.notes.push_back("rules: " + o.algorithm.rules.resolve().summary());
+    request.disabled = o.algorithm.rules.resolve().disabled();
+    const auto changed = changed_params(o.algorithm.params.resolve());
+    if (!changed.empty()) {
+      std::string line = "parameters:";
+      for (std::size_t i = 0; i < changed.size(); ++i) line += (i ? "; " : " ") + changed[i];
+      request.notes.push_back(line);
+    }
   }
+  for (const TraceEvent& e : events)  // the rule set (and reading set) that produced the trace
+    if (e.step == 0 && e.rule == "rule_set") {
+      if (std::filesystem::is_directory(o.source)) {
+        request.notes.push_back("rules: " + e.note);
+        request.disabled = disabled_in_rule_set_note(e.note);
+      }
+      if (!e.readings.empty()) {
+        std::string line = "readings" + (e.profile.empty() ? std::string() : " (" + e.profile + ")") + ":";
+        bool first = true;
+        for (const auto& [name, value] : e.readings.items())
+          line += (first ? " " : "; ") + name + " = " + (value.is_string() ? value.get<std::string>() : value.dump()),
+              first = false;
+        request.notes.push_back(line);
+      }
+    }
+
   std::vector<View> views;
   for (const auto& v : o.views) views.push_back(parse_view(v));
   if (views.empty()) views.push_back(View{});
-  PictureRequest request;
-  const auto x = o.size.find('x');
+  const std::string size = !o.size.empty() ? o.size : o.slides ? "1280x720" : "960x640";
+  const auto x = size.find('x');
   try {
-    if (x == std::string::npos) throw std::invalid_argument(o.size);
-    request.width = std::stoi(o.size.substr(0, x));
-    request.height = std::stoi(o.size.substr(x + 1));
+    if (x == std::string::npos) throw std::invalid_argument(size);
+    request.width = std::stoi(size.substr(0, x));
+    request.height = std::stoi(size.substr(x + 1));
   } catch (const std::exception&) {
-    throw std::invalid_argument("--size " + o.size + ": expected WIDTHxHEIGHT, e.g. 960x640");
+    throw std::invalid_argument("--size " + size + ": expected WIDTHxHEIGHT, e.g. 960x640");
   }
   if (request.width < 400 || request.height < 300) throw std::invalid_argument("--size: at least 400x300");
+
+  request.slide = o.slides;
+  request.new_only = o.new_only;
+  if (o.no_occlude) request.occlude = false;
+  if (o.index_labels) request.labels = true;
+  if (!o.title.empty()) request.title = o.title;
+  for (const auto& s : o.story) request.story.push_back(s);
+  for (const auto& h : o.highlights) {
+    request.highlights.push_back({parse_element(h), Highlight::Role::kCandidate});
+    check_index(scene, request.highlights.back().ids, "--highlight");
+  }
+  for (const auto& h : o.witnesses) {
+    request.highlights.push_back({parse_element(h), Highlight::Role::kWitness});
+    check_index(scene, request.highlights.back().ids, "--witness");
+  }
+  for (const auto& l : o.labels) {
+    const auto eq = l.find('=');
+    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--label " + l + ": expected INDEX=NAME, e.g. 12=a");
+    const auto ids = parse_element(l.substr(0, eq));
+    check_index(scene, ids, "--label");
+    request.names[ids.front()] = l.substr(eq + 1);
+  }
+  bool one_stage = false;
+  if (!o.decision.empty()) {
+    const TraceEvent& d = find_decision(events, o.decision);
+    check_index(scene, d.candidate, "--decision");
+    show_decision(events, d, request);
+    one_stage = true;
+  }
+  if (!o.around.empty()) {
+    request.around = parse_element(o.around);
+    check_index(scene, request.around, "--around");
+    double reach = 0;  // the element's own size
+    for (std::size_t i : request.around)
+      for (std::size_t j : request.around) {
+        const auto &p = scene.points[i], &q = scene.points[j];
+        reach = std::max(reach, std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                                          (p[2] - q[2]) * (p[2] - q[2])));
+      }
+    request.radius = o.radius > 0 ? o.radius : std::max(3 * typical_length(scene), 1.5 * reach);
+    if (!(request.radius > 0)) throw std::invalid_argument("--around: give --radius (the points have no edges)");
+  } else if (o.radius > 0) {
+    throw std::invalid_argument("--radius needs --around");
+  }
   std::filesystem::create_directories(o.output);
 
   std::vector<std::pair<std::string, PictureRequest>> pictures;
@@ -82,28 +192,55 @@ int run_render(const RenderOptions& o) {
     const std::string suffix = v == 0 ? "" : "-view" + std::to_string(v + 1);
     PictureRequest r = request;
     r.view = views[v];
+    if (!base_name.empty() || (one_stage && o.stages.empty())) {
+      const std::string name = !base_name.empty() ? base_name
+                               : r.stage == 7     ? std::string("mesh")
+                                                  : "sdg" + std::to_string(r.stage);
+      pictures.push_back({name + suffix, r});
+      continue;
+    }
+    auto add = [&](const std::string& name, PictureRequest p) {
+      if (!wanted(o.stages, name)) return;
+      if (one_stage && p.stage == 7 && name == "mesh") p.faces = std::size_t(-1);
+      if (o.slides) p.story.insert(p.story.end(), stage_story(p.stage).begin(), stage_story(p.stage).end());
+      pictures.push_back({name + suffix, std::move(p)});
+    };
     r.stage = 0;
-    pictures.push_back({"points" + suffix, r});
+    add("points", r);
     for (int k = 1; k <= int(scene.stages.size()); ++k) {
       r.stage = k;
-      pictures.push_back({"sdg" + std::to_string(k) + suffix, r});
+      add("sdg" + std::to_string(k), r);
     }
     if (!scene.has_mesh) continue;
     r.stage = 7;
+    std::size_t before = 0;
     for (int i = 1; i <= o.fill; ++i) {
       r.faces = scene.faces.size() * std::size_t(i) / std::size_t(o.fill + 1);
-      pictures.push_back({"fill" + std::to_string(i) + suffix, r});
+      r.faces_before = before;
+      add("fill" + std::to_string(i), r);
+      before = r.faces;
     }
     r.faces = std::size_t(-1);
-    pictures.push_back({"mesh" + suffix, r});
+    r.faces_before = before;
+    add("mesh", r);
   }
+  if (pictures.empty()) throw std::invalid_argument("--stage: no such picture (points, 1..6, mesh, fill)");
+  std::vector<std::string> svgs;
   for (const auto& [name, r] : pictures) {
     const std::string svg = o.output + "/" + name + ".svg", png = o.output + "/" + name + ".png";
     write_file_atomically(svg, [&](std::ostream& out) { out << stage_picture_svg(scene, r); });
-    rasterise(svg, png);
-    if (!o.keep_svg) std::filesystem::remove(svg);
+    run_program({"rsvg-convert", "-o", png, svg}, svg);
+    svgs.push_back(svg);
     std::cout << png << '\n';
   }
+  if (o.slides) {
+    std::vector<std::string> args = {"rsvg-convert", "-f", "pdf", "-o", o.output + "/slides.pdf"};
+    args.insert(args.end(), svgs.begin(), svgs.end());
+    run_program(args, "the slides");
+    std::cout << o.output << "/slides.pdf\n";
+  }
+  if (!o.keep_svg)
+    for (const auto& svg : svgs) std::filesystem::remove(svg);
   return 0;
 }
 
@@ -112,12 +249,31 @@ int run_render(const RenderOptions& o) {
 Runner add_render_command(CLI::App& app) {
   auto* sub = app.add_subcommand("render", "Draw every stage as a PNG in the style of the paper's figures");
   auto o = std::make_shared<RenderOptions>();
-  sub->add_option("source", o->source, "A point file, or the folder of reconstruct --stages-dir")->required();
+  sub->add_option("source", o->source,
+                  "A point file, the folder of reconstruct --stages-dir, or a scenario fixture (.json)")
+      ->required();
   sub->add_option("-o,--output", o->output, "Folder for the pictures")->required();
   sub->add_option("--view", o->views, "View point AZIMUTH,ELEVATION in degrees (z up; repeatable; default 35,25)");
-  sub->add_option("--size", o->size, "Picture size WIDTHxHEIGHT in pixels (default 960x640)");
+  sub->add_option("--size", o->size, "Picture size WIDTHxHEIGHT in pixels (default 960x640; slides 1280x720)");
   sub->add_option("--fill", o->fill, "Also draw the mesh after 1/(N+1) .. N/(N+1) of its faces (fill1.png ..)")
       ->check(CLI::Range(0, 20));
+  sub->add_option("--stage", o->stages, "Only these pictures: points, 1..6, mesh, fill (repeatable)");
+  sub->add_option("--trace", o->trace, "With a stages folder: the trace (rule set, readings, --decision)");
+  sub->add_option("--decision", o->decision,
+                  "Draw one decision: a trace line, or an edge I,J / a face I,J,K (its refusal): its stage, "
+                  "candidate, witness and sentence");
+  sub->add_option("--highlight", o->highlights, "Highlight a point I, an edge I,J or a face I,J,K (repeatable)");
+  sub->add_option("--witness", o->witnesses, "Highlight in the witness colour (repeatable)");
+  sub->add_option("--around", o->around, "Zoom into the neighbourhood of a point I (or an edge I,J, a face I,J,K)");
+  sub->add_option("--radius", o->radius, "With --around: the radius (default 3 x the median EMST edge length)");
+  sub->add_flag("--index-labels", o->index_labels, "Write every drawn point's index beside it");
+  sub->add_option("--label", o->labels, "Name a point as in the paper's figures: INDEX=NAME, e.g. 12=a (repeatable)");
+  sub->add_flag("--new-only", o->new_only,
+                "Only what each step added in colour (the rest grey); the mesh: the faces since the last picture");
+  sub->add_flag("--no-occlude", o->no_occlude, "Draw what the mesh hides (default: hidden lines removed)");
+  sub->add_flag("--slides", o->slides, "Slides: larger type, the paper's words for each step, DIR/slides.pdf");
+  sub->add_option("--title", o->title, "The title instead of the stage's");
+  sub->add_option("--story", o->story, "A line of text under the caption (repeatable)");
   sub->add_flag("--svg", o->keep_svg, "Keep the SVG beside each PNG");
   o->algorithm.add_to(*sub);
   return [o] { return run_render(*o); };

@@ -1,5 +1,7 @@
 #include "cli/stage_scene.hpp"
 
+#include "cli/graph_edges.hpp"
+
 #include "sdg/io/input_error.hpp"
 #include "sdg/io/raw_mesh.hpp"
 
@@ -7,7 +9,6 @@
 #include <filesystem>
 #include <map>
 #include <set>
-#include <sstream>
 
 namespace sdg::cli {
 namespace {
@@ -20,30 +21,6 @@ std::vector<std::array<double, 3>> to_doubles(const std::vector<Point3>& points)
 }
 
 bool less_edge(const SceneEdge& x, const SceneEdge& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); }
-
-// The 'g' groups and 'l' lines of a stage .obj (1-based vertex indices).
-std::vector<std::pair<std::string, std::array<std::size_t, 2>>> read_stage_lines(const std::string& path,
-                                                                               std::size_t vertices) {
-  std::istringstream in(read_file_bytes(path));
-  std::vector<std::pair<std::string, std::array<std::size_t, 2>>> out;
-  std::string line, group;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    std::istringstream words(line);
-    std::string tag;
-    words >> tag;
-    if (tag == "g") {
-      words >> group;
-    } else if (tag == "l") {
-      std::size_t a = 0, b = 0;
-      if (!(words >> a >> b) || a == 0 || b == 0 || a > vertices || b > vertices)
-        throw InputError(path + ":" + std::to_string(number) + ": bad 'l' line");
-      out.push_back({group, {std::min(a, b) - 1, std::max(a, b) - 1}});
-    }
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -80,7 +57,7 @@ StageScene scene_from_stages_dir(const std::string& dir) {
   for (int k = 1; k <= 6 && fs::exists(dir + "/sdg" + std::to_string(k) + ".obj"); ++k) {
     std::vector<SceneEdge> edges;
     std::map<std::array<std::size_t, 2>, int> steps;
-    for (const auto& [group, e] : read_stage_lines(dir + "/sdg" + std::to_string(k) + ".obj", n)) {
+    for (const auto& [group, e] : read_graph_lines(dir + "/sdg" + std::to_string(k) + ".obj", n)) {
       SceneEdge edge{e[0], e[1], 0, 0};
       if (group.rfind("step", 0) == 0) {
         edge.step = std::stoi(group.substr(4));

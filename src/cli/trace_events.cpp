@@ -28,6 +28,8 @@ std::vector<TraceEvent> read_trace_file(const std::string& path) {
       if (j.contains("witness")) e.witness = j["witness"].get<std::vector<std::size_t>>();
       if (j.contains("note")) e.note = j["note"].get<std::string>();
       if (j.contains("values")) e.values = j["values"];
+      if (j.contains("profile")) e.profile = j["profile"].get<std::string>();
+      if (j.contains("readings")) e.readings = j["readings"];
       out.push_back(std::move(e));
     } catch (const nlohmann::json::exception& x) {
       throw InputError(path + ":" + std::to_string(number) + ": not a trace event (" + x.what() + ")");

@@ -24,6 +24,9 @@ struct TraceEvent {
   std::vector<std::size_t> witness;
   std::string note;
   nlohmann::json values = nlohmann::json::object();
+  // The rule_set line of a trace_format 2 file: the reading profile and set.
+  std::string profile;
+  nlohmann::json readings = nlohmann::json::object();
 };
 
 // Throws InputError on a malformed line.

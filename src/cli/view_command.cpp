@@ -12,6 +12,7 @@
 #include "cli/explain_story.hpp"
 #include "cli/pipeline_run.hpp"
 #include "cli/stage_scene.hpp"
+#include "cli/picture_caption.hpp"
 #include "cli/svg_picture.hpp"
 
 #include "sdg/io/atomic_file.hpp"
