@@ -89,6 +89,11 @@ add_test(NAME "cli: explain, diff, render" COMMAND bash ${CMAKE_CURRENT_SOURCE_D
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample> $<TARGET_FILE:sdg_afsr>)
 set_tests_properties("cli: explain, diff, render" PROPERTIES LABELS explain)
 
+# The teaching options of sdg render: hidden lines, layout, captions, decisions, zoom, slides.
+add_test(NAME "cli: render for teaching" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh
+         $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample> ${PROJECT_SOURCE_DIR}/fixtures/scenarios)
+set_tests_properties("cli: render for teaching" PROPERTIES LABELS explain)
+
 # sdg view in headless Chromium: stages change what is drawn, no console errors.
 add_test(NAME "browser: sdg view" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.sh
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)

@@ -86,6 +86,17 @@ if [ $status -eq 1 ]; then
   [ "$lines" -eq "$listed" ] && ok "every differing face listed with a reason ($lines)" || fail "listed $lines faces, expected $listed"
 fi
 
+# Stage graphs: SDG(3) and SDG(4) of the squares differ by the edge Rule 3 deleted.
+"$sdg" reconstruct "$work/squares.xyz" -o "$work/sq.off" --stages-dir "$work/sqstages" >/dev/null || fail "squares stages"
+"$sdg" diff "$work/sqstages/sdg3.obj" "$work/sqstages/sdg4.obj" --trace "$work/squares.jsonl" >"$work/diff3.txt"
+[ $? -eq 1 ] && ok "diff of SDG(3) and SDG(4): status 1" || fail "diff of SDG(3) and SDG(4): not status 1"
+expect "diff of graphs: counts" "$work/diff3.txt" "^A .*sdg3.obj: 7 edges; B .*sdg4.obj: 6 edges; 6 common, 1 only in A, 0 only in B"
+expect "diff of graphs: the deleted edge and why" "$work/diff3.txt" "^  1 4: .*Step 4, Rule 3 \(Graph Clustering\): deleted edge 1–4"
+"$sdg" diff "$work/sqstages/sdg3.obj" "$work/sqstages/sdg3.obj" >/dev/null
+[ $? -eq 0 ] && ok "diff of a graph with itself: status 0" || fail "diff of a graph with itself: not status 0"
+"$sdg" diff "$work/sqstages/sdg6.obj" "$work/sqstages/mesh.obj" --trace "$work/squares.jsonl" >"$work/diff6.txt"
+expect "diff of SDG(6) and the mesh: the closing edges" "$work/diff6.txt" "mesh.obj: [0-9]+ edges of its faces; [0-9]+ common, 0 only in A, [1-9][0-9]* only in B"
+
 # --- render -------------------------------------------------------------------
 "$sample" even-two-spheres 600 -o "$work/two.xyz" >/dev/null
 "$sdg" render "$work/two.xyz" -o "$work/png" --fill 1 >"$work/render.txt" || fail "render"

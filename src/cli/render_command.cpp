@@ -24,6 +24,8 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -75,6 +77,60 @@ bool wanted(const std::vector<std::string>& stages, const std::string& name) {
     if (s == name || (s == "fill" && name.rfind("fill", 0) == 0)) return true;
   }
   return false;
+}
+
+// The direction from which a neighbourhood is seen face on: the normal of the
+// least-squares plane through its points (smallest eigenvector of their
+// covariance, Jacobi rotations), turned away from the centroid of all points
+// (outward on a closed surface), as a view about the up axis. Drawing only.
+View face_on_view(const StageScene& scene, const std::vector<std::size_t>& around, double radius, int up) {
+  using P = std::array<double, 3>;
+  P centre{0, 0, 0}, all{0, 0, 0};
+  for (std::size_t i : around)
+    for (int c = 0; c < 3; ++c) centre[c] += scene.points[i][c] / double(around.size());
+  for (const P& p : scene.points)
+    for (int c = 0; c < 3; ++c) all[c] += p[c] / double(scene.points.size());
+  double m[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  for (const P& p : scene.points) {
+    const P d = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+    if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > radius * radius) continue;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[i][j] += d[i] * d[j];
+  }
+  double v[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};  // columns: eigenvectors
+  for (int sweep = 0; sweep < 50; ++sweep)
+    for (int p = 0; p < 2; ++p)
+      for (int q = p + 1; q < 3; ++q) {
+        if (std::abs(m[p][q]) < 1e-300) continue;
+        const double theta = (m[q][q] - m[p][p]) / (2 * m[p][q]);
+        const double t = (theta >= 0 ? 1 : -1) / (std::abs(theta) + std::sqrt(theta * theta + 1));
+        const double c = 1 / std::sqrt(t * t + 1), s = t * c;
+        for (int k = 0; k < 3; ++k) {  // m = J^T m J
+          const double a = m[k][p], b = m[k][q];
+          m[k][p] = c * a - s * b, m[k][q] = s * a + c * b;
+        }
+        for (int k = 0; k < 3; ++k) {
+          const double a = m[p][k], b = m[q][k];
+          m[p][k] = c * a - s * b, m[q][k] = s * a + c * b;
+        }
+        for (int k = 0; k < 3; ++k) {
+          const double a = v[k][p], b = v[k][q];
+          v[k][p] = c * a - s * b, v[k][q] = s * a + c * b;
+        }
+      }
+  int smallest = 0;
+  for (int i = 1; i < 3; ++i)
+    if (m[i][i] < m[smallest][smallest]) smallest = i;
+  P n = {v[0][smallest], v[1][smallest], v[2][smallest]};
+  const P out = {centre[0] - all[0], centre[1] - all[1], centre[2] - all[2]};
+  if (n[0] * out[0] + n[1] * out[1] + n[2] * out[2] < 0) n = {-n[0], -n[1], -n[2]};
+  double t[3];
+  for (int i = 0; i < 3; ++i) t[i] = n[(up + 1 + i) % 3];  // in the frame whose third axis is up
+  View view;
+  view.up = up;
+  view.elevation = std::asin(std::clamp(t[2], -1.0, 1.0)) * 180 / M_PI;
+  view.azimuth = std::atan2(t[1], t[0]) * 180 / M_PI;
+  return view;
 }
 
 void check_index(const StageScene& scene, const std::vector<std::size_t>& ids, const std::string& option) {
@@ -130,7 +186,6 @@ int run_render(const RenderOptions& o) {
 
   std::vector<View> views;
   for (const auto& v : o.views) views.push_back(parse_view(v));
-  if (views.empty()) views.push_back(View{});
   const std::string size = !o.size.empty() ? o.size : o.slides ? "1280x720" : "960x640";
   const auto x = size.find('x');
   try {
@@ -182,9 +237,11 @@ int run_render(const RenderOptions& o) {
       }
     request.radius = o.radius > 0 ? o.radius : std::max(3 * typical_length(scene), 1.5 * reach);
     if (!(request.radius > 0)) throw std::invalid_argument("--around: give --radius (the points have no edges)");
+    if (views.empty()) views.push_back(face_on_view(scene, request.around, request.radius, View{}.up));
   } else if (o.radius > 0) {
     throw std::invalid_argument("--radius needs --around");
   }
+  if (views.empty()) views.push_back(View{});
   std::filesystem::create_directories(o.output);
 
   std::vector<std::pair<std::string, PictureRequest>> pictures;
@@ -202,7 +259,8 @@ int run_render(const RenderOptions& o) {
     auto add = [&](const std::string& name, PictureRequest p) {
       if (!wanted(o.stages, name)) return;
       if (one_stage && p.stage == 7 && name == "mesh") p.faces = std::size_t(-1);
-      if (o.slides) p.story.insert(p.story.end(), stage_story(p.stage).begin(), stage_story(p.stage).end());
+      if (o.slides)
+        for (const std::string& line : stage_story(p.stage)) p.story.push_back(line);
       pictures.push_back({name + suffix, std::move(p)});
     };
     r.stage = 0;
@@ -264,7 +322,8 @@ Runner add_render_command(CLI::App& app) {
                   "candidate, witness and sentence");
   sub->add_option("--highlight", o->highlights, "Highlight a point I, an edge I,J or a face I,J,K (repeatable)");
   sub->add_option("--witness", o->witnesses, "Highlight in the witness colour (repeatable)");
-  sub->add_option("--around", o->around, "Zoom into the neighbourhood of a point I (or an edge I,J, a face I,J,K)");
+  sub->add_option("--around", o->around,
+                  "Zoom into the neighbourhood of a point I (or an edge I,J, a face I,J,K), seen face on unless --view");
   sub->add_option("--radius", o->radius, "With --around: the radius (default 3 x the median EMST edge length)");
   sub->add_flag("--index-labels", o->index_labels, "Write every drawn point's index beside it");
   sub->add_option("--label", o->labels, "Name a point as in the paper's figures: INDEX=NAME, e.g. 12=a (repeatable)");

@@ -41,7 +41,7 @@ double distance(const Point& a, const Point& b) {
 std::string num(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.1f", v);
-  return buffer;
+  return std::string(buffer) == "-0.0" ? "0.0" : buffer;
 }
 
 struct Projected {
