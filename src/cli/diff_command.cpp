@@ -194,6 +194,7 @@ int run_diff(const DiffOptions& o) {
 
 Runner add_diff_command(CLI::App& app) {
   auto* sub = app.add_subcommand("diff", "Compare two reconstructions of the same points: faces, and edges of stage graphs");
+  sub->footer("Exit status: 0 the same faces (and edges), 1 different, 2 unreadable input or bad usage, 3 internal error.\nExample: sdg diff mesh.ply other.off --points points.xyz --trace trace.jsonl");
   auto o = std::make_shared<DiffOptions>();
   sub->add_option("a", o->a, "First mesh or stage graph (.off, .ply, .obj)")->required();
   sub->add_option("b", o->b, "Second mesh or stage graph")->required();

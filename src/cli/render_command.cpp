@@ -10,7 +10,8 @@
 // DIR/slides.pdf, one page each. IN_OR_STAGES is a point file (reconstructed
 // here; --param/--params/--brute/--disable/--enable), the folder of `sdg
 // reconstruct --stages-dir` (with --trace for the rule set and decisions), or
-// a scenario fixture (fixtures/scenarios/*.json: DIR/NAME.png). The SVG is
+// a scenario fixture (fixtures/scenarios/*.json: DIR/NAME.png). The up axis
+// comes from the data (svg_picture.hpp: choose_up_axis) unless --up names it. The SVG is
 // rasterised by rsvg-convert (Debian package librsvg2-bin), headless, no network.
 #include "cli/commands.hpp"
 #include "cli/decision_picture.hpp"
@@ -42,6 +43,7 @@ struct RenderOptions {
   std::vector<std::string> views, stages, highlights, witnesses, labels, story;
   std::string size;
   double radius = 0;
+  std::string up = "auto";
   int fill = 0;
   bool keep_svg = false, index_labels = false, new_only = false, no_occlude = false, slides = false;
   AlgorithmOptions algorithm;
@@ -186,6 +188,8 @@ int run_render(const RenderOptions& o) {
 
   std::vector<View> views;
   for (const auto& v : o.views) views.push_back(parse_view(v));
+  const int up = o.up == "auto" ? choose_up_axis(scene.points) : int(std::string("xyz").find(o.up));
+  for (View& v : views) v.up = up;
   const std::string size = !o.size.empty() ? o.size : o.slides ? "1280x720" : "960x640";
   const auto x = size.find('x');
   try {
@@ -237,11 +241,14 @@ int run_render(const RenderOptions& o) {
       }
     request.radius = o.radius > 0 ? o.radius : std::max(3 * typical_length(scene), 1.5 * reach);
     if (!(request.radius > 0)) throw std::invalid_argument("--around: give --radius (the points have no edges)");
-    if (views.empty()) views.push_back(face_on_view(scene, request.around, request.radius, View{}.up));
+    if (views.empty()) views.push_back(face_on_view(scene, request.around, request.radius, up));
   } else if (o.radius > 0) {
     throw std::invalid_argument("--radius needs --around");
   }
-  if (views.empty()) views.push_back(View{});
+  if (views.empty()) {
+    views.push_back(View{});
+    views.back().up = up;
+  }
   std::filesystem::create_directories(o.output);
 
   std::vector<std::pair<std::string, PictureRequest>> pictures;
@@ -306,12 +313,15 @@ int run_render(const RenderOptions& o) {
 
 Runner add_render_command(CLI::App& app) {
   auto* sub = app.add_subcommand("render", "Draw every stage as a PNG in the style of the paper's figures");
+  sub->footer("Existing pictures in the folder are replaced.\nExit status: 0 success, 2 unreadable input or bad usage, 3 internal error.\nExample: sdg render stages/ -o pictures/");
   auto o = std::make_shared<RenderOptions>();
   sub->add_option("source", o->source,
                   "A point file, the folder of reconstruct --stages-dir, or a scenario fixture (.json)")
       ->required();
   sub->add_option("-o,--output", o->output, "Folder for the pictures")->required();
-  sub->add_option("--view", o->views, "View point AZIMUTH,ELEVATION in degrees (z up; repeatable; default 35,25)");
+  sub->add_option("--view", o->views, "View point AZIMUTH,ELEVATION in degrees about the up axis (repeatable; default 35,25)");
+  sub->add_option("--up", o->up, "The up axis: x, y, z, or auto (default: from the data's bounding box)")
+      ->check(CLI::IsMember({"auto", "x", "y", "z"}));
   sub->add_option("--size", o->size, "Picture size WIDTHxHEIGHT in pixels (default 960x640; slides 1280x720)");
   sub->add_option("--fill", o->fill, "Also draw the mesh after 1/(N+1) .. N/(N+1) of its faces (fill1.png ..)")
       ->check(CLI::Range(0, 20));

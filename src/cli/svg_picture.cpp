@@ -16,6 +16,8 @@ const char* const kDeletedColour = "#e0202a";
 const char* const kBorderColour = "#e0202a";
 const char* const kCandidateColour = "#e8008a";
 const char* const kWitnessColour = "#f0a800";
+const char* const kBowtieColour = "#ff8c00";
+const char* const kFoldColour = "#00a0a0";
 
 std::string step_colour(int step) {
   switch (step) {
@@ -153,6 +155,14 @@ class Painter {
       depth += p.depth / 3;
     }
     items_.push_back({depth + lift, item + "' fill='" + fill + "' " + stroke + "/>"});
+  }
+  // A ring around a point, in the depth order (hidden behind nearer faces).
+  void ring(std::size_t i, double radius, const std::string& colour, double lift) {
+    if (!shown(i)) return;
+    const Projected p = camera_(scene_.points[i]);
+    items_.push_back({p.depth + bias_ + lift, "<circle cx='" + num(p.x) + "' cy='" + num(p.y) + "' r='" +
+                                                  num(radius * unit_) + "' fill='none' stroke='" + colour +
+                                                  "' stroke-width='" + num(2.2 * unit_) + "'/>"});
   }
   // A white face: hides what is behind it (hidden-line removal by painter's order).
   void occluder(const std::array<std::size_t, 3>& t) {
@@ -359,6 +369,10 @@ Drawing draw_stage(const StageScene& scene, const PictureRequest& request, const
     for (const auto& e : border_edges(faces_shown)) painter.line(e[0], e[1], kBorderColour, 2.2, false, lift - bias);
     const auto heavy = border_edges(faces_shown, true);
     for (const auto& e : heavy) painter.line(e[0], e[1], "#d000d0", 2.2, false, lift - bias);
+    const auto folds = fold_edges(faces_shown);
+    for (const auto& e : folds) painter.line(e[0], e[1], kFoldColour, 2.2, false, lift - bias);
+    const auto bowties = bowtie_vertices(faces_shown);
+    for (std::size_t v : bowties) painter.ring(v, 4.5, kBowtieColour, 2 * lift - bias);
     // The wire frame SDG(6) where no face covers it yet (all of it before the first face).
     std::size_t wire = 0;
     if (scene.stages.size() >= 6)
@@ -375,6 +389,11 @@ Drawing draw_stage(const StageScene& scene, const PictureRequest& request, const
     }
     out.legend.push_back({kBorderColour, "border edge, one face (" + std::to_string(border_edges(faces_shown).size()) + ")"});
     if (wire) out.legend.push_back({"#404040", "SDG(6) edge in no face (" + std::to_string(wire) + ")"});
+    if (!bowties.empty())
+      out.legend.push_back({kBowtieColour, std::to_string(bowties.size()) + " bow-tie vertex(es) (ringed)",
+                            LegendEntry::kRing});
+    if (!folds.empty())
+      out.legend.push_back({kFoldColour, "orientation fold (" + std::to_string(folds.size()) + " edges)"});
     if (!heavy.empty()) out.legend.push_back({"#d000d0", "edge of 3 or more faces (" + std::to_string(heavy.size()) + ")"});
     if (unused) out.legend.push_back({"#303030", "point in no face (" + std::to_string(unused) + ")", LegendEntry::kDot});
   }
@@ -409,6 +428,19 @@ double typical_length(const StageScene& scene) {
   if (lengths.empty()) return 0;
   std::nth_element(lengths.begin(), lengths.begin() + long(lengths.size() / 2), lengths.end());
   return lengths[lengths.size() / 2];
+}
+
+int choose_up_axis(const std::vector<std::array<double, 3>>& points) {
+  if (points.empty()) return 2;
+  std::array<double, 3> lo = points[0], hi = points[0];
+  for (const auto& p : points)
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  std::array<int, 3> order = {0, 1, 2};  // by extent, smallest first
+  const auto extent = [&](int i) { return hi[i] - lo[i]; };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return extent(a) < extent(b); });
+  if (extent(order[0]) < 0.5 * extent(order[1])) return order[0];
+  if (extent(order[2]) >= 1.2 * extent(2)) return order[2];
+  return 2;
 }
 
 std::string stage_picture_svg(const StageScene& scene, const PictureRequest& request) {
@@ -510,8 +542,11 @@ std::string stage_picture_svg(const StageScene& scene, const PictureRequest& req
         svg << "<circle cx='" << num(lx + sw / 2) << "' cy='" << num(ly - 4 * f) << "' r='" << num(3 * f) << "' fill='"
             << e.colour << "'/>\n";
         break;
-      case LegendEntry::kFill:
       case LegendEntry::kRing:
+        svg << "<circle cx='" << num(lx + sw / 2) << "' cy='" << num(ly - 4 * f) << "' r='" << num(4.5 * f)
+            << "' fill='none' stroke='" << e.colour << "' stroke-width='2.2'/>\n";
+        break;
+      case LegendEntry::kFill:
         svg << "<rect x='" << num(lx) << "' y='" << num(ly - 11 * f) << "' width='" << num(sw) << "' height='"
             << num(13 * f) << "' fill='" << e.colour << "' stroke='#46505a' stroke-width='0.6'/>\n";
         break;

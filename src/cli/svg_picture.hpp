@@ -3,8 +3,10 @@
 // coloured by the step that added them (SDG(1) black, Step 2 blue, Step 5
 // violet, Step 6 light green), on SDG(3) the rings orange and the paths green,
 // on SDG(4) the edges Step 4 deleted dashed red, and the final mesh shaded
-// with its border edges highlighted. Orthographic projection from a view
-// point about the up axis, in one painter's order (far first); when the mesh
+// with its border edges highlighted, its bow-tie vertices ringed and the
+// edges where its orientation folds marked. Orthographic projection from a
+// view point about the up axis (chosen from the data unless given:
+// choose_up_axis), in one painter's order (far first); when the mesh
 // is known, its faces hide what lies behind them on every stage (white
 // occluders), so the far side of a surface does not show through.
 //
@@ -39,6 +41,12 @@ struct Highlight {
   std::vector<std::size_t> ids;
   Role role = Role::kCandidate;
 };
+
+// The up axis of a point set from its bounding box: for flat data (the
+// smallest extent below half the middle one, e.g. terrain) the flat axis;
+// otherwise the longest axis when it is 1.2 times the z extent or more (a
+// y-up scan standing upright), else z.
+int choose_up_axis(const std::vector<std::array<double, 3>>& points);
 
 // What a picture shows: 0 the point set, 1..6 SDG(k), 7 the mesh (with
 // `faces` faces in insertion order; all when faces exceeds the count).
@@ -78,5 +86,7 @@ extern const char* const kDeletedColour;
 extern const char* const kBorderColour;
 extern const char* const kCandidateColour;
 extern const char* const kWitnessColour;
+extern const char* const kBowtieColour;
+extern const char* const kFoldColour;
 
 }  // namespace sdg::cli
