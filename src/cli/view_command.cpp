@@ -13,6 +13,7 @@
 #include "cli/packed_text.hpp"
 #include "cli/pipeline_run.hpp"
 #include "cli/stage_scene.hpp"
+#include "cli/picture_caption.hpp"
 #include "cli/svg_picture.hpp"
 
 #include "sdg/io/atomic_file.hpp"
