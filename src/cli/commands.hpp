@@ -18,6 +18,7 @@ Runner add_diff_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
 Runner add_view_command(CLI::App& app);
 Runner add_rules_command(CLI::App& app);
+Runner add_readings_command(CLI::App& app);
 Runner add_fixture_command(CLI::App& app);
 
 }  // namespace sdg::cli

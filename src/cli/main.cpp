@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   remember(sdg::cli::add_params_command(app));
   remember(sdg::cli::add_verify_command(app));
   remember(sdg::cli::add_rules_command(app));
+  remember(sdg::cli::add_readings_command(app));
   remember(sdg::cli::add_fixture_command(app));
   remember(sdg::cli::add_explain_command(app));
   remember(sdg::cli::add_diff_command(app));

@@ -13,7 +13,7 @@ PipelineRun run_on_input(const std::string& input, const AlgorithmOptions& optio
   PipelineRun run{make_point_set(raw.vertices, input), Trace(with_trace), {}};
   if (run.points.duplicates_merged > 0)
     std::cerr << "sdg: warning: " << run.points.duplicates_merged << " exact duplicate point(s) merged\n";
-  const Context context{run.points, params, options.brute, rules};
+  const Context context{run.points, params, options.brute, rules, 1, options.readings.resolve()};
   run.result = run_pipeline(context, kFinalStage, run.trace);
   return run;
 }

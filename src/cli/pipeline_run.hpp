@@ -5,6 +5,7 @@
 #pragma once
 
 #include "cli/param_options.hpp"
+#include "cli/reading_options.hpp"
 #include "cli/rule_options.hpp"
 
 #include "sdg/graph/trace.hpp"
@@ -21,10 +22,12 @@ struct AlgorithmOptions {
   bool brute = false;
   ParamOptions params;
   RuleOptions rules;
+  ReadingOptions readings;
   void add_to(CLI::App& sub) {
     sub.add_flag("--brute", brute, "Run the literal brute-force form of every rule (when IN is a point file)");
     params.add_to(sub);
     rules.add_to(sub);
+    readings.add_to(sub);
   }
 };
 

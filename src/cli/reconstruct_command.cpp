@@ -5,6 +5,7 @@
 // consistently per orientable component (steps/step7_mesh_topology.hpp).
 #include "cli/commands.hpp"
 #include "cli/param_options.hpp"
+#include "cli/reading_options.hpp"
 #include "cli/rule_options.hpp"
 
 #include "sdg/io/atomic_file.hpp"
@@ -35,17 +36,19 @@ struct ReconstructOptions {
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   ParamOptions params;
   RuleOptions rules;
+  ReadingOptions readings;
 };
 
 int run_reconstruct(const ReconstructOptions& o) {
   const Params params = o.params.resolve();
   const RuleSet rules = o.rules.resolve();
+  const ReadingSet readings = o.readings.resolve();
   const RawMesh raw = read_mesh_file(o.input);
   const PointSet points = make_point_set(raw.vertices, o.input);
   if (points.duplicates_merged > 0)
     std::cerr << "sdg: warning: " << points.duplicates_merged << " exact duplicate point(s) merged\n";
   Trace trace(!o.trace.empty());
-  const Context context{points, params, o.brute, rules, o.threads};
+  const Context context{points, params, o.brute, rules, o.threads, readings};
   // A progress line on stderr (stage and percentage), only when stderr is a terminal.
   Progress progress;
   if (isatty(STDERR_FILENO))
@@ -75,6 +78,8 @@ int run_reconstruct(const ReconstructOptions& o) {
   nlohmann::json report;
   report["input"] = o.input;
   report["rules"] = {{"disabled", rules.disabled()}, {"user_rules", rules.user_rules()}, {"summary", rules.summary()}};
+  report["readings"] = {{"profile", readings.profile_name()}, {"summary", readings.summary()}, {"values", nlohmann::json::object()}};
+  for (const auto& [name, value] : readings.values()) report["readings"]["values"][name] = value;
   report["points"] = {{"read", points.input_size()}, {"distinct", points.size()},
                       {"duplicates_merged", points.duplicates_merged}};
   std::cout << "points: " << points.input_size() << " read, " << points.size() << " distinct, "
@@ -138,6 +143,7 @@ Runner add_reconstruct_command(CLI::App& app) {
       ->check(CLI::Range(1u, 1024u));
   o->params.add_to(*sub);
   o->rules.add_to(*sub);
+  o->readings.add_to(*sub);
   return [o] { return run_reconstruct(*o); };
 }
 

@@ -1,11 +1,13 @@
 // What every step reads: the canonical points, the parameters, whether the
 // rules run in their literal brute-force form (--brute) or indexed, the rule
-// set (which rules are enabled, user-defined rules; rules/rule_set.hpp), and
+// set (which rules are enabled, user-defined rules; rules/rule_set.hpp), the
+// readings (readings.hpp), and
 // how many threads may evaluate candidates.
 #pragma once
 
 #include "sdg/io/point_set.hpp"
 #include "sdg/params.hpp"
+#include "sdg/readings.hpp"
 #include "sdg/rules/rule_set.hpp"
 
 namespace sdg {
@@ -18,6 +20,8 @@ struct Context {
   // Worker threads for the parallel candidate evaluations (sdg/parallel.hpp);
   // the output is the same for every value.
   unsigned threads = 1;
+  // The reading of every ambiguous sentence (readings.hpp, docs/spec/readings.md).
+  ReadingSet readings = {};
 };
 
 }  // namespace sdg

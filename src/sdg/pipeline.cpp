@@ -23,6 +23,10 @@ PipelineResult run_pipeline(const Context& context, int upto, Trace& trace, cons
   rule_set.rule = "rule_set";
   rule_set.accepted = true;
   rule_set.note = context.rules.summary();
+  if (!context.readings.is_legacy()) {
+    rule_set.profile = context.readings.profile_name();
+    rule_set.readings = context.readings.values();
+  }
   trace.record(std::move(rule_set));
   PipelineResult result;
   auto timed = [&](int step, auto compute) {

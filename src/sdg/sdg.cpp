@@ -7,7 +7,7 @@ namespace sdg {
 
 Result reconstruct(const std::vector<Point3>& points, const Params& params, const Options& options) {
   Result result{make_point_set(points, "sdg::reconstruct"), {}, {}, Trace(options.trace), {}};
-  const Context context{result.points, params, options.brute, options.rules};
+  const Context context{result.points, params, options.brute, options.rules, 1, options.readings};
   PipelineResult run = run_pipeline(context, kFinalStage, result.trace);
   const MeshTopology topology = mesh_topology(result.points.points, run.faces);
   for (const Face& f : topology.oriented)

@@ -35,6 +35,7 @@ struct Options {
   bool brute = false;   // the literal brute-force form of every rule (slow; same result)
   bool trace = false;   // collect every decision in Result::trace
   RuleSet rules;        // rules disabled and user-defined rules added (sdg/rules/rule_set.hpp)
+  ReadingSet readings;  // the reading of every ambiguous sentence (sdg/readings.hpp)
 };
 
 struct StageReport {

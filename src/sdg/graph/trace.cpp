@@ -25,6 +25,12 @@ void Trace::write_json_lines(const std::string& path, const PointSet& points, bo
         j["witness"] = to_input(d.witness);
       }
       if (!d.note.empty()) j["note"] = d.note;
+      if (!d.profile.empty()) {
+        j["trace_format"] = 2;
+        j["profile"] = d.profile;
+        j["readings"] = nlohmann::json::object();
+        for (const auto& [name, value] : d.readings) j["readings"][name] = value;
+      }
       if (with_values)
         for (const auto& [name, value] : d.values) j["values"][name] = value;
       out << j.dump() << '\n';

@@ -26,6 +26,11 @@ struct Decision {
   std::vector<std::size_t> witness;
   std::string note;
   std::vector<std::pair<std::string, double>> values;  // e.g. {"length", 0.12}; written as a JSON object
+  // The rule_set line only: the reading profile and every reading's value
+  // (docs/spec/readings.md); written with "trace_format": 2 when set. Empty for
+  // the legacy reading set, whose traces keep their first format.
+  std::string profile;
+  std::vector<std::pair<std::string, std::string>> readings;
 };
 
 class Trace {

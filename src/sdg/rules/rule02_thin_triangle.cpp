@@ -2,6 +2,8 @@
 
 #include "sdg/exact/interval.hpp"
 
+#include <algorithm>
+
 namespace sdg {
 namespace {
 
@@ -57,6 +59,54 @@ Verdict rule02_thin_triangle_indexed(const std::vector<Point3>& points, const Ed
   index.points_in_box(segment_reach_box(a, b, rule.reach), near);
   for (std::size_t p : near)
     if (makes_thin_triangle_at(points, candidate, p, rule)) return Verdict::rejected_by_point(p);
+  return Verdict::accept();
+}
+
+bool forced_by_short_edge(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
+                          std::size_t p, const Rule02& rule) {
+  const auto [a, b] = candidate;
+  const Point3 &pa = points[a], &pb = points[b], &pp = points[p];
+  const bool thin_at_a = compare_angle(pb - pa, pp - pa, rule.thin) == CGAL::SMALLER;
+  const bool thin_at_b = compare_angle(pa - pb, pp - pb, rule.thin) == CGAL::SMALLER;
+  if (thin_at_a == thin_at_b) return false;
+  return thin_at_b ? graph.has_edge(a, p) : graph.has_edge(b, p);
+}
+
+Verdict rule02_thin_triangle_unforced(const Context& context, const Sdg& graph, const EdgeKey& candidate,
+                                      const Rule02& rule, const PointKdTree* index) {
+  const auto& points = context.points.points;
+  auto violates = [&](std::size_t p) {
+    return makes_thin_triangle_at(points, candidate, p, rule) && !forced_by_short_edge(points, graph, candidate, p, rule);
+  };
+  if (context.brute || index == nullptr || !rule.bounded) {
+    for (std::size_t p = 0; p < points.size(); ++p)
+      if (violates(p)) return Verdict::rejected_by_point(p);
+    return Verdict::accept();
+  }
+  std::vector<std::size_t> near;
+  index->points_in_box(segment_reach_box(points[candidate.first], points[candidate.second], rule.reach), near);
+  for (std::size_t p : near)
+    if (violates(p)) return Verdict::rejected_by_point(p);
+  return Verdict::accept();
+}
+
+Verdict rule02_thin_triangle_neighbours(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
+                                        const Rule02& rule) {
+  std::vector<std::size_t> near = graph.neighbours(candidate.first);
+  for (std::size_t p : graph.neighbours(candidate.second)) near.push_back(p);
+  std::sort(near.begin(), near.end());
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+  for (std::size_t p : near)
+    if (makes_thin_triangle_at(points, candidate, p, rule)) return Verdict::rejected_by_point(p);
+  return Verdict::accept();
+}
+
+Verdict rule02_induced_triangle(const std::vector<Point3>& points, std::size_t p, std::size_t a, std::size_t b,
+                                const Rule02& rule) {
+  const Point3 &pa = points[a], &pb = points[b], &pp = points[p];
+  if (compare_angle(pb - pa, pp - pa, rule.thin) == CGAL::SMALLER ||
+      compare_angle(pa - pb, pp - pb, rule.thin) == CGAL::SMALLER)
+    return Verdict::rejected_by_point(p);
   return Verdict::accept();
 }
 

@@ -45,6 +45,27 @@ Verdict rule02_thin_triangle_brute(const std::vector<Point3>& points, const Edge
 Verdict rule02_thin_triangle_indexed(const std::vector<Point3>& points, const EdgeKey& candidate, const Rule02& rule,
                                      const PointKdTree& index);
 
+// Reading rule02_point_range = neighbours_beside (docs/spec/readings.md): only
+// the graph neighbours of a and of b count, in increasing point order (the
+// rule looks at a handful of points; brute and indexed are the same loop).
+Verdict rule02_thin_triangle_neighbours(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
+                                        const Rule02& rule);
+
+// Reading rule02_point_range = beside_unforced: every point beside ab except
+// one that makes ab thin at one end only, say b, and shares a graph edge with
+// the other end a: the thin triangle abp is then forced by the short edge ap
+// (every triangle on ap whose third corner is as far as b is thin).
+bool forced_by_short_edge(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
+                          std::size_t p, const Rule02& rule);
+Verdict rule02_thin_triangle_unforced(const Context& context, const Sdg& graph, const EdgeKey& candidate,
+                                      const Rule02& rule, const PointKdTree* index);
+
+// Reading rule02_in_step7 = induced_triangle: the triangle p a b of a Step 7
+// edge pair at p is refused when its angle at a or at b is below
+// thin_triangle_anglemin (witness p).
+Verdict rule02_induced_triangle(const std::vector<Point3>& points, std::size_t p, std::size_t a, std::size_t b,
+                                const Rule02& rule);
+
 // Brute when context.brute or index == nullptr, indexed otherwise.
 Verdict rule02_thin_triangle(const Context& context, const EdgeKey& candidate, const Rule02& rule,
                              const PointKdTree* index);

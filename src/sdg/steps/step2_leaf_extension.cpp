@@ -21,10 +21,11 @@ LeafSearch::LeafSearch(const Params& params, const std::vector<Point3>& points)
 
 std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& points, std::size_t leaf,
                                                   std::size_t neighbour, const LeafSearch& search,
-                                                  const PointKdTree* index) {
+                                                  const PointKdTree* index, std::optional<EdgeKey> reference) {
   const Point3& l = points[leaf];
-  const Vector3 axis = l - points[neighbour];
-  const Rational max_squared = search.length_factor * search.length_factor * squared_length(axis);
+  const EdgeKey bound_edge = reference ? *reference : edge_key(leaf, neighbour);
+  const Rational max_squared = search.length_factor * search.length_factor *
+                               squared_distance(points[bound_edge.first], points[bound_edge.second]);
   const Interval max_enclosure = interval_of(max_squared);
   const Box& lb = search.boxes[leaf];
   // The best point so far, bounds of its squared distance and, once needed, the exact value.
@@ -57,7 +58,7 @@ std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& poi
     for (std::size_t p = 0; p < points.size(); ++p) consider(p);
   } else {
     std::vector<std::size_t> near;
-    index->points_in_box(ball_box(l, points[neighbour], l, search.length_factor), near);
+    index->points_in_box(ball_box(l, points[bound_edge.first], points[bound_edge.second], search.length_factor), near);
     for (std::size_t p : near) consider(p);
   }
   return best;
@@ -76,6 +77,20 @@ std::vector<std::size_t> leaves_by_edge_length(const std::vector<Point3>& points
   out.reserve(leaves.size());
   for (const auto& l : leaves) out.push_back(l.second);
   return out;
+}
+
+// The longest edge at v (exact squared lengths; ties: the smaller edge).
+EdgeKey longest_edge_at(const std::vector<Point3>& points, const Sdg& graph, std::size_t v) {
+  std::optional<EdgeKey> best;
+  Rational best_squared;
+  for (std::size_t x : graph.neighbours(v)) {
+    const Rational d = squared_distance(points[v], points[x]);
+    if (!best || d > best_squared) {
+      best = edge_key(v, x);
+      best_squared = d;
+    }
+  }
+  return *best;
 }
 
 Decision leaf_decision(std::size_t leaf) {
@@ -101,6 +116,7 @@ Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
       bind_step_rules(context, 2, rules01_02(context, rule01, overlay_index ? &*overlay_index : nullptr, rule02, points_index),
                       context.rules.edge_rules());
 
+  const bool neighbour_reference = context.readings.is("step2_length_reference", "neighbour_edges");
   for (std::size_t leaf : leaves_by_edge_length(points, graph)) {
     Decision d = leaf_decision(leaf);
     if (graph.degree(leaf) != 1) {
@@ -110,7 +126,9 @@ Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
       continue;
     }
     const std::size_t neighbour = graph.neighbours(leaf).front();
-    const auto add = closest_in_search_cone(points, leaf, neighbour, search, points_index);
+    const auto add = closest_in_search_cone(points, leaf, neighbour, search, points_index,
+                                            neighbour_reference ? std::optional(longest_edge_at(points, graph, neighbour))
+                                                                : std::nullopt);
     if (!add) {
       d.rule = "search_cone";
       d.note = "no point in the search cone within leaf_srch_len_factmax * |e_leaf|";

@@ -46,9 +46,12 @@ struct LeafSearch {
 // The closest point p (ties: smaller index) in the search cone of the leaf with
 // |leaf p| <= length_factor · |neighbour leaf|; none if there is no such point.
 // index == nullptr: every point is examined (brute form).
+// reference: the edge whose length, times leaf_srch_len_factmax, bounds |e_add|
+// (default: the leaf edge; reading step2_length_reference, docs/spec/readings.md).
 std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& points, std::size_t leaf,
                                                   std::size_t neighbour, const LeafSearch& search,
-                                                  const PointKdTree* index);
+                                                  const PointKdTree* index,
+                                                  std::optional<EdgeKey> reference = std::nullopt);
 
 // SDG(2) from SDG(1). Records one Decision per leaf in the trace.
 Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace);

@@ -61,6 +61,11 @@ EdgeEnclosure enclosure_of(const std::vector<Point3>& points, const EdgeKey& e) 
 bool associated(const std::vector<Point3>& points, const EdgeKey& e, const EdgeEnclosure& ie, const EdgeKey& e1,
                 const EdgeEnclosure& ie1, const AssociatedEdgeSearch& search) {
   if (e1.first == e.first || e1.first == e.second || e1.second == e.first || e1.second == e.second) return false;
+  if (search.parallel_after_nearest) {
+    if (!search.search_space) return true;
+    const std::optional<bool> beside = in_search_space_filtered(ie1.sum - ie.sum, ie.direction, search.rule07);
+    return beside ? *beside : in_search_space(points, e, e1, search.rule07);
+  }
   const std::optional<bool> parallel = almost_parallel_filtered(ie.direction, ie1.direction, search.def4);
   if (parallel ? !*parallel
                : !almost_parallel(points[e.second] - points[e.first], points[e1.second] - points[e1.first], search.def4))
@@ -149,7 +154,8 @@ std::pair<EdgeKey, EdgeKey> quadrilateral_sides(const std::vector<Point3>& point
 Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& features,
                            const Clustering& clustering, Trace& trace) {
   const auto& points = context.points.points;
-  const AssociatedEdgeSearch search(context.params, context.rules.enabled("rule07"));
+  const AssociatedEdgeSearch search(context.params, context.rules.enabled("rule07"),
+                                    context.readings.is("step6_partner", "nearest_in_search_space"));
   const Rule01 rule01(context.params);
   const Rule02 rule02(context.params);
   const Rule06 rule06(context.params);
@@ -192,6 +198,16 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
     if (!e1) {
       d.rule = "rule07_search_space";
       d.note = "no almost parallel edge (Definition 4) without a common point in the search space of e";
+      trace.record(std::move(d));
+      continue;
+    }
+    if (search.parallel_after_nearest &&
+        !almost_parallel(points[e.second] - points[e.first], points[e1->second] - points[e1->first], search.def4)) {
+      d.rule = "def4";
+      d.witness_kind = "edge";
+      d.witness = {e1->first, e1->second};
+      d.note = "the nearest edge in the search space of e, " + edge_text(context.points, *e1) +
+               ", is not almost parallel to e (Definition 4)";
       trace.record(std::move(d));
       continue;
     }

@@ -65,11 +65,14 @@ struct MidpointIndex {
 };
 
 struct AssociatedEdgeSearch {
-  explicit AssociatedEdgeSearch(const Params& params, bool search_space = true)
-      : def4(params), rule07(params), search_space(search_space) {}
+  explicit AssociatedEdgeSearch(const Params& params, bool search_space = true, bool parallel_after_nearest = false)
+      : def4(params), rule07(params), search_space(search_space), parallel_after_nearest(parallel_after_nearest) {}
   Def4 def4;
   Rule07 rule07;
   bool search_space;  // false: Rule 7 is disabled (docs/spec/rules.md)
+  // Reading step6_partner = nearest_in_search_space: the search ignores
+  // Definition 4, which the step then asks of the nearest edge found.
+  bool parallel_after_nearest;
 };
 
 // e1 qualifies for e: no common point, Definition 4, Rule 7 (when enabled).

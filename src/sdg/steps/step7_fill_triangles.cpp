@@ -17,6 +17,7 @@
 #include "sdg/steps/step7_face_set.hpp"
 
 #include <algorithm>
+#include <array>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -121,6 +122,10 @@ class Filler {
         rule01_(context.params),
         rule02_(context.params),
         rule11_(context.params),
+        rule02_induced_(context.readings.is("rule02_in_step7", "induced_triangle")),
+        rule02_neighbours_(context.readings.is("rule02_point_range", "neighbours_beside")),
+        rule02_unforced_(context.readings.is("rule02_point_range", "beside_unforced")),
+        rule14_all_corners_(context.readings.is("rule14_scope", "all_corners")),
         facepair_(context.params.facepair_anglemin),
         edgepair_(context.params.edgepair_anglemax),
         intersection_(points_),
@@ -166,12 +171,12 @@ class Filler {
     queue_.push(make_pair_at(points_, keys_, p, a, b));
   }
 
-  TriangulationAroundPoint& fan(std::size_t p) {
+  TriangulationAroundPoint& fan(std::size_t p, bool neighbours_from_graph = true) {
     auto& f = fans_[p];
     if (!f) {
       f = std::make_unique<TriangulationAroundPoint>(points_, p, graph_.neighbours(p), intersection_);
       fan_faces_[p] = std::size_t(-1);
-    } else if (f->neighbours().size() != graph_.degree(p)) {
+    } else if (neighbours_from_graph && f->neighbours().size() != graph_.degree(p)) {
       f->set_neighbours(graph_.neighbours(p));
       fan_faces_[p] = std::size_t(-1);
     }
@@ -188,6 +193,20 @@ class Filler {
       fan_faces_[p] = faces_.at_vertex(p).size();
     }
     return *f;
+  }
+
+  // fan(x), its neighbours completed by y when the closing edge xy is not yet
+  // in the graph (Rule 14 at a corner of the triangle other than the pair's
+  // point, reading rule14_scope = all_corners). The next fan(x) sees the
+  // changed neighbour count and resets the cache.
+  TriangulationAroundPoint& fan_with(std::size_t x, std::size_t y) {
+    TriangulationAroundPoint& f = fan(x);
+    if (graph_.has_edge(x, y)) return f;
+    std::vector<std::size_t> n = graph_.neighbours(x);
+    n.insert(std::upper_bound(n.begin(), n.end(), y), y);
+    f.set_neighbours(n);
+    fan_faces_[x] = std::size_t(-1);
+    return fan(x, false);
   }
 
   // The rules of Step 7 from the registry, cheapest first (rules_of_step(7)):
@@ -219,7 +238,11 @@ class Filler {
          {"rule02",
           {"rule02",
            [this, closing_is_old](const TriangleCandidate& t) {
+             if (rule02_induced_) return rule02_induced_triangle(points_, t.p, t.a, t.b, rule02_);
              if (closing_is_old(t)) return Verdict::accept();
+             if (rule02_neighbours_) return rule02_thin_triangle_neighbours(points_, graph_, edge_key(t.a, t.b), rule02_);
+             if (rule02_unforced_)
+               return rule02_thin_triangle_unforced(context_, graph_, edge_key(t.a, t.b), rule02_, kd_ ? &*kd_ : nullptr);
              return rule02_thin_triangle(context_, edge_key(t.a, t.b), rule02_, kd_ ? &*kd_ : nullptr);
            }}},
          {"rule11",
@@ -236,7 +259,15 @@ class Filler {
            }}},
          {"rule14",
           {"rule14",
-           [this](const TriangleCandidate& t) { return rule14_smoothness(fan(t.p), t.a, t.b, context_.brute); }}}});
+           [this](const TriangleCandidate& t) {
+             Verdict v = rule14_smoothness(fan(t.p), t.a, t.b, context_.brute);
+             if (!v.accepted || !rule14_all_corners_) return v;
+             for (const auto& [corner, x, y] : {std::array{t.a, t.p, t.b}, std::array{t.b, t.p, t.a}}) {
+               Verdict w = rule14_smoothness(fan_with(corner, y), x, y, context_.brute);
+               if (!w.accepted) return w;
+             }
+             return v;
+           }}}});
     for (const UserRule<EdgeRule>& u : context_.rules.edge_rules()) {
       if (!context_.rules.enabled(u.name) || std::find(u.steps.begin(), u.steps.end(), 7) == u.steps.end()) continue;
       const EdgeRule& f = u.rule;
@@ -341,6 +372,7 @@ class Filler {
   Rule01 rule01_;
   Rule02 rule02_;
   Rule11 rule11_;
+  bool rule02_induced_, rule02_neighbours_, rule02_unforced_, rule14_all_corners_;  // readings (docs/spec/readings.md)
   AngleThreshold facepair_, edgepair_;
   TriangleIntersection intersection_;
   std::optional<EdgeBoxTree> edge_boxes_;

@@ -1,0 +1,156 @@
+#include "sdg/readings.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+namespace sdg {
+namespace {
+
+// The value of a reading in the three profiles: legacy, paper, closed-surface.
+std::map<std::string, std::string> in_profiles(const std::string& legacy, const std::string& paper,
+                                               const std::string& closed_surface) {
+  return {{"legacy", legacy}, {"paper", paper}, {"closed-surface", closed_surface}};
+}
+
+}  // namespace
+
+const std::vector<ReadingInfo>& reading_registry() {
+  static const std::vector<ReadingInfo> table = {
+      {"rule02_point_range", "Rule 2",
+       "An edge ab to be inserted in the graph has to fulfill the following condition: There is no point p where "
+       "one of the angles arc(a,b,p) and arc(b,a,p) with ab is smaller than thin_triangle_anglemin",
+       {{"all_beside", "every point of P that lies beside the segment ab (both angles at a and b below 90 degrees)"},
+        {"neighbours_beside",
+         "the graph neighbours of a and of b that lie beside ab: the points that can form a triangle with ab"},
+        {"beside_unforced",
+         "every point beside ab, except one that makes ab thin at one end only and shares a graph edge with the other "
+         "end: that thin triangle is forced by the short edge"}},
+       in_profiles("all_beside", "all_beside", "all_beside"), false, "docs/spec/readings.md#rule02_point_range"},
+      {"rule02_in_step7", "Rule 2, Step 7",
+       "IF the edge pair ee, the point p and the induced triangle fulfill ... Thin Triangle Rule 2",
+       {{"closing_edge", "the closing edge ab, when new, is judged as any edge to be inserted (rule02_point_range)"},
+        {"induced_triangle",
+         "the induced triangle pab: refused when its angle at a or at b is below thin_triangle_anglemin"}},
+       in_profiles("closing_edge", "closing_edge", "closing_edge"), false, "docs/spec/readings.md#rule02_in_step7"},
+      {"step2_length_reference", "Step 2",
+       "The point which is chosen has to be the nearest one in a specified search cone defined by the leaf edge and "
+       "must not exceed the length of the leaf edge by a certain factor. This is to make sure that the new point lies "
+       "close to the leaf point in the sense of the point density in the neighborhood of the leaf point",
+       {{"leaf_edge", "|e_add| <= leaf_srch_len_factmax * |e_leaf|"},
+        {"neighbour_edges",
+         "|e_add| <= leaf_srch_len_factmax * the longest SDG(1) edge at the leaf's neighbour (the leaf edge included): "
+         "the density near the leaf, also when the leaf edge is a close pair"}},
+       in_profiles("leaf_edge", "leaf_edge", "leaf_edge"), false, "docs/spec/readings.md#step2_length_reference"},
+      {"step6_partner", "Step 6",
+       "Search the nearest almost parallel edge e1 according to the Definition of Almost Parallel 4 and the Search "
+       "Space Rule 7",
+       {{"nearest_associated",
+         "the nearest edge (midpoint distance) among those that are almost parallel and in the search space"},
+        {"nearest_in_search_space",
+         "the nearest edge in the search space; it must be almost parallel, else e gets no quadrilateral"}},
+       in_profiles("nearest_associated", "nearest_associated", "nearest_associated"), false,
+       "docs/spec/readings.md#step6_partner"},
+      {"rule14_scope", "Rule 14",
+       "A triangle which is induced by an edge pair of a point pi can be inserted if the triangulation around this "
+       "point stays optimal according to Definition 5",
+       {{"pair_point", "the triangulation around the edge pair's point p stays optimal"},
+        {"all_corners", "the triangulations around all three corners of the triangle stay optimal"}},
+       in_profiles("pair_point", "pair_point", "pair_point"), false, "docs/spec/readings.md#rule14_scope"},
+  };
+  return table;
+}
+
+const ReadingInfo* find_reading(const std::string& name) {
+  for (const ReadingInfo& r : reading_registry())
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+const std::vector<std::string>& reading_profiles() {
+  static const std::vector<std::string> names = {"paper", "legacy", "closed-surface"};
+  return names;
+}
+
+const std::string& default_profile() { return reading_profiles().front(); }
+
+ReadingSet::ReadingSet() : ReadingSet(profile(default_profile())) {}
+
+ReadingSet ReadingSet::profile(const std::string& name) {
+  const auto& names = reading_profiles();
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    throw std::invalid_argument("unknown reading profile '" + name + "' (paper, legacy or closed-surface)");
+  ReadingSet set{Unset{}};
+  set.profile_ = name;
+  for (const ReadingInfo& r : reading_registry()) set.values_[r.name] = r.profile_values.at(name);
+  return set;
+}
+
+void ReadingSet::set(const std::string& name, const std::string& value) {
+  const ReadingInfo* r = find_reading(name);
+  if (!r) throw std::invalid_argument("unknown reading '" + name + "' (see `sdg readings`)");
+  std::string known;
+  for (const ReadingAlternative& a : r->alternatives) {
+    if (a.value == value) {
+      values_[name] = value;
+      return;
+    }
+    known += (known.empty() ? "" : ", ") + a.value;
+  }
+  throw std::invalid_argument("reading " + name + " has no alternative '" + value + "' (" + known + ")");
+}
+
+void ReadingSet::set_assignment(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument("--reading expects NAME=VALUE, got '" + assignment + "'");
+  set(assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+const std::string& ReadingSet::value(const std::string& name) const {
+  const auto it = values_.find(name);
+  if (it == values_.end()) throw std::invalid_argument("unknown reading '" + name + "'");
+  return it->second;
+}
+
+std::vector<std::pair<std::string, std::string>> ReadingSet::changes() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const ReadingInfo& r : reading_registry())
+    if (values_.at(r.name) != r.profile_values.at(profile_)) out.emplace_back(r.name, values_.at(r.name));
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> ReadingSet::values() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const ReadingInfo& r : reading_registry()) out.emplace_back(r.name, values_.at(r.name));
+  return out;
+}
+
+std::string ReadingSet::summary() const {
+  std::string s = profile_;
+  const auto changed = changes();
+  for (std::size_t k = 0; k < changed.size(); ++k)
+    s += (k == 0 ? " with " : ", ") + changed[k].first + "=" + changed[k].second;
+  return s;
+}
+
+std::string readings_table(const ReadingSet& current) {
+  std::ostringstream out;
+  for (const ReadingInfo& r : reading_registry()) {
+    out << r.name << "  (" << r.paper << (r.extension ? ", beyond the paper" : "") << ")  = "
+        << current.value(r.name) << "\n    \"" << r.words << "\"\n";
+    for (const ReadingAlternative& a : r.alternatives) {
+      out << "    " << a.value << ": " << a.description << "  [";
+      std::string in;
+      for (const std::string& p : reading_profiles())
+        if (r.profile_values.at(p) == a.value) in += (in.empty() ? "" : ", ") + p;
+      out << (in.empty() ? "no profile" : in) << "]\n";
+    }
+    out << "    " << r.spec << "\n";
+  }
+  out << "\nProfiles: paper (the default), legacy (sdg's readings before they were first-class; older bundles), "
+         "closed-surface (paper with the extensions beyond the paper).\n";
+  return out.str();
+}
+
+}  // namespace sdg
