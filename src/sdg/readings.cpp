@@ -51,12 +51,30 @@ const std::vector<ReadingInfo>& reading_registry() {
          "the nearest edge in the search space; it must be almost parallel, else e gets no quadrilateral"}},
        in_profiles("nearest_associated", "nearest_associated", "nearest_associated"), false,
        "docs/spec/readings.md#step6_partner"},
+      {"rule13_scope", "Rule 13",
+       "holes in the surface are areas bordered by a sequence of edges enclosing angles that do not fall below a "
+       "certain maximum value. Thus, if we demand a certain maximum angle for the edge pairs to perform the border "
+       "detection ... The angle enclosed by a triangle-inducing pair of incident edges must not exceed a given "
+       "constant bound edgepair_anglemax",
+       {{"every_pair", "every triangle-inducing edge pair is bounded by edgepair_anglemax"},
+        {"border_pairs",
+         "the bound detects borders: it judges a pair of border edges (each already with exactly one triangle); a "
+         "pair with an edge that has no triangle yet is not a border"}},
+       in_profiles("every_pair", "every_pair", "every_pair"), false, "docs/spec/readings.md#rule13_scope"},
       {"rule14_scope", "Rule 14",
        "A triangle which is induced by an edge pair of a point pi can be inserted if the triangulation around this "
        "point stays optimal according to Definition 5",
        {{"pair_point", "the triangulation around the edge pair's point p stays optimal"},
         {"all_corners", "the triangulations around all three corners of the triangle stay optimal"}},
        in_profiles("pair_point", "pair_point", "pair_point"), false, "docs/spec/readings.md#rule14_scope"},
+      {"close_holes", "after Step 7 (extension)",
+       "the user should be able to apply some kind of re-engineering of the reconstructed object(s) ... The types of "
+       "interaction can be generating new rules (and parameters)",
+       {{"off", "the mesh is Step 7's"},
+        {"on",
+         "every boundary component is filled again by Step 7's edge-pair procedure on its points with Rule 13 lifted "
+         "and every other rule applying; the fill is kept only when it closes the component"}},
+       in_profiles("off", "off", "on"), true, "docs/spec/readings.md#close_holes"},
   };
   return table;
 }

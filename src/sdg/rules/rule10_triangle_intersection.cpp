@@ -84,6 +84,7 @@ Verdict rule10_triangle_intersection_indexed(const std::vector<Point3>& points, 
   std::vector<std::size_t> near;
   index.query(triangle_box(points, candidate), near);
   for (std::size_t id : near) {
+    if (id >= faces.size()) continue;  // a face removed again (the index keeps its box)
     const Face& f = faces.faces()[id];
     if (test.intersect(candidate, f)) return {false, "face", {f[0], f[1], f[2]}};
   }

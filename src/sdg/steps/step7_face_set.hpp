@@ -37,6 +37,17 @@ class FaceSet {
     }
     return id;
   }
+  // Removes the face added last (undoing add()).
+  void pop_back() {
+    const Face f = faces_.back();
+    for (int k = 0; k < 3; ++k) {
+      auto it = at_edge_.find(edge_key(f[k], f[(k + 1) % 3]));
+      it->second.pop_back();
+      if (it->second.empty()) at_edge_.erase(it);
+      at_vertex_[f[k]].pop_back();
+    }
+    faces_.pop_back();
+  }
   const std::vector<Face>& faces() const { return faces_; }
   std::size_t size() const { return faces_.size(); }
   // Face ids at the edge ab, in increasing id.

@@ -21,7 +21,9 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <map>
 #include <queue>
+#include <set>
 #include <tuple>
 
 namespace sdg {
@@ -125,6 +127,7 @@ class Filler {
         rule02_induced_(context.readings.is("rule02_in_step7", "induced_triangle")),
         rule02_neighbours_(context.readings.is("rule02_point_range", "neighbours_beside")),
         rule02_unforced_(context.readings.is("rule02_point_range", "beside_unforced")),
+        rule13_border_pairs_(context.readings.is("rule13_scope", "border_pairs")),
         rule14_all_corners_(context.readings.is("rule14_scope", "all_corners")),
         facepair_(context.params.facepair_anglemin),
         edgepair_(context.params.edgepair_anglemax),
@@ -158,6 +161,7 @@ class Filler {
       consider(pair, result.pairs_considered);
       if (progress && result.pairs_considered % 1000 == 0) progress(double(result.pairs_considered) / double(pushed_.size()));
     }
+    if (context_.readings.is("close_holes", "on")) close_holes();
     result.graph = std::move(graph_);
     result.faces = faces_.faces();
     result.verdicts = verdicts();
@@ -218,7 +222,13 @@ class Filler {
     rules_ = bind_step_rules<TriangleCandidate>(
         context_, 7,
         {{"rule13",
-          {"rule13", [this](const TriangleCandidate& t) { return rule13_edge_pair_angle(points_, t.p, t.a, t.b, edgepair_); }}},
+          {"rule13",
+           [this](const TriangleCandidate& t) {
+             // Reading rule13_scope = border_pairs: only a pair of border edges (one triangle each) is judged.
+             if (rule13_border_pairs_ && (faces_.at_edge(t.p, t.a).size() != 1 || faces_.at_edge(t.p, t.b).size() != 1))
+               return Verdict::accept();
+             return rule13_edge_pair_angle(points_, t.p, t.a, t.b, edgepair_);
+           }}},
          {"degenerate",
           {"degenerate",
            [this](const TriangleCandidate& t) {
@@ -278,6 +288,8 @@ class Filler {
     }
     append_user_rules(context_, 7, context_.rules.triangle_rules(), rules_);
     refusals_.assign(rules_.size(), 0);
+    for (const auto& r : rules_)
+      if (r.name != "rule13") closing_rules_.push_back(r);
   }
 
   // rank: the pair's position in the order of the queue (1 = taken first).
@@ -352,6 +364,156 @@ class Filler {
     for (std::size_t x : t) release_closed_fan(x);
   }
 
+  // --- Extension beyond the paper: closing the holes (reading close_holes = on,
+  // docs/spec/readings.md#close_holes). Each boundary component (edges with one
+  // triangle, joined through their points, with the faceless graph edges at
+  // them) is filled by the same edge-pair procedure restricted to its points,
+  // every rule but Rule 13 applying; the fill is kept when it closes the
+  // component (no edge with one triangle left at its points, each of them with
+  // one fan), and undone otherwise.
+  void close_holes() {
+    for (const std::vector<std::size_t>& component : boundary_components()) close_component(component);
+  }
+
+  // The points of each boundary component, each sorted; components in
+  // increasing size, ties by their smallest point.
+  std::vector<std::vector<std::size_t>> boundary_components() const {
+    const std::size_t n = points_.size();
+    std::vector<std::size_t> parent(n);
+    for (std::size_t v = 0; v < n; ++v) parent[v] = v;
+    auto find = [&](std::size_t v) {
+      while (parent[v] != v) v = parent[v] = parent[parent[v]];
+      return v;
+    };
+    std::vector<bool> on_boundary(n, false);
+    for (const EdgeKey& e : graph_.edges()) {
+      if (faces_.at_edge(e.first, e.second).size() != 1) continue;
+      on_boundary[e.first] = on_boundary[e.second] = true;
+      parent[find(e.first)] = find(e.second);
+    }
+    // a point in no face joins the component of a boundary point it has an edge to
+    for (std::size_t v = 0; v < n; ++v) {
+      if (!faces_.at_vertex(v).empty()) continue;
+      for (std::size_t w : graph_.neighbours(v))
+        if (on_boundary[w]) {
+          on_boundary[v] = true;
+          parent[find(v)] = find(w);
+        }
+    }
+    std::map<std::size_t, std::vector<std::size_t>> by_root;
+    for (std::size_t v = 0; v < n; ++v)
+      if (on_boundary[v]) by_root[find(v)].push_back(v);
+    std::vector<std::vector<std::size_t>> out;
+    for (auto& [root, members] : by_root) out.push_back(std::move(members));
+    std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) {
+      return std::make_pair(x.size(), x.front()) < std::make_pair(y.size(), y.front());
+    });
+    return out;
+  }
+
+  // Edges at x with fewer than two triangles.
+  std::vector<std::size_t> open_neighbours(std::size_t x) const {
+    std::vector<std::size_t> out;
+    for (std::size_t y : graph_.neighbours(x))
+      if (faces_.at_edge(x, y).size() < 2) out.push_back(y);
+    return out;
+  }
+
+  bool component_closed(const std::vector<std::size_t>& points) const {
+    for (std::size_t x : points) {
+      if (faces_.at_vertex(x).empty()) return false;
+      for (std::size_t y : graph_.neighbours(x))
+        if (faces_.at_edge(x, y).size() == 1) return false;
+      if (fan_count(x) != 1) return false;
+    }
+    return true;
+  }
+
+  // The number of fans of the faces at x (joined through the edges at x).
+  std::size_t fan_count(std::size_t x) const {
+    const auto& ids = faces_.at_vertex(x);
+    std::vector<std::size_t> parent(ids.size());
+    for (std::size_t k = 0; k < ids.size(); ++k) parent[k] = k;
+    auto find = [&](std::size_t k) {
+      while (parent[k] != k) k = parent[k] = parent[parent[k]];
+      return k;
+    };
+    std::map<std::size_t, std::size_t> first_at;  // other corner -> position of a face there
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      for (std::size_t v : faces_.faces()[ids[k]]) {
+        if (v == x) continue;
+        const auto [it, fresh] = first_at.emplace(v, k);
+        if (!fresh) parent[find(k)] = find(it->second);
+      }
+    std::size_t roots = 0;
+    for (std::size_t k = 0; k < ids.size(); ++k) roots += find(k) == k;
+    return roots;
+  }
+
+  void close_component(std::vector<std::size_t> points) {
+    const std::size_t faces_before = faces_.size();
+    std::vector<EdgeKey> new_edges;
+    std::vector<Decision> decisions;
+    std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair> queue(LaterPair{&keys_});
+    std::set<std::array<std::size_t, 3>> pushed;
+    auto push = [&](std::size_t p, std::size_t a, std::size_t b) {
+      if (a > b) std::swap(a, b);
+      if (pushed.insert({p, a, b}).second) queue.push(make_pair_at(points_, keys_, p, a, b));
+    };
+    for (std::size_t x : points) {
+      const std::vector<std::size_t> open = open_neighbours(x);
+      for (std::size_t i = 0; i < open.size(); ++i)
+        for (std::size_t j = i + 1; j < open.size(); ++j) push(x, open[i], open[j]);
+    }
+    while (!queue.empty()) {
+      const EdgePair e = queue.top();
+      queue.pop();
+      const Face t = canonical_face(e.p, e.a, e.b);
+      if (faces_.contains(t)) continue;
+      if (first_failure(closing_rules_, TriangleCandidate{graph_, faces_, e.p, e.a, e.b, t}).first) continue;
+      faces_.add(t);
+      face_boxes_.insert(faces_.size() - 1, triangle_box(points_, t));
+      if (graph_.add_edge(e.a, e.b, 7)) {
+        new_edges.push_back(edge_key(e.a, e.b));
+        if (edge_boxes_) edge_boxes_->insert(edge_key(e.a, e.b), rule01_reach_box(points_, edge_key(e.a, e.b), rule01_));
+        for (const auto& [x, y] : {std::pair{e.a, e.b}, std::pair{e.b, e.a}})
+          for (std::size_t z : open_neighbours(x))
+            if (z != y) push(x, y, z);
+      }
+      if (trace_.enabled()) {
+        Decision d;
+        d.step = 7;
+        d.rule = "close_holes";
+        d.candidate = {e.p, e.a, e.b};
+        d.accepted = true;
+        d.note = "closing pass (beyond the paper): Rule 13 lifted, every other rule holds";
+        decisions.push_back(std::move(d));
+      }
+    }
+    for (const EdgeKey& k : new_edges) points.push_back(k.first), points.push_back(k.second);
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    const bool closed = component_closed(points);
+    if (closed) {
+      closed_components_++;
+      for (Decision& d : decisions) trace_.record(std::move(d));
+    } else {
+      while (faces_.size() > faces_before) faces_.pop_back();
+      for (const EdgeKey& k : new_edges) graph_.remove_edge(k.first, k.second);
+    }
+    for (std::size_t x : points) fans_[x].reset();
+    if (trace_.enabled()) {
+      Decision d;
+      d.step = 7;
+      d.rule = "close_holes";
+      d.candidate = points;
+      d.accepted = closed;
+      d.note = closed ? "boundary component closed (" + std::to_string(faces_.size() - faces_before) + " faces)"
+                      : "boundary component not closed by the pass: left as it was";
+      trace_.record(std::move(d));
+    }
+  }
+
   // Definition 5's fan at x is a cache of its graph, faces and points, rebuilt
   // by fan(x) when asked again. Once every edge at x has two faces, Rule 9
   // refuses every further triangle at x (each has two edges at x), so x gets
@@ -372,7 +534,7 @@ class Filler {
   Rule01 rule01_;
   Rule02 rule02_;
   Rule11 rule11_;
-  bool rule02_induced_, rule02_neighbours_, rule02_unforced_, rule14_all_corners_;  // readings (docs/spec/readings.md)
+  bool rule02_induced_, rule02_neighbours_, rule02_unforced_, rule13_border_pairs_, rule14_all_corners_;  // readings (docs/spec/readings.md)
   AngleThreshold facepair_, edgepair_;
   TriangleIntersection intersection_;
   std::optional<EdgeBoxTree> edge_boxes_;
@@ -385,6 +547,8 @@ class Filler {
   ExactKeys keys_;
   std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair> queue_;
   StepRules<TriangleCandidate> rules_;
+  StepRules<TriangleCandidate> closing_rules_;  // rules_ without Rule 13 (close_holes)
+  std::size_t closed_components_ = 0;
   std::vector<std::size_t> refusals_;  // per position in rules_
   std::size_t accepted_ = 0, face_exists_ = 0;
 };
