@@ -24,9 +24,12 @@ const std::vector<ReadingInfo>& reading_registry() {
         {"neighbours_beside",
          "the graph neighbours of a and of b that lie beside ab: the points that can form a triangle with ab"},
         {"beside_unforced",
+         "every point beside ab, except one whose thin triangle is forced: it makes ab thin at one end only, shares a "
+         "graph edge with the other end, and on that side every triangle on this short edge is thin"},
+        {"beside_except_short_edge",
          "every point beside ab, except one that makes ab thin at one end only and shares a graph edge with the other "
-         "end: that thin triangle is forced by the short edge"}},
-       in_profiles("all_beside", "all_beside", "all_beside"), false, "docs/spec/readings.md#rule02_point_range"},
+         "end (whether or not a wider triangle on that short edge exists)"}},
+       in_profiles("all_beside", "beside_unforced", "beside_except_short_edge"), false, "docs/spec/readings.md#rule02_point_range"},
       {"rule02_in_step7", "Rule 2, Step 7",
        "IF the edge pair ee, the point p and the induced triangle fulfill ... Thin Triangle Rule 2",
        {{"closing_edge", "the closing edge ab, when new, is judged as any edge to be inserted (rule02_point_range)"},
@@ -41,7 +44,7 @@ const std::vector<ReadingInfo>& reading_registry() {
         {"neighbour_edges",
          "|e_add| <= leaf_srch_len_factmax * the longest SDG(1) edge at the leaf's neighbour (the leaf edge included): "
          "the density near the leaf, also when the leaf edge is a close pair"}},
-       in_profiles("leaf_edge", "leaf_edge", "leaf_edge"), false, "docs/spec/readings.md#step2_length_reference"},
+       in_profiles("leaf_edge", "neighbour_edges", "neighbour_edges"), false, "docs/spec/readings.md#step2_length_reference"},
       {"step6_partner", "Step 6",
        "Search the nearest almost parallel edge e1 according to the Definition of Almost Parallel 4 and the Search "
        "Space Rule 7",
@@ -49,7 +52,7 @@ const std::vector<ReadingInfo>& reading_registry() {
          "the nearest edge (midpoint distance) among those that are almost parallel and in the search space"},
         {"nearest_in_search_space",
          "the nearest edge in the search space; it must be almost parallel, else e gets no quadrilateral"}},
-       in_profiles("nearest_associated", "nearest_associated", "nearest_associated"), false,
+       in_profiles("nearest_associated", "nearest_in_search_space", "nearest_in_search_space"), false,
        "docs/spec/readings.md#step6_partner"},
       {"rule13_scope", "Rule 13",
        "holes in the surface are areas bordered by a sequence of edges enclosing angles that do not fall below a "
@@ -60,7 +63,7 @@ const std::vector<ReadingInfo>& reading_registry() {
         {"border_pairs",
          "the bound detects borders: it judges a pair of border edges (each already with exactly one triangle); a "
          "pair with an edge that has no triangle yet is not a border"}},
-       in_profiles("every_pair", "every_pair", "every_pair"), false, "docs/spec/readings.md#rule13_scope"},
+       in_profiles("every_pair", "border_pairs", "border_pairs"), false, "docs/spec/readings.md#rule13_scope"},
       {"rule14_scope", "Rule 14",
        "A triangle which is induced by an edge pair of a point pi can be inserted if the triangulation around this "
        "point stays optimal according to Definition 5",

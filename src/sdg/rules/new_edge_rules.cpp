@@ -21,12 +21,8 @@ std::vector<BuiltinRule<EdgeCandidate>> rules01_02(const Context& context, const
         }}},
       {"rule02",
        {"rule02_thin_triangle",
-        [&context, &rule02, points_index,
-         neighbours_only = context.readings.is("rule02_point_range", "neighbours_beside"),
-         unforced = context.readings.is("rule02_point_range", "beside_unforced")](const EdgeCandidate& c) {
-          if (neighbours_only) return rule02_thin_triangle_neighbours(context.points.points, c.graph, c.edge, rule02);
-          if (unforced) return rule02_thin_triangle_unforced(context, c.graph, c.edge, rule02, points_index);
-          return rule02_thin_triangle(context, c.edge, rule02, points_index);
+        [&context, &rule02, points_index](const EdgeCandidate& c) {
+          return rule02_in_reading(context, c.graph, c.edge, rule02, points_index);
         }}},
   };
 }

@@ -3,6 +3,7 @@
 #include "sdg/exact/interval.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sdg {
 namespace {
@@ -35,10 +36,46 @@ bool makes_thin_triangle_at(const std::vector<Point3>& points, const EdgeKey& ca
 
 }  // namespace
 
-Rule02::Rule02(const Params& params)
-    : thin(params.thin_triangle_anglemin),
+namespace {
+
+// A rational K >= cot(θ/2) / 2 (exact check): every point x that sees a segment
+// ap under an angle >= θ (< 90°) lies within K·|ap| of its midpoint (the
+// inscribed-angle circles through a and p have radius |ap|/(2 sin θ) and their
+// centres lie |ap|/(2 tan θ) from the midpoint).
+Rational spindle_reach(const Rational& degrees) {
+  const AngleThreshold half(degrees / 2);
+  double guess = 0.5 / std::tan(degrees.get_d() * 3.14159265358979323846 / 360) * (1 + 1e-9) + 1e-12;
+  for (;;) {
+    const Rational k(guess);
+    // angle((1,0,0), (2K,1,0)) = atan(1/(2K)) <= θ/2 exactly when K >= cot(θ/2)/2.
+    if (compare_angle({1, 0, 0}, {2 * k, 1, 0}, half) != CGAL::LARGER) return k;
+    guess *= 2;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+Rule02::PointRange point_range_of(const ReadingSet& readings) {
+  const std::string& v = readings.value("rule02_point_range");
+  if (v == "neighbours_beside") return Rule02::PointRange::neighbours_beside;
+  if (v == "beside_unforced") return Rule02::PointRange::beside_unforced;
+  if (v == "beside_except_short_edge") return Rule02::PointRange::beside_except_short_edge;
+  return Rule02::PointRange::all_beside;
+}
+
+}  // namespace
+
+Rule02::Rule02(const Params& params, const ReadingSet& readings) : Rule02(params, point_range_of(readings)) {}
+
+Rule02::Rule02(const Params& params, PointRange point_range)
+    : range(point_range),
+      degrees(params.thin_triangle_anglemin),
+      thin(params.thin_triangle_anglemin),
       bounded(params.thin_triangle_anglemin < 90),
-      reach(bounded ? tan_upper_bound(params.thin_triangle_anglemin) : Rational(0)) {}
+      reach(bounded ? tan_upper_bound(params.thin_triangle_anglemin) : Rational(0)),
+      spindle(bounded ? spindle_reach(params.thin_triangle_anglemin) : Rational(0)) {}
 
 bool makes_thin_triangle(const Point3& a, const Point3& b, const Point3& p, const Rule02& rule) {
   return p != a && p != b && thin_with_distinct_point(a, b, p, rule);
@@ -62,21 +99,52 @@ Verdict rule02_thin_triangle_indexed(const std::vector<Point3>& points, const Ed
   return Verdict::accept();
 }
 
+bool every_triangle_on_is_thin(const std::vector<Point3>& points, std::size_t a, std::size_t p, std::size_t b,
+                               const Rule02& rule, const PointKdTree* index) {
+  // w: the direction from the line ap towards b, perpendicular to ap (exact).
+  const Vector3 u = points[p] - points[a], ab = points[b] - points[a];
+  const Rational t = dot(ab, u) / squared_length(u);
+  const Vector3 w{ab.x - t * u.x, ab.y - t * u.y, ab.z - t * u.z};
+  auto sees_wide = [&](std::size_t x) {
+    if (x == a || x == p || sgn(dot(points[x] - points[a], w)) <= 0) return false;
+    const Point3 &pa = points[a], &pp = points[p], &px = points[x];
+    return compare_angle(pa - px, pp - px, rule.thin) != CGAL::SMALLER &&
+           compare_angle(pp - pa, px - pa, rule.thin) != CGAL::SMALLER &&
+           compare_angle(pa - pp, px - pp, rule.thin) != CGAL::SMALLER;
+  };
+  if (index == nullptr || !rule.bounded) {
+    for (std::size_t x = 0; x < points.size(); ++x)
+      if (sees_wide(x)) return false;
+    return true;
+  }
+  const Point3 m{(points[a].x + points[p].x) / 2, (points[a].y + points[p].y) / 2, (points[a].z + points[p].z) / 2};
+  std::vector<std::size_t> near;
+  index->points_in_box(ball_box(m, points[a], points[p], rule.spindle), near);
+  for (std::size_t x : near)
+    if (sees_wide(x)) return false;
+  return true;
+}
+
 bool forced_by_short_edge(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
-                          std::size_t p, const Rule02& rule) {
+                          std::size_t p, const Rule02& rule, const PointKdTree* index) {
   const auto [a, b] = candidate;
   const Point3 &pa = points[a], &pb = points[b], &pp = points[p];
   const bool thin_at_a = compare_angle(pb - pa, pp - pa, rule.thin) == CGAL::SMALLER;
   const bool thin_at_b = compare_angle(pa - pb, pp - pb, rule.thin) == CGAL::SMALLER;
   if (thin_at_a == thin_at_b) return false;
-  return thin_at_b ? graph.has_edge(a, p) : graph.has_edge(b, p);
+  const std::size_t near_end = thin_at_b ? a : b;  // the end p is close to: the short side is near_end p
+  const std::size_t far_end = thin_at_b ? b : a;
+  if (!graph.has_edge(near_end, p)) return false;
+  return rule.range == Rule02::PointRange::beside_except_short_edge ||
+         every_triangle_on_is_thin(points, near_end, p, far_end, rule, index);
 }
 
 Verdict rule02_thin_triangle_unforced(const Context& context, const Sdg& graph, const EdgeKey& candidate,
                                       const Rule02& rule, const PointKdTree* index) {
   const auto& points = context.points.points;
   auto violates = [&](std::size_t p) {
-    return makes_thin_triangle_at(points, candidate, p, rule) && !forced_by_short_edge(points, graph, candidate, p, rule);
+    return makes_thin_triangle_at(points, candidate, p, rule) &&
+           !forced_by_short_edge(points, graph, candidate, p, rule, context.brute ? nullptr : index);
   };
   if (context.brute || index == nullptr || !rule.bounded) {
     for (std::size_t p = 0; p < points.size(); ++p)
@@ -108,6 +176,16 @@ Verdict rule02_induced_triangle(const std::vector<Point3>& points, std::size_t p
       compare_angle(pa - pb, pp - pb, rule.thin) == CGAL::SMALLER)
     return Verdict::rejected_by_point(p);
   return Verdict::accept();
+}
+
+Verdict rule02_in_reading(const Context& context, const Sdg& graph, const EdgeKey& candidate, const Rule02& rule,
+                          const PointKdTree* index) {
+  switch (rule.range) {
+    case Rule02::PointRange::all_beside: return rule02_thin_triangle(context, candidate, rule, index);
+    case Rule02::PointRange::neighbours_beside:
+      return rule02_thin_triangle_neighbours(context.points.points, graph, candidate, rule);
+    default: return rule02_thin_triangle_unforced(context, graph, candidate, rule, index);
+  }
 }
 
 Verdict rule02_thin_triangle(const Context& context, const EdgeKey& candidate, const Rule02& rule,

@@ -29,10 +29,16 @@ namespace sdg {
 
 // Rule 2 prepared once per step.
 struct Rule02 {
-  explicit Rule02(const Params& params);
+  // Which points count (reading rule02_point_range, docs/spec/readings.md).
+  enum class PointRange { all_beside, neighbours_beside, beside_unforced, beside_except_short_edge };
+  explicit Rule02(const Params& params, PointRange range = PointRange::all_beside);
+  Rule02(const Params& params, const ReadingSet& readings);
+  PointRange range;
+  Rational degrees;      // thin_triangle_anglemin
   AngleThreshold thin;   // thin_triangle_anglemin
   bool bounded;          // thin_triangle_anglemin < 90°
   Rational reach;        // > tan(thin_triangle_anglemin) when bounded
+  Rational spindle;      // >= cot(thin_triangle_anglemin / 2) / 2 when bounded (beside_unforced)
 };
 
 // True when the point p makes ab thin (exact). Precondition: a != b; p may be anything.
@@ -51,12 +57,23 @@ Verdict rule02_thin_triangle_indexed(const std::vector<Point3>& points, const Ed
 Verdict rule02_thin_triangle_neighbours(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
                                         const Rule02& rule);
 
-// Reading rule02_point_range = beside_unforced: every point beside ab except
-// one that makes ab thin at one end only, say b, and shares a graph edge with
-// the other end a: the thin triangle abp is then forced by the short edge ap
-// (every triangle on ap whose third corner is as far as b is thin).
+// Reading rule02_point_range = beside_unforced (docs/spec/readings.md): every
+// point beside ab counts except one whose thin triangle is forced: p makes ab
+// thin at one end only, say b, p shares a graph edge with the other end a, and
+// every triangle on that short edge ap on b's side is thin — no point x other
+// than a and p on b's side of the line ap (the half-space of the direction from
+// ap towards b) sees ap under an angle of thin_triangle_anglemin or more. Then
+// no triangulation containing ap (an edge of the graph, on the surface by
+// Assumption 1) avoids a thin triangle on that side, and Rule 2 does not forbid it.
+// index == nullptr: the brute form (every point); otherwise a kd-tree query of
+// the ball that holds every point seeing ap under the bound or more.
+bool every_triangle_on_is_thin(const std::vector<Point3>& points, std::size_t a, std::size_t p, std::size_t b,
+                               const Rule02& rule, const PointKdTree* index);
 bool forced_by_short_edge(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
-                          std::size_t p, const Rule02& rule);
+                          std::size_t p, const Rule02& rule, const PointKdTree* index);
+// beside_unforced, and beside_except_short_edge (the same exemption without its
+// last condition: any point that makes ab thin at one end only and shares a
+// graph edge with the other end is exempt), by rule.range.
 Verdict rule02_thin_triangle_unforced(const Context& context, const Sdg& graph, const EdgeKey& candidate,
                                       const Rule02& rule, const PointKdTree* index);
 
@@ -65,6 +82,11 @@ Verdict rule02_thin_triangle_unforced(const Context& context, const Sdg& graph, 
 // thin_triangle_anglemin (witness p).
 Verdict rule02_induced_triangle(const std::vector<Point3>& points, std::size_t p, std::size_t a, std::size_t b,
                                 const Rule02& rule);
+
+// The rule in the reading of rule.range: the graph is needed for every range
+// but all_beside. Brute when context.brute or index == nullptr.
+Verdict rule02_in_reading(const Context& context, const Sdg& graph, const EdgeKey& candidate, const Rule02& rule,
+                          const PointKdTree* index);
 
 // Brute when context.brute or index == nullptr, indexed otherwise.
 Verdict rule02_thin_triangle(const Context& context, const EdgeKey& candidate, const Rule02& rule,

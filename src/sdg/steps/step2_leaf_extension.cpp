@@ -106,7 +106,7 @@ Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
   const auto& points = context.points.points;
   const LeafSearch search(context.params, points);
   const Rule01 rule01(context.params);
-  const Rule02 rule02(context.params);
+  const Rule02 rule02(context.params, context.readings);
   std::optional<PointKdTree> kd_tree;
   if (!context.brute) kd_tree.emplace(points);
   std::optional<EdgeBoxTree> overlay_index;

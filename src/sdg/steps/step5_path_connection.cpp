@@ -117,7 +117,7 @@ Sdg step5_path_connection(const Context& context, Sdg graph, const Features& fea
   const auto& points = context.points.points;
   const Rule05 rule05(context.params);
   const Rule01 rule01(context.params);
-  const Rule02 rule02(context.params);
+  const Rule02 rule02(context.params, context.readings);
   std::optional<PointKdTree> kd_tree;
   std::optional<EdgeBoxTree> overlay_index;
   if (!context.brute) {

@@ -157,7 +157,7 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
   const AssociatedEdgeSearch search(context.params, context.rules.enabled("rule07"),
                                     context.readings.is("step6_partner", "nearest_in_search_space"));
   const Rule01 rule01(context.params);
-  const Rule02 rule02(context.params);
+  const Rule02 rule02(context.params, context.readings);
   const Rule06 rule06(context.params);
   const FeatureIndex feature_index(features, graph.vertex_count());
   const Rule08 rule08{component_labels(graph), clustering.separated_rings, &feature_index};

@@ -122,11 +122,9 @@ class Filler {
         graph_(graph),
         faces_(points_.size()),
         rule01_(context.params),
-        rule02_(context.params),
+        rule02_(context.params, context.readings),
         rule11_(context.params),
         rule02_induced_(context.readings.is("rule02_in_step7", "induced_triangle")),
-        rule02_neighbours_(context.readings.is("rule02_point_range", "neighbours_beside")),
-        rule02_unforced_(context.readings.is("rule02_point_range", "beside_unforced")),
         rule13_border_pairs_(context.readings.is("rule13_scope", "border_pairs")),
         rule14_all_corners_(context.readings.is("rule14_scope", "all_corners")),
         facepair_(context.params.facepair_anglemin),
@@ -250,10 +248,7 @@ class Filler {
            [this, closing_is_old](const TriangleCandidate& t) {
              if (rule02_induced_) return rule02_induced_triangle(points_, t.p, t.a, t.b, rule02_);
              if (closing_is_old(t)) return Verdict::accept();
-             if (rule02_neighbours_) return rule02_thin_triangle_neighbours(points_, graph_, edge_key(t.a, t.b), rule02_);
-             if (rule02_unforced_)
-               return rule02_thin_triangle_unforced(context_, graph_, edge_key(t.a, t.b), rule02_, kd_ ? &*kd_ : nullptr);
-             return rule02_thin_triangle(context_, edge_key(t.a, t.b), rule02_, kd_ ? &*kd_ : nullptr);
+             return rule02_in_reading(context_, graph_, edge_key(t.a, t.b), rule02_, kd_ ? &*kd_ : nullptr);
            }}},
          {"rule11",
           {"rule11",
@@ -371,8 +366,124 @@ class Filler {
   // every rule but Rule 13 applying; the fill is kept when it closes the
   // component (no edge with one triangle left at its points, each of them with
   // one fan), and undone otherwise.
+  //
+  // Before filling, the pass takes out what keeps a component from closing: at
+  // a point with several fans, every fan but one (the largest closed fan, else
+  // the largest fan; ties: the fan with the earliest face), and every piece of
+  // at most two faces. The faces taken out at the points of a component that
+  // does not close are put back.
   void close_holes() {
-    for (const std::vector<std::size_t>& component : boundary_components()) close_component(component);
+    std::vector<Face> removed = faces_to_take_out();
+    if (!removed.empty()) {
+      std::set<Face> out(removed.begin(), removed.end());
+      std::vector<Face> kept;
+      for (const Face& f : faces_.faces())
+        if (!out.count(f)) kept.push_back(f);
+      rebuild_faces(kept);
+      for (const Face& f : removed)
+        for (std::size_t v : f) fans_[v].reset();
+    }
+    for (const std::vector<std::size_t>& component : boundary_components()) {
+      if (close_component(component)) continue;
+      // put back the faces taken out at its points
+      const std::set<std::size_t> members(component.begin(), component.end());
+      for (const Face& f : removed)
+        if (members.count(f[0]) || members.count(f[1]) || members.count(f[2])) {
+          if (faces_.contains(f)) continue;
+          faces_.add(f);
+          face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
+          for (std::size_t v : f) fans_[v].reset();
+        }
+    }
+  }
+
+  void rebuild_faces(const std::vector<Face>& faces) {
+    faces_ = FaceSet(points_.size());
+    face_boxes_ = FaceBoxTree();
+    for (const Face& f : faces) {
+      faces_.add(f);
+      face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
+    }
+  }
+
+  // The fans at x: groups of face ids joined through the edges at x, each
+  // sorted, in order of their first face.
+  std::vector<std::vector<std::size_t>> fans_at(std::size_t x) const {
+    const auto& ids = faces_.at_vertex(x);
+    std::vector<std::size_t> parent(ids.size());
+    for (std::size_t k = 0; k < ids.size(); ++k) parent[k] = k;
+    auto find = [&](std::size_t k) {
+      while (parent[k] != k) k = parent[k] = parent[parent[k]];
+      return k;
+    };
+    std::map<std::size_t, std::size_t> first_at;
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      for (std::size_t v : faces_.faces()[ids[k]]) {
+        if (v == x) continue;
+        const auto [it, fresh] = first_at.emplace(v, k);
+        if (!fresh) parent[find(k)] = find(it->second);
+      }
+    std::map<std::size_t, std::vector<std::size_t>> groups;
+    for (std::size_t k = 0; k < ids.size(); ++k) groups[find(k)].push_back(ids[k]);
+    std::vector<std::vector<std::size_t>> out;
+    for (auto& [root, members] : groups) out.push_back(std::move(members));
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  bool fan_is_closed(std::size_t x, const std::vector<std::size_t>& fan) const {
+    std::map<std::size_t, int> seen;
+    for (std::size_t id : fan)
+      for (std::size_t v : faces_.faces()[id])
+        if (v != x) ++seen[v];
+    return std::all_of(seen.begin(), seen.end(), [](const auto& kv) { return kv.second == 2; });
+  }
+
+  std::vector<Face> faces_to_take_out() const {
+    std::set<std::size_t> out;
+    for (std::size_t x = 0; x < points_.size(); ++x) {
+      const auto fans = fans_at(x);
+      if (fans.size() < 2) continue;
+      std::size_t keep = 0;
+      bool keep_closed = fan_is_closed(x, fans[0]);
+      for (std::size_t k = 1; k < fans.size(); ++k) {
+        const bool closed = fan_is_closed(x, fans[k]);
+        if (std::make_pair(closed, fans[k].size()) > std::make_pair(keep_closed, fans[keep].size())) {
+          keep = k;
+          keep_closed = closed;
+        }
+      }
+      for (std::size_t k = 0; k < fans.size(); ++k)
+        if (k != keep) out.insert(fans[k].begin(), fans[k].end());
+    }
+    for (const std::vector<std::size_t>& piece : small_pieces(2)) out.insert(piece.begin(), piece.end());
+    std::vector<Face> faces;
+    for (std::size_t id : out) faces.push_back(faces_.faces()[id]);
+    return faces;
+  }
+
+  // The pieces (faces joined through edges) of at most `limit` faces.
+  std::vector<std::vector<std::size_t>> small_pieces(std::size_t limit) const {
+    std::vector<std::vector<std::size_t>> out;
+    std::vector<bool> seen(faces_.size(), false);
+    for (std::size_t start = 0; start < faces_.size(); ++start) {
+      if (seen[start]) continue;
+      std::vector<std::size_t> piece{start}, stack{start};
+      seen[start] = true;
+      while (!stack.empty()) {
+        const Face f = faces_.faces()[stack.back()];
+        stack.pop_back();
+        for (int k = 0; k < 3; ++k)
+          for (std::size_t id : faces_.at_edge(f[k], f[(k + 1) % 3]))
+            if (!seen[id]) {
+              seen[id] = true;
+              piece.push_back(id);
+              stack.push_back(id);
+            }
+      }
+      if (piece.size() <= limit) out.push_back(piece);
+    }
+    return out;
   }
 
   // The points of each boundary component, each sorted; components in
@@ -450,10 +561,10 @@ class Filler {
     return roots;
   }
 
-  void close_component(std::vector<std::size_t> points) {
+  bool close_component(std::vector<std::size_t> points) {
     const std::size_t faces_before = faces_.size();
     std::vector<EdgeKey> new_edges;
-    std::vector<Decision> decisions;
+    std::vector<Decision> decisions, refusals;
     std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair> queue(LaterPair{&keys_});
     std::set<std::array<std::size_t, 3>> pushed;
     auto push = [&](std::size_t p, std::size_t a, std::size_t b) {
@@ -470,7 +581,20 @@ class Filler {
       queue.pop();
       const Face t = canonical_face(e.p, e.a, e.b);
       if (faces_.contains(t)) continue;
-      if (first_failure(closing_rules_, TriangleCandidate{graph_, faces_, e.p, e.a, e.b, t}).first) continue;
+      if (const auto [failed, verdict] = first_failure(closing_rules_, TriangleCandidate{graph_, faces_, e.p, e.a, e.b, t});
+          failed) {
+        if (trace_.enabled()) {
+          Decision d;
+          d.step = 7;
+          d.rule = failed->name;
+          d.candidate = {e.p, e.a, e.b};
+          d.witness_kind = verdict.witness_kind;
+          d.witness = verdict.witness;
+          d.note = "closing pass refusal";
+          refusals.push_back(std::move(d));
+        }
+        continue;
+      }
       faces_.add(t);
       face_boxes_.insert(faces_.size() - 1, triangle_box(points_, t));
       if (graph_.add_edge(e.a, e.b, 7)) {
@@ -498,6 +622,7 @@ class Filler {
       closed_components_++;
       for (Decision& d : decisions) trace_.record(std::move(d));
     } else {
+      for (Decision& d : refusals) trace_.record(std::move(d));
       while (faces_.size() > faces_before) faces_.pop_back();
       for (const EdgeKey& k : new_edges) graph_.remove_edge(k.first, k.second);
     }
@@ -512,6 +637,7 @@ class Filler {
                       : "boundary component not closed by the pass: left as it was";
       trace_.record(std::move(d));
     }
+    return closed;
   }
 
   // Definition 5's fan at x is a cache of its graph, faces and points, rebuilt
@@ -534,7 +660,7 @@ class Filler {
   Rule01 rule01_;
   Rule02 rule02_;
   Rule11 rule11_;
-  bool rule02_induced_, rule02_neighbours_, rule02_unforced_, rule13_border_pairs_, rule14_all_corners_;  // readings (docs/spec/readings.md)
+  bool rule02_induced_, rule13_border_pairs_, rule14_all_corners_;  // readings (docs/spec/readings.md)
   AngleThreshold facepair_, edgepair_;
   TriangleIntersection intersection_;
   std::optional<EdgeBoxTree> edge_boxes_;
