@@ -44,7 +44,7 @@ const std::vector<ReadingInfo>& reading_registry() {
         {"neighbour_edges",
          "|e_add| <= leaf_srch_len_factmax * the longest SDG(1) edge at the leaf's neighbour (the leaf edge included): "
          "the density near the leaf, also when the leaf edge is a close pair"}},
-       in_profiles("leaf_edge", "neighbour_edges", "neighbour_edges"), false, "docs/spec/readings.md#step2_length_reference"},
+       in_profiles("leaf_edge", "leaf_edge", "neighbour_edges"), false, "docs/spec/readings.md#step2_length_reference"},
       {"step6_partner", "Step 6",
        "Search the nearest almost parallel edge e1 according to the Definition of Almost Parallel 4 and the Search "
        "Space Rule 7",

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <map>
@@ -283,8 +284,13 @@ class Filler {
     }
     append_user_rules(context_, 7, context_.rules.triangle_rules(), rules_);
     refusals_.assign(rules_.size(), 0);
-    for (const auto& r : rules_)
-      if (r.name != "rule13") closing_rules_.push_back(r);
+    // The closing pass's attempts: Rule 13 lifted; then Rule 2 as well; then Rule 12 as well.
+    const std::vector<std::set<std::string>> lifted = {{"rule13"}, {"rule13", "rule02"}, {"rule13", "rule02", "rule12"}};
+    for (const auto& names : lifted) {
+      closing_attempts_.emplace_back();
+      for (const auto& r : rules_)
+        if (!names.count(r.name)) closing_attempts_.back().push_back(r);
+    }
   }
 
   // rank: the pair's position in the order of the queue (1 = taken first).
@@ -383,10 +389,10 @@ class Filler {
       for (const Face& f : removed)
         for (std::size_t v : f) fans_[v].reset();
     }
-    for (const std::vector<std::size_t>& component : boundary_components()) {
-      if (close_component(component)) continue;
+    for (const BoundaryLoop& loop : boundary_loops()) {
+      if (close_loop(loop)) continue;
       // put back the faces taken out at its points
-      const std::set<std::size_t> members(component.begin(), component.end());
+      const std::set<std::size_t> members(loop.points.begin(), loop.points.end());
       for (const Face& f : removed)
         if (members.count(f[0]) || members.count(f[1]) || members.count(f[2])) {
           if (faces_.contains(f)) continue;
@@ -486,6 +492,56 @@ class Filler {
     return out;
   }
 
+  // A boundary loop: its edges (one triangle each) in order around the hole,
+  // and its points with the points in no face that have an edge to one of them.
+  struct BoundaryLoop {
+    std::vector<EdgeKey> edges;
+    std::vector<std::size_t> points;  // sorted
+  };
+
+  // The boundary loops, traced through fans: from an edge xy with one triangle,
+  // at y the loop continues along the other edge with one triangle of the fan of
+  // y that holds that triangle. In increasing size, ties by their smallest point.
+  std::vector<BoundaryLoop> boundary_loops() const {
+    std::vector<EdgeKey> boundary;
+    for (const EdgeKey& e : graph_.edges())
+      if (faces_.at_edge(e.first, e.second).size() == 1) boundary.push_back(e);
+    std::set<EdgeKey> unvisited(boundary.begin(), boundary.end());
+    std::vector<BoundaryLoop> loops;
+    while (!unvisited.empty()) {
+      BoundaryLoop loop;
+      const EdgeKey start = *unvisited.begin();
+      std::size_t x = start.first, y = start.second;
+      for (;;) {
+        const EdgeKey e = edge_key(x, y);
+        if (!unvisited.erase(e)) break;
+        loop.edges.push_back(e);
+        const std::size_t face = faces_.at_edge(x, y).front();
+        std::optional<std::size_t> next;
+        for (const std::vector<std::size_t>& fan : fans_at(y)) {
+          if (std::find(fan.begin(), fan.end(), face) == fan.end()) continue;
+          for (std::size_t id : fan)
+            for (std::size_t z : faces_.faces()[id])
+              if (z != y && z != x && faces_.at_edge(y, z).size() == 1 && unvisited.count(edge_key(y, z))) next = z;
+        }
+        if (!next) break;
+        x = y;
+        y = *next;
+      }
+      std::set<std::size_t> points;
+      for (const EdgeKey& e : loop.edges) points.insert({e.first, e.second});
+      for (std::size_t v : std::vector<std::size_t>(points.begin(), points.end()))
+        for (std::size_t w : graph_.neighbours(v))
+          if (faces_.at_vertex(w).empty()) points.insert(w);
+      loop.points.assign(points.begin(), points.end());
+      loops.push_back(std::move(loop));
+    }
+    std::sort(loops.begin(), loops.end(), [](const BoundaryLoop& l, const BoundaryLoop& m) {
+      return std::make_pair(l.edges.size(), l.points.front()) < std::make_pair(m.edges.size(), m.points.front());
+    });
+    return loops;
+  }
+
   // The points of each boundary component, each sorted; components in
   // increasing size, ties by their smallest point.
   std::vector<std::vector<std::size_t>> boundary_components() const {
@@ -561,7 +617,32 @@ class Filler {
     return roots;
   }
 
-  bool close_component(std::vector<std::size_t> points) {
+  // Fills the loop; kept when none of its edges and of the new edges has one
+  // triangle left, no point of it has more fans than before, and each point
+  // of it that had no face has one closed fan.
+  bool close_loop(const BoundaryLoop& loop) {
+    std::map<std::size_t, std::size_t> fans_before;
+    for (std::size_t x : loop.points) fans_before[x] = fan_count(x);
+    for (const auto& attempt : closing_attempts_) {
+      closing_rules_ = &attempt;
+      if (close_component(loop.points, [&](const std::vector<EdgeKey>& new_edges) {
+      for (const auto& list : {loop.edges, new_edges})
+        for (const EdgeKey& e : list)
+          if (faces_.at_edge(e.first, e.second).size() == 1) return false;
+      for (const auto& [x, before] : fans_before) {
+        const std::size_t now = fan_count(x);
+        if (now > std::max<std::size_t>(before, 1)) return false;
+        if (before == 0 && now != 1) return false;
+      }
+      return true;
+    }))
+        return true;
+    }
+    return false;
+  }
+
+  bool close_component(std::vector<std::size_t> points,
+                       const std::function<bool(const std::vector<EdgeKey>&)>& closed_test = {}) {
     const std::size_t faces_before = faces_.size();
     std::vector<EdgeKey> new_edges;
     std::vector<Decision> decisions, refusals;
@@ -581,7 +662,7 @@ class Filler {
       queue.pop();
       const Face t = canonical_face(e.p, e.a, e.b);
       if (faces_.contains(t)) continue;
-      if (const auto [failed, verdict] = first_failure(closing_rules_, TriangleCandidate{graph_, faces_, e.p, e.a, e.b, t});
+      if (const auto [failed, verdict] = first_failure(*closing_rules_, TriangleCandidate{graph_, faces_, e.p, e.a, e.b, t});
           failed) {
         if (trace_.enabled()) {
           Decision d;
@@ -617,7 +698,7 @@ class Filler {
     for (const EdgeKey& k : new_edges) points.push_back(k.first), points.push_back(k.second);
     std::sort(points.begin(), points.end());
     points.erase(std::unique(points.begin(), points.end()), points.end());
-    const bool closed = component_closed(points);
+    const bool closed = closed_test ? closed_test(new_edges) : component_closed(points);
     if (closed) {
       closed_components_++;
       for (Decision& d : decisions) trace_.record(std::move(d));
@@ -673,7 +754,8 @@ class Filler {
   ExactKeys keys_;
   std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair> queue_;
   StepRules<TriangleCandidate> rules_;
-  StepRules<TriangleCandidate> closing_rules_;  // rules_ without Rule 13 (close_holes)
+  std::vector<StepRules<TriangleCandidate>> closing_attempts_;  // rules_ with bounds lifted (close_holes)
+  const StepRules<TriangleCandidate>* closing_rules_ = nullptr;  // the current attempt's
   std::size_t closed_components_ = 0;
   std::vector<std::size_t> refusals_;  // per position in rules_
   std::size_t accepted_ = 0, face_exists_ = 0;
