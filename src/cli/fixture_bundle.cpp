@@ -1,6 +1,7 @@
 // Writing a certified fixture bundle (format: docs/spec/fixtures.md).
 #include "cli/fixture_bundle.hpp"
 
+#include "sdg/readings.hpp"
 #include "sdg/io/atomic_file.hpp"
 #include "sdg/io/decimal.hpp"
 #include "sdg/io/input_error.hpp"
@@ -96,7 +97,9 @@ bool write_bundle(const BundleSource& source, const std::string& dir) {
 
   Trace trace(true);
   const RuleSet rules = rule_set(source.disabled_rules);
-  const PipelineResult result = run_pipeline({points, params, false, rules}, kFinalStage, trace);
+  ReadingSet readings = ReadingSet::profile(source.profile);
+  for (const std::string& a : source.readings) readings.set_assignment(a);
+  const PipelineResult result = run_pipeline({points, params, false, rules, 1, readings}, kFinalStage, trace);
   const MeshTopology topology = mesh_topology(points.points, result.faces);
 
   std::filesystem::create_directories(dir);
@@ -150,6 +153,13 @@ bool write_bundle(const BundleSource& source, const std::string& dir) {
   manifest["params"] = param_set;
   manifest["rules"] = enabled_rules(rules);
   manifest["rules_disabled"] = rules.disabled();
+  if (!readings.is_legacy()) {  // a legacy bundle's manifest keeps its first form
+    nlohmann::ordered_json values;
+    for (const auto& [name, value] : readings.values()) values[name] = value;
+    nlohmann::ordered_json changes = nlohmann::ordered_json::array();
+    for (const auto& [name, value] : readings.changes()) changes.push_back(name + "=" + value);
+    manifest["readings"] = {{"profile", readings.profile_name()}, {"changes", changes}, {"values", values}};
+  }
   manifest["form"] = index_only ? "index-only" : "full";
   nlohmann::ordered_json stages = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < result.stages.size(); ++k)
@@ -192,6 +202,10 @@ BundleSource bundle_source(const std::string& dir, const std::string& data_dir) 
   for (const auto& a : manifest.at("param_overrides")) source.param_overrides.push_back(a.get<std::string>());
   if (manifest.contains("rules_disabled"))
     for (const auto& r : manifest.at("rules_disabled")) source.disabled_rules.push_back(r.get<std::string>());
+  if (manifest.contains("readings")) {
+    source.profile = manifest["readings"].at("profile").get<std::string>();
+    for (const auto& a : manifest["readings"].at("changes")) source.readings.push_back(a.get<std::string>());
+  }
   const nlohmann::json& input = manifest.at("input");
   if (!input.contains("data_dir_path")) {
     source.points_path = dir + "/" + input.at("file").get<std::string>();

@@ -17,6 +17,10 @@ struct BundleSource {
   std::string data_dir_path;                 // non-empty: points_path is this path under SDG_DATA_DIR (index-only bundle)
   std::vector<std::string> param_overrides;  // "name=value", applied over the defaults
   std::vector<std::string> disabled_rules;   // registry names (sdg rules), the rest are enabled
+  // The reading set (docs/spec/readings.md): a profile and NAME=VALUE changes.
+  // A manifest without readings is a legacy bundle.
+  std::string profile = "legacy";
+  std::vector<std::string> readings;
 };
 
 // Runs the pipeline and writes the bundle into `dir` (created; existing bundle

@@ -10,6 +10,7 @@
 // `sdg fixture --compare EXPECTED ACTUAL`: compare two bundle folders.
 #include "cli/commands.hpp"
 #include "cli/fixture_bundle.hpp"
+#include "cli/reading_options.hpp"
 #include "cli/rule_options.hpp"
 
 #include "sdg/io/input_error.hpp"
@@ -30,6 +31,7 @@ struct FixtureOptions {
   std::string input, output, check, regenerate, data_dir;
   std::vector<std::string> compare, params;
   RuleOptions rules;
+  ReadingOptions readings;
 };
 
 // `points` relative to `data_dir`, or an InputError when it does not lie under it.
@@ -73,7 +75,8 @@ int run_fixture(const FixtureOptions& o) {
   }
   if (o.input.empty() || o.output.empty()) throw InputError("sdg fixture needs IN -o DIR, --check, --regenerate or --compare");
   BundleSource source{o.input, o.data_dir.empty() ? "" : path_under(o.input, o.data_dir), o.params,
-                      o.rules.resolve().disabled()};
+                      o.rules.resolve().disabled(), o.readings.profile, o.readings.assignments};
+  o.readings.resolve();  // an unknown profile, reading or value is a usage error before any work
   const bool valid = write_bundle(source, o.output);
   std::cout << o.output << ": bundle written, certificate " << (valid ? "valid" : "INVALID") << '\n';
   return 0;
@@ -90,6 +93,7 @@ Runner add_fixture_command(CLI::App& app) {
   sub->add_option("--data-dir", o->data_dir,
                   "Folder of real scans (SDG_DATA_DIR): IN under it makes an index-only bundle");
   o->rules.add_to(*sub);
+  o->readings.add_to(*sub);
   auto* check = sub->add_option("--check", o->check, "Regenerate the bundle DIR in a scratch folder and compare");
   auto* regenerate = sub->add_option("--regenerate", o->regenerate, "Rewrite the bundle DIR in place");
   auto* compare = sub->add_option("--compare", o->compare, "Compare bundle folders EXPECTED ACTUAL")->expected(2);

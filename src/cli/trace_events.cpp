@@ -1,5 +1,7 @@
 #include "cli/trace_events.hpp"
 
+#include "sdg/readings.hpp"
+
 #include "sdg/io/input_error.hpp"
 #include "sdg/io/raw_mesh.hpp"
 
@@ -28,6 +30,8 @@ std::vector<TraceEvent> read_trace_file(const std::string& path) {
       if (j.contains("witness")) e.witness = j["witness"].get<std::vector<std::size_t>>();
       if (j.contains("note")) e.note = j["note"].get<std::string>();
       if (j.contains("values")) e.values = j["values"];
+      if (j.contains("profile")) e.profile = j["profile"].get<std::string>();
+      if (j.contains("readings")) e.readings = j["readings"];
       out.push_back(std::move(e));
     } catch (const nlohmann::json::exception& x) {
       throw InputError(path + ":" + std::to_string(number) + ": not a trace event (" + x.what() + ")");
@@ -54,9 +58,23 @@ std::vector<TraceEvent> trace_events(const Trace& trace, const PointSet& points)
     e.witness = to_input(d.witness);
     e.note = d.note;
     for (const auto& [name, value] : d.values) e.values[name] = value;
+    e.profile = d.profile;
+    for (const auto& [name, value] : d.readings) e.readings[name] = value;
     out.push_back(std::move(e));
   }
   return out;
+}
+
+std::string reading_set_text(const std::vector<TraceEvent>& events) {
+  for (const TraceEvent& e : events) {
+    if (e.step != 0 || e.rule != "rule_set") continue;
+    if (e.profile.empty()) return "legacy";
+    ReadingSet set = ReadingSet::profile(e.profile);
+    for (const auto& [name, value] : e.readings.items())
+      if (find_reading(name)) set.set(name, value.get<std::string>());
+    return set.summary();
+  }
+  return "not recorded";
 }
 
 nlohmann::json to_json(const TraceEvent& e) {

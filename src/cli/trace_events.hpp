@@ -24,7 +24,15 @@ struct TraceEvent {
   std::vector<std::size_t> witness;
   std::string note;
   nlohmann::json values = nlohmann::json::object();
+  // The rule_set line of a format-2 trace: "profile" and "readings" (docs/spec/readings.md);
+  // empty for a legacy (format 1) trace.
+  std::string profile;
+  nlohmann::json readings = nlohmann::json::object();
 };
+
+// "paper", "paper with NAME=VALUE, ..." or "legacy" (a format-1 trace): the
+// reading set of a trace, from its rule_set line.
+std::string reading_set_text(const std::vector<TraceEvent>& events);
 
 // Throws InputError on a malformed line.
 std::vector<TraceEvent> read_trace_file(const std::string& path);

@@ -122,6 +122,7 @@ int run_view(const ViewOptions& o) {
   // The rule set that produced the stages: the trace's first line (docs/spec/rules.md).
   for (const TraceEvent& e : events)
     if (e.step == 0 && e.rule == "rule_set") data["rules"] = e.note;
+  if (!events.empty()) data["readings"] = reading_set_text(events);
   if (!std::filesystem::is_directory(o.source) || !o.trace.empty())
     index = std::make_unique<TraceIndex>(std::move(events));
   if (index) data["explain"] = explanations(scene, *index);

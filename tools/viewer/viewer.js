@@ -15,7 +15,8 @@
   const stages = data.stages;      // number of SDG stages present
   const meshStage = data.has_mesh ? stages + 1 : -1;
   const colours = data.colours;
-  document.getElementById('rules').textContent = 'rules: ' + (data.rules || 'not recorded (no trace)');
+  document.getElementById('rules').textContent = 'rules: ' + (data.rules || 'not recorded (no trace)') +
+    '; readings: ' + (data.readings || 'not recorded (no trace)');
   const canvas = document.getElementById('scene');
   const ctx = canvas.getContext('2d');
   const state = { stage: Math.min(1, stages), faces: faceCount, az: 35, el: 25, zoom: 1, picked: null };

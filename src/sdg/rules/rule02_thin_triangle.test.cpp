@@ -68,3 +68,88 @@ TEST_CASE("Rule 2: the indexed form returns the brute form's witness", "[rule02]
     CHECK(rejected > 20);
   }
 }
+
+namespace {
+
+// The close pair of docs/spec/readings.md#rule02_point_range: a = (0,0,0) and
+// p = (1/50, 1/20, 0) (|ap| ≈ 0.054), b = (1,0,0) far; p lies beside ab and
+// makes it thin at b only (≈ 2.9°; 68° at a). With q = (-1/100, -1/20, 3/100)
+// on b's side of ap, the triangle a p q has no angle below 10°, so a thin
+// triangle on ap is no longer forced there.
+struct ClosePair {
+  std::vector<Point3> points;
+  Sdg graph;
+  EdgeKey candidate;
+  std::size_t p;
+};
+
+ClosePair close_pair(bool with_fair_point, bool ap_in_graph = true) {
+  std::vector<Point3> pts = {{0, 0, 0}, {q(1, 50), q(1, 20), 0}, {1, 0, 0}};
+  if (with_fair_point) pts.push_back({q(-1, 100), q(-1, 20), q(3, 100)});
+  Sdg g(pts.size());
+  if (ap_in_graph) g.add_edge(0, 1, 1);
+  return {pts, g, edge_key(0, 2), 1};
+}
+
+Verdict judge(const ClosePair& c, Rule02::PointRange range, bool brute) {
+  const PointSet set = make_point_set(c.points, "test");
+  const Params params;
+  // canonical order differs from the input order: map the candidate and the graph
+  std::vector<std::size_t> to(c.points.size());
+  for (std::size_t i = 0; i < c.points.size(); ++i) to[i] = set.canonical_of_input[i];
+  Sdg g(c.points.size());
+  for (const auto& [a, b] : c.graph.edges()) g.add_edge(to[a], to[b], 1);
+  const Context context{set, params, brute};
+  const Rule02 rule(params, range);
+  const PointKdTree index(set.points);
+  Verdict v = rule02_in_reading(context, g, edge_key(to[c.candidate.first], to[c.candidate.second]), rule,
+                                brute ? nullptr : &index);
+  for (auto& w : v.witness) w = set.input_index[w];
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("Rule 2, reading beside_unforced: a thin triangle forced by a close pair is allowed", "[rule02][readings]") {
+  for (bool brute : {true, false}) {
+    CHECK(judge(close_pair(false), Rule02::PointRange::beside_unforced, brute).accepted);
+    const Verdict all = judge(close_pair(false), Rule02::PointRange::all_beside, brute);
+    CHECK_FALSE(all.accepted);
+    CHECK(all.witness == std::vector<std::size_t>{1});
+  }
+}
+
+TEST_CASE("Rule 2, reading beside_unforced: not forced when a fair triangle on the short edge exists", "[rule02][readings]") {
+  for (bool brute : {true, false}) {
+    const Verdict v = judge(close_pair(true), Rule02::PointRange::beside_unforced, brute);
+    CHECK_FALSE(v.accepted);
+    CHECK(v.witness == std::vector<std::size_t>{1});
+    // the loose reading exempts it all the same
+    CHECK(judge(close_pair(true), Rule02::PointRange::beside_except_short_edge, brute).accepted);
+  }
+}
+
+TEST_CASE("Rule 2, reading beside_unforced: the short edge must be an edge of the graph", "[rule02][readings]") {
+  for (bool brute : {true, false}) {
+    CHECK_FALSE(judge(close_pair(false, false), Rule02::PointRange::beside_unforced, brute).accepted);
+    CHECK_FALSE(judge(close_pair(false, false), Rule02::PointRange::beside_except_short_edge, brute).accepted);
+  }
+}
+
+TEST_CASE("Rule 2, reading beside_unforced: a cap (thin at both ends) is never exempt", "[rule02][readings]") {
+  // p beside the middle of ab, joined to both ends: thin at a and at b.
+  const std::vector<Point3> pts = {{0, 0, 0}, {1, q(1, 20), 0}, {2, 0, 0}};
+  ClosePair c{pts, Sdg(3), edge_key(0, 2), 1};
+  c.graph.add_edge(0, 1, 1);
+  c.graph.add_edge(1, 2, 1);
+  for (bool brute : {true, false})
+    for (auto range : {Rule02::PointRange::beside_unforced, Rule02::PointRange::beside_except_short_edge})
+      CHECK_FALSE(judge(c, range, brute).accepted);
+}
+
+TEST_CASE("Rule 2, reading neighbours_beside: only graph neighbours of a or b count", "[rule02][readings]") {
+  for (bool brute : {true, false}) {
+    CHECK_FALSE(judge(close_pair(false), Rule02::PointRange::neighbours_beside, brute).accepted);
+    CHECK(judge(close_pair(false, false), Rule02::PointRange::neighbours_beside, brute).accepted);
+  }
+}
