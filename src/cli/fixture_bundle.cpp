@@ -87,7 +87,7 @@ nlohmann::json enabled_rules(const RuleSet& rules) {
 
 }  // namespace
 
-bool write_bundle(const BundleSource& source, const std::string& dir) {
+bool write_bundle(const BundleSource& source, const std::string& dir, unsigned threads) {
   Params params;
   for (const std::string& a : source.param_overrides) set_param_assignment(params, a);
   const std::string input_bytes = read_file_bytes(source.points_path);
@@ -99,7 +99,7 @@ bool write_bundle(const BundleSource& source, const std::string& dir) {
   const RuleSet rules = rule_set(source.disabled_rules);
   ReadingSet readings = ReadingSet::profile(source.profile);
   for (const std::string& a : source.readings) readings.set_assignment(a);
-  const PipelineResult result = run_pipeline({points, params, false, rules, 1, readings}, kFinalStage, trace);
+  const PipelineResult result = run_pipeline({points, params, false, rules, threads, readings}, kFinalStage, trace);
   const MeshTopology topology = mesh_topology(points.points, result.faces);
 
   std::filesystem::create_directories(dir);

@@ -22,6 +22,10 @@ struct Context {
   unsigned threads = 1;
   // The reading of every ambiguous sentence (readings.hpp, docs/spec/readings.md).
   ReadingSet readings = {};
+  // Whether run_pipeline may compute on the points scaled by a power of two
+  // (io/point_extent.hpp) when their coordinates are huge or tiny; the
+  // results are the same either way (canonical indices), only faster.
+  bool rescale = true;
 };
 
 }  // namespace sdg
