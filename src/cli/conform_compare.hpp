@@ -8,7 +8,7 @@
 #include "cli/explain_story.hpp"
 
 #include "sdg/io/point_set.hpp"
-#include "sdg/params.hpp"
+#include "sdg/core/params.hpp"
 #include "sdg/pipeline.hpp"
 
 #include <nlohmann/json.hpp>

@@ -12,6 +12,7 @@
 // `sdg fixture --compare EXPECTED ACTUAL`: compare two bundle folders.
 #include "cli/commands.hpp"
 #include "cli/fixture_bundle.hpp"
+#include "cli/reading_options.hpp"
 #include "cli/rule_options.hpp"
 
 #include "sdg/io/input_error.hpp"
@@ -37,6 +38,7 @@ struct FixtureOptions {
   std::string input, output, check, regenerate, data_dir;
   std::vector<std::string> compare, params;
   RuleOptions rules;
+  ReadingOptions readings;
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
 };
 
@@ -96,7 +98,8 @@ int run_fixture(const FixtureOptions& o) {
   }
   if (o.input.empty() || o.output.empty()) throw InputError("sdg fixture needs IN -o DIR, --check, --regenerate or --compare");
   BundleSource source{o.input, o.data_dir.empty() ? "" : path_under(o.input, o.data_dir), o.params,
-                      o.rules.resolve().disabled()};
+                      o.rules.resolve().disabled(), o.readings.profile, o.readings.assignments};
+  o.readings.resolve();  // an unknown profile, reading or value is a usage error before any work
   const bool valid = write_bundle(source, o.output, o.threads);
   std::cout << o.output << ": bundle written, certificate " << (valid ? "valid" : "INVALID") << '\n';
   return 0;
@@ -113,6 +116,7 @@ Runner add_fixture_command(CLI::App& app) {
   sub->add_option("--data-dir", o->data_dir,
                   "Folder of real scans (SDG_DATA_DIR): IN under it makes an index-only bundle");
   o->rules.add_to(*sub);
+  o->readings.add_to(*sub);
   sub->add_option("--threads", o->threads, "Threads for the parallel candidate evaluations (the bundle is identical)")
       ->check(CLI::Range(1u, 1024u));
   sub->footer(

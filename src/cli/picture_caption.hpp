@@ -5,7 +5,7 @@
 // reading set and every parameter that differs from its default.
 #pragma once
 
-#include "sdg/params.hpp"
+#include "sdg/core/params.hpp"
 
 #include <string>
 #include <vector>

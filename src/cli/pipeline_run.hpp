@@ -5,6 +5,7 @@
 #pragma once
 
 #include "cli/param_options.hpp"
+#include "cli/reading_options.hpp"
 #include "cli/rule_options.hpp"
 
 #include "sdg/graph/trace.hpp"
@@ -24,12 +25,14 @@ struct AlgorithmOptions {
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   ParamOptions params;
   RuleOptions rules;
+  ReadingOptions readings;
   void add_to(CLI::App& sub) {
     sub.add_flag("--brute", brute, "Run the literal brute-force form of every rule (when IN is a point file)");
     sub.add_option("--threads", threads, "Threads for the parallel candidate evaluations (the result is identical)")
         ->check(CLI::Range(1u, 1024u));
     params.add_to(sub);
     rules.add_to(sub);
+    readings.add_to(sub);
   }
 };
 

@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/param_options.hpp"
+#include "cli/reading_options.hpp"
 #include "cli/progress.hpp"
 #include "cli/rule_options.hpp"
 #include "sdg/graph/clustering.hpp"
@@ -41,6 +42,7 @@ struct ReconstructOptions {
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   ParamOptions params;
   RuleOptions rules;
+  ReadingOptions readings;
 };
 
 // Fails, before anything is read or computed, on an output that cannot be written.
@@ -82,6 +84,7 @@ int run_reconstruct(const ReconstructOptions& o) {
   check_outputs(o);
   const Params params = o.params.resolve();
   const RuleSet rules = o.rules.resolve();
+  const ReadingSet readings = o.readings.resolve();
   const RawMesh raw = read_mesh_file(o.input, o.format);
   const std::string name = input_name(o.input);
   if (!raw.ignored.empty()) std::cerr << "sdg: note: " << name << ": " << raw.ignored << " ignored (only x y z are used)\n";
@@ -94,7 +97,7 @@ int run_reconstruct(const ReconstructOptions& o) {
     throw InputError(name + ": no surface: all " + std::to_string(points.size()) +
                      " distinct points lie on one line, so no triangle is possible");
   Trace trace(!o.trace.empty());
-  const Context context{points, params, o.brute, rules, o.threads};
+  const Context context{points, params, o.brute, rules, o.threads, readings};
   ProgressDisplay display = pipeline_display(progress_style_for_stderr(o.quiet), o.upto);
   const PipelineResult result = run_pipeline(context, o.upto, trace, pipeline_progress(display),
                                              o.stages_dir.empty() ? KeepStages::kLast : KeepStages::kAll);
@@ -122,6 +125,8 @@ int run_reconstruct(const ReconstructOptions& o) {
   nlohmann::json report;
   report["input"] = o.input;
   report["rules"] = {{"disabled", rules.disabled()}, {"user_rules", rules.user_rules()}, {"summary", rules.summary()}};
+  report["readings"] = {{"profile", readings.profile_name()}, {"summary", readings.summary()}, {"values", nlohmann::json::object()}};
+  for (const auto& [name, value] : readings.values()) report["readings"]["values"][name] = value;
   report["points"] = {{"read", points.input_size()}, {"distinct", points.size()},
                       {"duplicates_merged", points.duplicates_merged}};
   say << "points: " << points.input_size() << " read, " << points.size() << " distinct, "
@@ -227,6 +232,7 @@ Runner add_reconstruct_command(CLI::App& app) {
       ->check(CLI::Range(1u, 1024u));
   o->params.add_to(*sub);
   o->rules.add_to(*sub);
+  o->readings.add_to(*sub);
   return [o] { return run_reconstruct(*o); };
 }
 

@@ -25,7 +25,7 @@ PipelineResult run_pipeline(const Context& given, int upto, Trace& trace, const 
   const bool scale = factor != 1;
   const PointSet scaled = scale ? scaled_point_set(given.points, factor) : PointSet{};
   const Context context{scale ? scaled : given.points, given.params, given.brute, given.rules, given.threads,
-                        given.rescale};
+                        given.readings, given.rescale};
   if (upto < 1 || upto > kFinalStage)
     throw std::invalid_argument("--upto must lie in 1.." + std::to_string(kFinalStage));
   context.rules.check();
@@ -34,6 +34,10 @@ PipelineResult run_pipeline(const Context& given, int upto, Trace& trace, const 
   rule_set.rule = "rule_set";
   rule_set.accepted = true;
   rule_set.note = context.rules.summary();
+  if (!context.readings.is_legacy()) {
+    rule_set.profile = context.readings.profile_name();
+    rule_set.readings = context.readings.values();
+  }
   trace.record(std::move(rule_set));
   PipelineResult result;
   auto timed = [&](int step, auto compute) {

@@ -22,7 +22,7 @@ std::vector<BuiltinRule<EdgeCandidate>> rules01_02(const RuleContext& context, c
       {"rule02",
        {"rule02_thin_triangle",
         [&context, &rule02, points_index](const EdgeCandidate& c) {
-          return rule02_thin_triangle(context, c.edge, rule02, points_index);
+          return rule02_in_reading(context, c.graph, c.edge, rule02, points_index);
         }}},
   };
 }

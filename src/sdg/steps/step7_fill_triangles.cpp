@@ -17,10 +17,14 @@
 #include "sdg/spatial/point_kd_tree.hpp"
 
 #include <algorithm>
+#include <array>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <map>
 #include <queue>
+#include <set>
 #include <tuple>
 
 namespace sdg {
@@ -119,8 +123,11 @@ class Filler {
         graph_(graph),
         faces_(points_.size()),
         rule01_(context.params),
-        rule02_(context.params),
+        rule02_(context.params, context.readings),
         rule11_(context.params),
+        rule02_induced_(context.readings.is("rule02_in_step7", "induced_triangle")),
+        rule13_border_pairs_(context.readings.is("rule13_scope", "border_pairs")),
+        rule14_all_corners_(context.readings.is("rule14_scope", "all_corners")),
         facepair_(context.params.facepair_anglemin),
         edgepair_(context.params.edgepair_anglemax),
         intersection_(points_),
@@ -153,6 +160,7 @@ class Filler {
       consider(pair, result.pairs_considered);
       if (progress && result.pairs_considered % 1000 == 0) progress(double(result.pairs_considered) / double(pushed_.size()));
     }
+    if (context_.readings.is("close_holes", "on")) close_holes();
     result.graph = std::move(graph_);
     result.faces = faces_.faces();
     result.verdicts = verdicts();
@@ -166,12 +174,12 @@ class Filler {
     queue_.push(make_pair_at(points_, keys_, p, a, b));
   }
 
-  TriangulationAroundPoint& fan(std::size_t p) {
+  TriangulationAroundPoint& fan(std::size_t p, bool neighbours_from_graph = true) {
     auto& f = fans_[p];
     if (!f) {
       f = std::make_unique<TriangulationAroundPoint>(points_, p, graph_.neighbours(p), intersection_);
       fan_faces_[p] = std::size_t(-1);
-    } else if (f->neighbours().size() != graph_.degree(p)) {
+    } else if (neighbours_from_graph && f->neighbours().size() != graph_.degree(p)) {
       f->set_neighbours(graph_.neighbours(p));
       fan_faces_[p] = std::size_t(-1);
     }
@@ -190,6 +198,20 @@ class Filler {
     return *f;
   }
 
+  // fan(x), its neighbours completed by y when the closing edge xy is not yet
+  // in the graph (Rule 14 at a corner of the triangle other than the pair's
+  // point, reading rule14_scope = all_corners). The next fan(x) sees the
+  // changed neighbour count and resets the cache.
+  TriangulationAroundPoint& fan_with(std::size_t x, std::size_t y) {
+    TriangulationAroundPoint& f = fan(x);
+    if (graph_.has_edge(x, y)) return f;
+    std::vector<std::size_t> n = graph_.neighbours(x);
+    n.insert(std::upper_bound(n.begin(), n.end(), y), y);
+    f.set_neighbours(n);
+    fan_faces_[x] = std::size_t(-1);
+    return fan(x, false);
+  }
+
   // The rules of Step 7 from the registry, cheapest first (rules_of_step(7)):
   // 13, degenerate, 9, 12, 1, 2, 11, 10, 14; Rules 1 and 2 and the user-defined
   // edge rules judge the closing edge ab, and only when it is not yet in G
@@ -199,7 +221,13 @@ class Filler {
     rules_ = bind_step_rules<TriangleCandidate>(
         context_.rules, 7,
         {{"rule13",
-          {"rule13", [this](const TriangleCandidate& t) { return rule13_edge_pair_angle(points_, t.p, t.a, t.b, edgepair_); }}},
+          {"rule13",
+           [this](const TriangleCandidate& t) {
+             // Reading rule13_scope = border_pairs: only a pair of border edges (one triangle each) is judged.
+             if (rule13_border_pairs_ && (faces_.at_edge(t.p, t.a).size() != 1 || faces_.at_edge(t.p, t.b).size() != 1))
+               return Verdict::accept();
+             return rule13_edge_pair_angle(points_, t.p, t.a, t.b, edgepair_);
+           }}},
          {"degenerate",
           {"degenerate",
            [this](const TriangleCandidate& t) {
@@ -219,8 +247,9 @@ class Filler {
          {"rule02",
           {"rule02",
            [this, closing_is_old](const TriangleCandidate& t) {
+             if (rule02_induced_) return rule02_induced_triangle(points_, t.p, t.a, t.b, rule02_);
              if (closing_is_old(t)) return Verdict::accept();
-             return rule02_thin_triangle(context_, edge_key(t.a, t.b), rule02_, kd_ ? &*kd_ : nullptr);
+             return rule02_in_reading(context_, graph_, edge_key(t.a, t.b), rule02_, kd_ ? &*kd_ : nullptr);
            }}},
          {"rule11",
           {"rule11",
@@ -236,7 +265,15 @@ class Filler {
            }}},
          {"rule14",
           {"rule14",
-           [this](const TriangleCandidate& t) { return rule14_smoothness(fan(t.p), t.a, t.b, context_.brute); }}}});
+           [this](const TriangleCandidate& t) {
+             Verdict v = rule14_smoothness(fan(t.p), t.a, t.b, context_.brute);
+             if (!v.accepted || !rule14_all_corners_) return v;
+             for (const auto& [corner, x, y] : {std::array{t.a, t.p, t.b}, std::array{t.b, t.p, t.a}}) {
+               Verdict w = rule14_smoothness(fan_with(corner, y), x, y, context_.brute);
+               if (!w.accepted) return w;
+             }
+             return v;
+           }}}});
     for (const UserRule<EdgeRule>& u : context_.rules.edge_rules()) {
       if (!context_.rules.enabled(u.name) || std::find(u.steps.begin(), u.steps.end(), 7) == u.steps.end()) continue;
       const EdgeRule& f = u.rule;
@@ -247,6 +284,13 @@ class Filler {
     }
     append_user_rules(context_.rules, context_, 7, context_.rules.triangle_rules(), rules_);
     refusals_.assign(rules_.size(), 0);
+    // The closing pass's attempts: Rule 13 lifted; then Rule 2 as well; then Rule 12 as well.
+    const std::vector<std::set<std::string>> lifted = {{"rule13"}, {"rule13", "rule02"}, {"rule13", "rule02", "rule12"}};
+    for (const auto& names : lifted) {
+      closing_attempts_.emplace_back();
+      for (const auto& r : rules_)
+        if (!names.count(r.name)) closing_attempts_.back().push_back(r);
+    }
   }
 
   // rank: the pair's position in the order of the queue (1 = taken first).
@@ -321,6 +365,362 @@ class Filler {
     for (std::size_t x : t) release_closed_fan(x);
   }
 
+  // --- Extension beyond the paper: closing the holes (reading close_holes = on,
+  // docs/spec/readings.md#close_holes). Each boundary component (edges with one
+  // triangle, joined through their points, with the faceless graph edges at
+  // them) is filled by the same edge-pair procedure restricted to its points,
+  // every rule but Rule 13 applying; the fill is kept when it closes the
+  // component (no edge with one triangle left at its points, each of them with
+  // one fan), and undone otherwise.
+  //
+  // Before filling, the pass takes out what keeps a component from closing: at
+  // a point with several fans, every fan but one (the largest closed fan, else
+  // the largest fan; ties: the fan with the earliest face), and every piece of
+  // at most two faces. The faces taken out at the points of a component that
+  // does not close are put back.
+  void close_holes() {
+    std::vector<Face> removed = faces_to_take_out();
+    if (!removed.empty()) {
+      std::set<Face> out(removed.begin(), removed.end());
+      std::vector<Face> kept;
+      for (const Face& f : faces_.faces())
+        if (!out.count(f)) kept.push_back(f);
+      rebuild_faces(kept);
+      for (const Face& f : removed)
+        for (std::size_t v : f) fans_[v].reset();
+    }
+    for (const BoundaryLoop& loop : boundary_loops()) {
+      if (close_loop(loop)) continue;
+      // put back the faces taken out at its points
+      const std::set<std::size_t> members(loop.points.begin(), loop.points.end());
+      for (const Face& f : removed)
+        if (members.count(f[0]) || members.count(f[1]) || members.count(f[2])) {
+          if (faces_.contains(f)) continue;
+          faces_.add(f);
+          face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
+          for (std::size_t v : f) fans_[v].reset();
+        }
+    }
+  }
+
+  void rebuild_faces(const std::vector<Face>& faces) {
+    faces_ = FaceSet(points_.size());
+    face_boxes_ = FaceBoxTree();
+    for (const Face& f : faces) {
+      faces_.add(f);
+      face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
+    }
+  }
+
+  // The fans at x: groups of face ids joined through the edges at x, each
+  // sorted, in order of their first face.
+  std::vector<std::vector<std::size_t>> fans_at(std::size_t x) const {
+    const auto& ids = faces_.at_vertex(x);
+    std::vector<std::size_t> parent(ids.size());
+    for (std::size_t k = 0; k < ids.size(); ++k) parent[k] = k;
+    auto find = [&](std::size_t k) {
+      while (parent[k] != k) k = parent[k] = parent[parent[k]];
+      return k;
+    };
+    std::map<std::size_t, std::size_t> first_at;
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      for (std::size_t v : faces_.faces()[ids[k]]) {
+        if (v == x) continue;
+        const auto [it, fresh] = first_at.emplace(v, k);
+        if (!fresh) parent[find(k)] = find(it->second);
+      }
+    std::map<std::size_t, std::vector<std::size_t>> groups;
+    for (std::size_t k = 0; k < ids.size(); ++k) groups[find(k)].push_back(ids[k]);
+    std::vector<std::vector<std::size_t>> out;
+    for (auto& [root, members] : groups) out.push_back(std::move(members));
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  bool fan_is_closed(std::size_t x, const std::vector<std::size_t>& fan) const {
+    std::map<std::size_t, int> seen;
+    for (std::size_t id : fan)
+      for (std::size_t v : faces_.faces()[id])
+        if (v != x) ++seen[v];
+    return std::all_of(seen.begin(), seen.end(), [](const auto& kv) { return kv.second == 2; });
+  }
+
+  std::vector<Face> faces_to_take_out() const {
+    std::set<std::size_t> out;
+    for (std::size_t x = 0; x < points_.size(); ++x) {
+      const auto fans = fans_at(x);
+      if (fans.size() < 2) continue;
+      std::size_t keep = 0;
+      bool keep_closed = fan_is_closed(x, fans[0]);
+      for (std::size_t k = 1; k < fans.size(); ++k) {
+        const bool closed = fan_is_closed(x, fans[k]);
+        if (std::make_pair(closed, fans[k].size()) > std::make_pair(keep_closed, fans[keep].size())) {
+          keep = k;
+          keep_closed = closed;
+        }
+      }
+      for (std::size_t k = 0; k < fans.size(); ++k)
+        if (k != keep) out.insert(fans[k].begin(), fans[k].end());
+    }
+    for (const std::vector<std::size_t>& piece : small_pieces(2)) out.insert(piece.begin(), piece.end());
+    std::vector<Face> faces;
+    for (std::size_t id : out) faces.push_back(faces_.faces()[id]);
+    return faces;
+  }
+
+  // The pieces (faces joined through edges) of at most `limit` faces.
+  std::vector<std::vector<std::size_t>> small_pieces(std::size_t limit) const {
+    std::vector<std::vector<std::size_t>> out;
+    std::vector<bool> seen(faces_.size(), false);
+    for (std::size_t start = 0; start < faces_.size(); ++start) {
+      if (seen[start]) continue;
+      std::vector<std::size_t> piece{start}, stack{start};
+      seen[start] = true;
+      while (!stack.empty()) {
+        const Face f = faces_.faces()[stack.back()];
+        stack.pop_back();
+        for (int k = 0; k < 3; ++k)
+          for (std::size_t id : faces_.at_edge(f[k], f[(k + 1) % 3]))
+            if (!seen[id]) {
+              seen[id] = true;
+              piece.push_back(id);
+              stack.push_back(id);
+            }
+      }
+      if (piece.size() <= limit) out.push_back(piece);
+    }
+    return out;
+  }
+
+  // A boundary loop: its edges (one triangle each) in order around the hole,
+  // and its points with the points in no face that have an edge to one of them.
+  struct BoundaryLoop {
+    std::vector<EdgeKey> edges;
+    std::vector<std::size_t> points;  // sorted
+  };
+
+  // The boundary loops, traced through fans: from an edge xy with one triangle,
+  // at y the loop continues along the other edge with one triangle of the fan of
+  // y that holds that triangle. In increasing size, ties by their smallest point.
+  std::vector<BoundaryLoop> boundary_loops() const {
+    std::vector<EdgeKey> boundary;
+    for (const EdgeKey& e : graph_.edges())
+      if (faces_.at_edge(e.first, e.second).size() == 1) boundary.push_back(e);
+    std::set<EdgeKey> unvisited(boundary.begin(), boundary.end());
+    std::vector<BoundaryLoop> loops;
+    while (!unvisited.empty()) {
+      BoundaryLoop loop;
+      const EdgeKey start = *unvisited.begin();
+      std::size_t x = start.first, y = start.second;
+      for (;;) {
+        const EdgeKey e = edge_key(x, y);
+        if (!unvisited.erase(e)) break;
+        loop.edges.push_back(e);
+        const std::size_t face = faces_.at_edge(x, y).front();
+        std::optional<std::size_t> next;
+        for (const std::vector<std::size_t>& fan : fans_at(y)) {
+          if (std::find(fan.begin(), fan.end(), face) == fan.end()) continue;
+          for (std::size_t id : fan)
+            for (std::size_t z : faces_.faces()[id])
+              if (z != y && z != x && faces_.at_edge(y, z).size() == 1 && unvisited.count(edge_key(y, z))) next = z;
+        }
+        if (!next) break;
+        x = y;
+        y = *next;
+      }
+      std::set<std::size_t> points;
+      for (const EdgeKey& e : loop.edges) points.insert({e.first, e.second});
+      for (std::size_t v : std::vector<std::size_t>(points.begin(), points.end()))
+        for (std::size_t w : graph_.neighbours(v))
+          if (faces_.at_vertex(w).empty()) points.insert(w);
+      loop.points.assign(points.begin(), points.end());
+      loops.push_back(std::move(loop));
+    }
+    std::sort(loops.begin(), loops.end(), [](const BoundaryLoop& l, const BoundaryLoop& m) {
+      return std::make_pair(l.edges.size(), l.points.front()) < std::make_pair(m.edges.size(), m.points.front());
+    });
+    return loops;
+  }
+
+  // The points of each boundary component, each sorted; components in
+  // increasing size, ties by their smallest point.
+  std::vector<std::vector<std::size_t>> boundary_components() const {
+    const std::size_t n = points_.size();
+    std::vector<std::size_t> parent(n);
+    for (std::size_t v = 0; v < n; ++v) parent[v] = v;
+    auto find = [&](std::size_t v) {
+      while (parent[v] != v) v = parent[v] = parent[parent[v]];
+      return v;
+    };
+    std::vector<bool> on_boundary(n, false);
+    for (const EdgeKey& e : graph_.edges()) {
+      if (faces_.at_edge(e.first, e.second).size() != 1) continue;
+      on_boundary[e.first] = on_boundary[e.second] = true;
+      parent[find(e.first)] = find(e.second);
+    }
+    // a point in no face joins the component of a boundary point it has an edge to
+    for (std::size_t v = 0; v < n; ++v) {
+      if (!faces_.at_vertex(v).empty()) continue;
+      for (std::size_t w : graph_.neighbours(v))
+        if (on_boundary[w]) {
+          on_boundary[v] = true;
+          parent[find(v)] = find(w);
+        }
+    }
+    std::map<std::size_t, std::vector<std::size_t>> by_root;
+    for (std::size_t v = 0; v < n; ++v)
+      if (on_boundary[v]) by_root[find(v)].push_back(v);
+    std::vector<std::vector<std::size_t>> out;
+    for (auto& [root, members] : by_root) out.push_back(std::move(members));
+    std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) {
+      return std::make_pair(x.size(), x.front()) < std::make_pair(y.size(), y.front());
+    });
+    return out;
+  }
+
+  // Edges at x with fewer than two triangles.
+  std::vector<std::size_t> open_neighbours(std::size_t x) const {
+    std::vector<std::size_t> out;
+    for (std::size_t y : graph_.neighbours(x))
+      if (faces_.at_edge(x, y).size() < 2) out.push_back(y);
+    return out;
+  }
+
+  bool component_closed(const std::vector<std::size_t>& points) const {
+    for (std::size_t x : points) {
+      if (faces_.at_vertex(x).empty()) return false;
+      for (std::size_t y : graph_.neighbours(x))
+        if (faces_.at_edge(x, y).size() == 1) return false;
+      if (fan_count(x) != 1) return false;
+    }
+    return true;
+  }
+
+  // The number of fans of the faces at x (joined through the edges at x).
+  std::size_t fan_count(std::size_t x) const {
+    const auto& ids = faces_.at_vertex(x);
+    std::vector<std::size_t> parent(ids.size());
+    for (std::size_t k = 0; k < ids.size(); ++k) parent[k] = k;
+    auto find = [&](std::size_t k) {
+      while (parent[k] != k) k = parent[k] = parent[parent[k]];
+      return k;
+    };
+    std::map<std::size_t, std::size_t> first_at;  // other corner -> position of a face there
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      for (std::size_t v : faces_.faces()[ids[k]]) {
+        if (v == x) continue;
+        const auto [it, fresh] = first_at.emplace(v, k);
+        if (!fresh) parent[find(k)] = find(it->second);
+      }
+    std::size_t roots = 0;
+    for (std::size_t k = 0; k < ids.size(); ++k) roots += find(k) == k;
+    return roots;
+  }
+
+  // Fills the loop; kept when none of its edges and of the new edges has one
+  // triangle left, no point of it has more fans than before, and each point
+  // of it that had no face has one closed fan.
+  bool close_loop(const BoundaryLoop& loop) {
+    std::map<std::size_t, std::size_t> fans_before;
+    for (std::size_t x : loop.points) fans_before[x] = fan_count(x);
+    for (const auto& attempt : closing_attempts_) {
+      closing_rules_ = &attempt;
+      if (close_component(loop.points, [&](const std::vector<EdgeKey>& new_edges) {
+      for (const auto& list : {loop.edges, new_edges})
+        for (const EdgeKey& e : list)
+          if (faces_.at_edge(e.first, e.second).size() == 1) return false;
+      for (const auto& [x, before] : fans_before) {
+        const std::size_t now = fan_count(x);
+        if (now > std::max<std::size_t>(before, 1)) return false;
+        if (before == 0 && now != 1) return false;
+      }
+      return true;
+    }))
+        return true;
+    }
+    return false;
+  }
+
+  bool close_component(std::vector<std::size_t> points,
+                       const std::function<bool(const std::vector<EdgeKey>&)>& closed_test = {}) {
+    const std::size_t faces_before = faces_.size();
+    std::vector<EdgeKey> new_edges;
+    std::vector<Decision> decisions, refusals;
+    std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair> queue(LaterPair{&keys_});
+    std::set<std::array<std::size_t, 3>> pushed;
+    auto push = [&](std::size_t p, std::size_t a, std::size_t b) {
+      if (a > b) std::swap(a, b);
+      if (pushed.insert({p, a, b}).second) queue.push(make_pair_at(points_, keys_, p, a, b));
+    };
+    for (std::size_t x : points) {
+      const std::vector<std::size_t> open = open_neighbours(x);
+      for (std::size_t i = 0; i < open.size(); ++i)
+        for (std::size_t j = i + 1; j < open.size(); ++j) push(x, open[i], open[j]);
+    }
+    while (!queue.empty()) {
+      const EdgePair e = queue.top();
+      queue.pop();
+      const Face t = canonical_face(e.p, e.a, e.b);
+      if (faces_.contains(t)) continue;
+      if (const auto [failed, verdict] = first_failure(*closing_rules_, TriangleCandidate{graph_, faces_, e.p, e.a, e.b, t});
+          failed) {
+        if (trace_.enabled()) {
+          Decision d;
+          d.step = 7;
+          d.rule = failed->name;
+          d.candidate = {e.p, e.a, e.b};
+          d.witness_kind = verdict.witness_kind;
+          d.witness = verdict.witness;
+          d.note = "closing pass refusal";
+          refusals.push_back(std::move(d));
+        }
+        continue;
+      }
+      faces_.add(t);
+      face_boxes_.insert(faces_.size() - 1, triangle_box(points_, t));
+      if (graph_.add_edge(e.a, e.b, 7)) {
+        new_edges.push_back(edge_key(e.a, e.b));
+        if (edge_boxes_) edge_boxes_->insert(edge_key(e.a, e.b), rule01_reach_box(points_, edge_key(e.a, e.b), rule01_));
+        for (const auto& [x, y] : {std::pair{e.a, e.b}, std::pair{e.b, e.a}})
+          for (std::size_t z : open_neighbours(x))
+            if (z != y) push(x, y, z);
+      }
+      if (trace_.enabled()) {
+        Decision d;
+        d.step = 7;
+        d.rule = "close_holes";
+        d.candidate = {e.p, e.a, e.b};
+        d.accepted = true;
+        d.note = "closing pass (beyond the paper): Rule 13 lifted, every other rule holds";
+        decisions.push_back(std::move(d));
+      }
+    }
+    for (const EdgeKey& k : new_edges) points.push_back(k.first), points.push_back(k.second);
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    const bool closed = closed_test ? closed_test(new_edges) : component_closed(points);
+    if (closed) {
+      closed_components_++;
+      for (Decision& d : decisions) trace_.record(std::move(d));
+    } else {
+      for (Decision& d : refusals) trace_.record(std::move(d));
+      while (faces_.size() > faces_before) faces_.pop_back();
+      for (const EdgeKey& k : new_edges) graph_.remove_edge(k.first, k.second);
+    }
+    for (std::size_t x : points) fans_[x].reset();
+    if (trace_.enabled()) {
+      Decision d;
+      d.step = 7;
+      d.rule = "close_holes";
+      d.candidate = points;
+      d.accepted = closed;
+      d.note = closed ? "boundary component closed (" + std::to_string(faces_.size() - faces_before) + " faces)"
+                      : "boundary component not closed by the pass: left as it was";
+      trace_.record(std::move(d));
+    }
+    return closed;
+  }
+
   // Definition 5's fan at x is a cache of its graph, faces and points, rebuilt
   // by fan(x) when asked again. Once every edge at x has two faces, Rule 9
   // refuses every further triangle at x (each has two edges at x), so x gets
@@ -341,6 +741,7 @@ class Filler {
   Rule01 rule01_;
   Rule02 rule02_;
   Rule11 rule11_;
+  bool rule02_induced_, rule13_border_pairs_, rule14_all_corners_;  // readings (docs/spec/readings.md)
   AngleThreshold facepair_, edgepair_;
   TriangleIntersection intersection_;
   std::optional<EdgeBoxTree> edge_boxes_;
@@ -353,6 +754,9 @@ class Filler {
   ExactKeys keys_;
   std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair> queue_;
   StepRules<TriangleCandidate> rules_;
+  std::vector<StepRules<TriangleCandidate>> closing_attempts_;  // rules_ with bounds lifted (close_holes)
+  const StepRules<TriangleCandidate>* closing_rules_ = nullptr;  // the current attempt's
+  std::size_t closed_components_ = 0;
   std::vector<std::size_t> refusals_;  // per position in rules_
   std::size_t accepted_ = 0, face_exists_ = 0;
 };
