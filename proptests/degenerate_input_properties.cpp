@@ -62,31 +62,45 @@ TEST_CASE("degenerate input properties", "[proptest][degenerate]") {
   rc::prop("through all seven steps: the documented error, or a mesh sdg verify --points accepts (no face when collinear)", [] {
     const int kind = *rc::gen::inRange(0, 3);
     const std::vector<Point3> points = degenerate_points(30, kind);
-    try {
-      const Run run = run_by_input_index(points);
-      RC_ASSERT(distinct_points(points).size() >= 3);
-      if (kind == 1) RC_ASSERT(run.faces.empty());
-      RawMesh mesh;
-      mesh.vertices = points;
-      for (const FaceKey& f : run.faces) mesh.faces.push_back({f[0], f[1], f[2]});
-      // With the points: Rule 11 (no face over another input point) and the
-      // interpolation checks (every face vertex an input point, every input
-      // point a vertex) run too.
-      const verify::Certificate cert = verify::certify(mesh, &mesh.vertices, verify::CheckOptions{});
-      RC_ASSERT(cert.interpolation.checked);
-      RC_ASSERT(cert.interpolation.input_points == distinct_points(points).size());
-      if (kind == 1) RC_ASSERT(cert.interpolation.used_points == 0u);
-      for (const verify::Violation& v : cert.violations) {
-        RC_LOG() << v.check << '\n';
-        // Holes and vertex fans are not yet guaranteed (mesh_properties.cpp); a
-        // set without a surface has no face. Anything else, overlaying_face
-        // (Rule 11) and interpolation_extra_vertex included, is a failure.
-        RC_ASSERT(v.check == "non_manifold_vertex" || v.check == "empty_mesh" ||
-                  v.check == "interpolation_missing_point");
+    for (const Point3& p : points) RC_LOG() << p.x << " " << p.y << " " << p.z << "\n";
+    // Both the legacy reading set and the default (paper) one. Under the paper's
+    // Rule 2 reading a close pair may force a thin triangle: the checker's
+    // --allow-forced-thin accepts those it also calls forced (three points
+    // whose only triangle is thin), and a thin face it does not call forced
+    // (it asks both sides of the pair and a strict nearest neighbour, which
+    // ties on these integer points break) is tolerated under paper only
+    // (docs/spec/readings.md, "Limits"). The legacy set stays strict.
+    for (const char* profile : {"legacy", "paper"}) {
+      RC_LOG() << "profile " << profile << '\n';
+      try {
+        const Run run = run_by_input_index(points, false, {}, ReadingSet::profile(profile));
+        RC_ASSERT(distinct_points(points).size() >= 3);
+        if (kind == 1) RC_ASSERT(run.faces.empty());
+        RawMesh mesh;
+        mesh.vertices = points;
+        for (const FaceKey& f : run.faces) mesh.faces.push_back({f[0], f[1], f[2]});
+        // With the points: Rule 11 (no face over another input point) and the
+        // interpolation checks (every face vertex an input point, every input
+        // point a vertex) run too.
+        verify::CheckOptions options;
+        options.allow_forced_thin = true;
+        const verify::Certificate cert = verify::certify(mesh, &mesh.vertices, options);
+        RC_ASSERT(cert.interpolation.checked);
+        RC_ASSERT(cert.interpolation.input_points == distinct_points(points).size());
+        if (kind == 1) RC_ASSERT(cert.interpolation.used_points == 0u);
+        const bool paper = std::string(profile) == "paper";
+        for (const verify::Violation& v : cert.violations) {
+          RC_LOG() << v.check << '\n';
+          // Holes and vertex fans are not yet guaranteed (mesh_properties.cpp); a
+          // set without a surface has no face. Anything else, overlaying_face
+          // (Rule 11) and interpolation_extra_vertex included, is a failure.
+          RC_ASSERT(v.check == "non_manifold_vertex" || v.check == "empty_mesh" ||
+                    v.check == "interpolation_missing_point" || (paper && v.check == "thin_triangle"));
+        }
+      } catch (const InputError& e) {
+        RC_ASSERT(distinct_points(points).size() < 3);
+        RC_ASSERT(std::string(e.what()).find("at least 3 are needed") != std::string::npos);
       }
-    } catch (const InputError& e) {
-      RC_ASSERT(distinct_points(points).size() < 3);
-      RC_ASSERT(std::string(e.what()).find("at least 3 are needed") != std::string::npos);
     }
   });
 }

@@ -32,7 +32,11 @@ verify::Certificate certify_run(const std::vector<Point3>& points, const Run& ru
   RawMesh mesh;
   mesh.vertices = points;
   for (const FaceKey& f : run.faces) mesh.faces.push_back({f[0], f[1], f[2]});
-  return verify::certify(mesh, &mesh.vertices, verify::CheckOptions{});
+  // --allow-forced-thin: the paper's Rule 2 reading admits a thin triangle a
+  // close pair forces (docs/spec/readings.md, rule02_point_range).
+  verify::CheckOptions options;
+  options.allow_forced_thin = true;
+  return verify::certify(mesh, &mesh.vertices, options);
 }
 
 // The least a shape family's mesh must be. Below it (and where a family has
@@ -79,7 +83,12 @@ Floor floor_of(const PointSetCase& c) {
   }
 }
 
-const std::set<std::string> kTolerated = {"interpolation_missing_point", "non_manifold_vertex", "empty_mesh"};
+// Tolerated below a shape's certified floor: holes, vertex fans, and thin
+// triangles at close pairs that the paper's Rule 2 reading admits as forced on
+// the side being filled while the checker, which asks both sides and a strict
+// nearest neighbour, does not call them forced (docs/spec/readings.md, "Limits").
+const std::set<std::string> kTolerated = {"interpolation_missing_point", "non_manifold_vertex", "empty_mesh",
+                                          "thin_triangle"};
 
 }  // namespace
 

@@ -32,9 +32,11 @@ struct Run {
 };
 
 // The pipeline on `set`, every index translated to the input index.
-inline Run run_on(const PointSet& set, bool brute = false, const Params& params = {}) {
+// readings: the reading set (docs/spec/readings.md; default: the paper profile).
+inline Run run_on(const PointSet& set, bool brute = false, const Params& params = {},
+                  const ReadingSet& readings = {}) {
   Trace trace;
-  const PipelineResult result = run_pipeline({set, params, brute}, kFinalStage, trace);
+  const PipelineResult result = run_pipeline({set, params, brute, {}, 1, readings}, kFinalStage, trace);
   Run run;
   for (const Sdg& g : result.stages) {
     Stage stage;
@@ -51,8 +53,9 @@ inline Run run_on(const PointSet& set, bool brute = false, const Params& params 
 }
 
 // The pipeline as sdg runs it: on the points in canonical (sorted) order.
-inline Run run_by_input_index(const std::vector<Point3>& points, bool brute = false, const Params& params = {}) {
-  return run_on(make_point_set(points, "property"), brute, params);
+inline Run run_by_input_index(const std::vector<Point3>& points, bool brute = false, const Params& params = {},
+                              const ReadingSet& readings = {}) {
+  return run_on(make_point_set(points, "property"), brute, params, readings);
 }
 
 // The pipeline on the points in their given order (pairwise distinct), so

@@ -116,8 +116,10 @@ PY
   ok "a sphere scaled by 1e300 and 1e-300 gives the same faces, short exact coordinates"
 else fail "scaled sphere: $(sed -n 3p "$work/big.off")"; fi
 
-# 17.5 The mesh's defects in the printout and the report; --require-valid.
-"$sdg" reconstruct "$work/s.xyz" -o "$work/m.ply" --report "$work/r.json" --quiet >"$work/out.txt" 2>"$work/err"
+# 17.5 The mesh's defects in the printout and the report; --require-valid. The
+# legacy reading set leaves bow-tie vertices on the 500-point uniform sphere
+# (the default, paper, may close it).
+"$sdg" reconstruct "$work/s.xyz" -o "$work/m.ply" --profile legacy --report "$work/r.json" --quiet >"$work/out.txt" 2>"$work/err"
 if grep -qE '^mesh: [0-9]+ faces, [0-9]+ piece\(s\), [0-9]+ boundary loop\(s\), [0-9]+ bow-tie vertex\(es\), [0-9]+ unused point\(s\)' "$work/out.txt" &&
    python3 -c "import json,sys; d=json.load(open(sys.argv[1]))['defects']; assert set(d)=={'pieces','boundary_loops','bowtie_vertices','unused_points'}" "$work/r.json"
 then ok "defects printed and in the report"; else fail "defects: $(cat "$work/out.txt")"; fi
@@ -125,7 +127,7 @@ bowties=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['defec
 if [ "$bowties" -gt 0 ]; then
   if grep -q '^sdg: warning: the mesh would not certify' "$work/err"; then ok "warning when the mesh would not certify"
   else fail "no warning with $bowties bow-ties"; fi
-  "$sdg" reconstruct "$work/s.xyz" -o "$work/m.ply" --quiet --require-valid >/dev/null 2>"$work/err"
+  "$sdg" reconstruct "$work/s.xyz" -o "$work/m.ply" --profile legacy --quiet --require-valid >/dev/null 2>"$work/err"
   status=$?
   if [ $status -eq 1 ] && grep -q 'require-valid: the mesh does not certify: .*non_manifold_vertex' "$work/err"; then
     ok "--require-valid: exit 1 on an invalid mesh"
@@ -171,7 +173,7 @@ if command -v rsvg-convert >/dev/null; then
   if grep -q '(y up)' "$work/pic/points.svg" && grep -q '(z up)' "$work/picz/points.svg"; then
     ok "render: y up for data tallest along y, --up z kept"
   else fail "render up axis: $(grep -o '([xyz] up)' "$work/pic/points.svg")"; fi
-  "$sdg" render "$work/s.xyz" -o "$work/pics" --svg >/dev/null 2>&1
+  "$sdg" render "$work/s.xyz" -o "$work/pics" --svg --profile legacy >/dev/null 2>&1
   if grep -q "bow-tie vertex(es) (ringed)" "$work/pics/mesh.svg" && grep -q "stroke='#ff8c00'" "$work/pics/mesh.svg"; then
     ok "render marks the bow-tie vertices"
   else fail "render: no bow-tie marks"; fi

@@ -7,13 +7,15 @@
 // (docs/spec/conformance.md). Exit status: 0 every written stage of every
 // input is identical, 1 a difference, a failed run or no stage written, 2 bad
 // usage, or an input that could not be compared (unreadable, or a reading set
-// sdg does not run; the other inputs are still compared and reported).
+// with an unknown profile, reading or value; the other inputs are still
+// compared and reported).
 #include "cli/commands.hpp"
 #include "cli/conform_compare.hpp"
 #include "cli/fixture_bundle.hpp"
 #include "cli/param_options.hpp"
 #include "cli/rule_options.hpp"
 
+#include "sdg/core/readings.hpp"
 #include "sdg/io/atomic_file.hpp"
 #include "sdg/io/input_error.hpp"
 #include "sdg/io/raw_mesh.hpp"
@@ -45,6 +47,8 @@ struct Input {
   std::string name, points;
   std::vector<std::string> param_overrides;  // a bundle's; plain files take --param/--params
   std::vector<std::string> disabled_rules;
+  std::string profile;                  // a bundle's reading set (legacy when its manifest names none)
+  std::vector<std::string> readings;
   bool bundle = false;
   std::string skipped;  // why it cannot run (an index-only bundle without its scan)
 };
@@ -60,9 +64,9 @@ std::vector<Input> collect_inputs(const ConformOptions& o) {
   for (const std::string& arg : o.inputs) {
     const fs::path p(arg);
     if (fs::is_regular_file(p)) {
-      out.push_back({p.stem().string(), arg, {}, {}, false, ""});
+      out.push_back({p.stem().string(), arg, {}, {}, "", {}, false, ""});
     } else if (fs::is_regular_file(p / "manifest.json")) {
-      Input in{p.filename().string(), "", {}, {}, true, ""};
+      Input in{p.filename().string(), "", {}, {}, "", {}, true, ""};
       if (in.name.empty()) in.name = p.parent_path().filename().string();
       if (bundle_needs_data_dir(arg) && (o.data_dir.empty() || !fs::is_directory(o.data_dir))) {
         in.skipped = "the bundle references a real scan and the data folder (--data-dir) is absent";
@@ -71,6 +75,8 @@ std::vector<Input> collect_inputs(const ConformOptions& o) {
         in.points = source.points_path;
         in.param_overrides = source.param_overrides;
         in.disabled_rules = source.disabled_rules;
+        in.profile = source.profile;
+        in.readings = source.readings;
       }
       out.push_back(in);
     } else if (fs::is_directory(p)) {
@@ -79,7 +85,7 @@ std::vector<Input> collect_inputs(const ConformOptions& o) {
         if (entry.is_regular_file() && is_point_file(entry.path())) files.push_back(entry.path());
       std::sort(files.begin(), files.end());
       if (files.empty()) throw InputError(arg + ": a folder with no point file (.xyz, .ply, .off, .obj) and no manifest.json");
-      for (const fs::path& f : files) out.push_back({f.stem().string(), f.string(), {}, {}, false, ""});
+      for (const fs::path& f : files) out.push_back({f.stem().string(), f.string(), {}, {}, "", {}, false, ""});
     } else {
       throw InputError(arg + ": no such file or folder");
     }
@@ -118,9 +124,11 @@ std::string command_for(const std::string& templ, const Input& in, const std::st
 
 // The reading set of a comparison: the one the other implementation declares
 // in OUTDIR/readings.json ({"profile": NAME, "readings": {NAME: VALUE}}), else
-// the --profile and --reading options; absent everywhere, the legacy set.
-// This sdg runs one reading set, the legacy one; another is refused.
-nlohmann::json reading_set(const ConformOptions& o, const std::string& outdir) {
+// a bundle's (its manifest; legacy when it names none), else the --profile and
+// --reading options; absent everywhere, the legacy set (the set of the
+// scenario fixtures and of the bundles that name none). An unknown profile,
+// reading or value is refused (exit 2).
+nlohmann::json reading_set(const ConformOptions& o, const Input& in, const std::string& outdir) {
   nlohmann::json set = {{"profile", o.profile.empty() ? "legacy" : o.profile}, {"readings", nlohmann::json::object()}};
   for (const std::string& a : o.readings) {
     const auto eq = a.find('=');
@@ -128,6 +136,13 @@ nlohmann::json reading_set(const ConformOptions& o, const std::string& outdir) {
     set["readings"][a.substr(0, eq)] = a.substr(eq + 1);
   }
   set["declared_by"] = "options";
+  if (in.bundle) {
+    set = {{"profile", in.profile}, {"readings", nlohmann::json::object()}, {"declared_by", "bundle"}};
+    for (const std::string& a : in.readings) {
+      const auto eq = a.find('=');
+      set["readings"][a.substr(0, eq)] = eq == std::string::npos ? "" : a.substr(eq + 1);
+    }
+  }
   const std::string declared = outdir + "/readings.json";
   if (fs::is_regular_file(declared)) {
     nlohmann::json j;
@@ -140,9 +155,18 @@ nlohmann::json reading_set(const ConformOptions& o, const std::string& outdir) {
            {"readings", j.value("readings", nlohmann::json::object())},
            {"declared_by", "implementation"}};
   }
-  if (set["profile"] != "legacy" || !set["readings"].empty())
-    throw InputError("reading set " + set.dump() + ": this sdg runs the legacy reading set only");
   return set;
+}
+
+// The ReadingSet of a reading_set() object; InputError when a name or value is unknown.
+ReadingSet resolve_reading_set(const nlohmann::json& set) {
+  try {
+    ReadingSet readings = ReadingSet::profile(set["profile"].get<std::string>());
+    for (const auto& [name, value] : set["readings"].items()) readings.set(name, value.get<std::string>());
+    return readings;
+  } catch (const std::exception& x) {
+    throw InputError("reading set " + set.dump() + ": " + x.what() + " (sdg readings lists them)");
+  }
 }
 
 int run_command(const std::string& command, const std::string& log) {
@@ -181,7 +205,8 @@ nlohmann::json conform_input(const ConformOptions& o, const Input& in, const fs:
     r["reason"] = "no sdgK.obj, sdgK.edges or mesh file in " + outdir.string();
     return r;
   }
-  r["reading_set"] = reading_set(o, outdir.string());
+  r["reading_set"] = reading_set(o, in, outdir.string());
+  const ReadingSet readings = resolve_reading_set(r["reading_set"]);
   Params params = in.bundle ? Params{} : o.params.resolve();
   for (const std::string& a : in.param_overrides) set_param_assignment(params, a);
   RuleSet rules = in.bundle ? RuleSet{} : o.rules.resolve();
@@ -191,7 +216,7 @@ nlohmann::json conform_input(const ConformOptions& o, const Input& in, const fs:
   const PointSet points = make_point_set(read_mesh_file(in.points).vertices, in.points);
   r["points_read"] = points.input_size();
   Trace trace(true);
-  const PipelineResult result = run_pipeline({points, params, false, rules}, upto, trace);
+  const PipelineResult result = run_pipeline({points, params, false, rules, 1, readings}, upto, trace);
   const TraceIndex index(trace_events(trace, points));
   r["stages"] = compare_stages({points, params, result, index, upto}, outdir.string());
   const bool identical =

@@ -127,6 +127,17 @@ ScenarioPicture scenario_picture(const std::string& path) {
       for (const Json& p : expect.value("closed_paths", Json::array()))
         merge(graph, edges_of(chain_edges(p, true), 1, kPath, n, path));
       r.caption = "Step 3: the expected rings and paths";
+    } else if (kind == "step6") {
+      r.stage = 6;
+      merge(graph, edges_of(expect.value("added", Json::array()), 6, 0, n, path));
+      r.caption = expect.value("added", Json::array()).empty() ? "Step 6: no edge expected"
+                                                               : "Step 6: the expected quadrilateral edges";
+    } else if (kind == "pipeline") {  // the whole run: the points, SDG(1) and the expected counts
+      r.stage = 1;
+      r.caption = "the whole run (" + j.value("profile", std::string("legacy")) + "): expected " +
+                  std::to_string(expect.value("boundary_loops", 0)) + " boundary loop(s)";
+      if (expect.contains("points_in_no_face"))
+        r.caption += ", " + std::to_string(expect["points_in_no_face"].get<int>()) + " point(s) in no face";
     } else {
       throw InputError(path + ": unknown scenario kind '" + kind + "'");
     }

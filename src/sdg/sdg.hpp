@@ -15,6 +15,7 @@
 
 #include "sdg/core/face.hpp"
 #include "sdg/core/params.hpp"
+#include "sdg/core/readings.hpp"
 #include "sdg/core/point_set.hpp"
 #include "sdg/core/rule_context.hpp"
 #include "sdg/core/verdict.hpp"

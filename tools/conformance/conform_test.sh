@@ -7,8 +7,8 @@
 #  - the float implementation of Steps 1-2 (float_steps12.py) is identical on
 #    generic samples, departs on a unit grid at an EMST edge of an exact tie,
 #    and on cone_boundary.xyz at the Step 2 edge exactly on the cone boundary;
-#  - a failing implementation, one that writes nothing, and a declared reading
-#    set this sdg does not run are reported, with JSON and Markdown reports.
+#  - a failing implementation, one that writes nothing, a declared reading set (compared
+#    under it), and an unknown reading set (exit 2) are reported, with JSON and Markdown reports.
 set -u
 sdg=$1 sample=$2 here=$3 bundle=$4
 python=/usr/bin/python3
@@ -69,9 +69,13 @@ expect "failed: reported" "$work/failed.txt" 'exited with status 3'
 status "an implementation writing nothing" 1 $?
 expect "nothing: reported" "$work/nothing.txt" 'nothing written'
 "$sdg" conform --impl "$float; echo '{\"profile\": \"closed-surface\"}' >{outdir}/readings.json" "$work/grid.xyz" \
+  --json "$work/declared.json" >"$work/declared.txt" 2>&1
+status "a declared reading set (the grid still departs at SDG(1))" 1 $?
+expect "declared: compared under it" "$work/declared.json" '"profile": "closed-surface"'
+"$sdg" conform --impl "$float; echo '{\"profile\": \"nonesuch\"}' >{outdir}/readings.json" "$work/grid.xyz" \
   >"$work/readings.txt" 2>&1
 status "an unknown reading set" 2 $?
-expect "readings: named" "$work/readings.txt" 'closed-surface'
+expect "readings: named" "$work/readings.txt" 'nonesuch'
 
 echo "$failures failure(s)"
 [ "$failures" -eq 0 ]

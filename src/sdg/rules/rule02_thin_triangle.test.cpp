@@ -100,7 +100,7 @@ Verdict judge(const ClosePair& c, Rule02::PointRange range, bool brute) {
   for (std::size_t i = 0; i < c.points.size(); ++i) to[i] = set.canonical_of_input[i];
   Sdg g(c.points.size());
   for (const auto& [a, b] : c.graph.edges()) g.add_edge(to[a], to[b], 1);
-  const Context context{set, params, brute};
+  const RuleContext context{set, params, brute};
   const Rule02 rule(params, range);
   const PointKdTree index(set.points);
   Verdict v = rule02_in_reading(context, g, edge_key(to[c.candidate.first], to[c.candidate.second]), rule,

@@ -203,7 +203,7 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
     if (search.parallel_after_nearest &&
         !almost_parallel(points[e.second] - points[e.first], points[e1->second] - points[e1->first], search.def4)) {
       d.rule = "def4";
-      d.witness_kind = "edge";
+      d.witness_kind = WitnessKind::kEdge;
       d.witness = {e1->first, e1->second};
       d.note = "the nearest edge in the search space of e, " + edge_text(context.points, *e1) +
                ", is not almost parallel to e (Definition 4)";

@@ -173,8 +173,11 @@ TEST_CASE("Step 6 check: on a regularly sampled open cylinder SDG(6) has no vert
 
 TEST_CASE("Step 6 on a randomly sampled open cylinder: every remaining leaf was refused by a rule", "[step6][scenario]") {
   // Known limit (docs/spec/step6.md): with uniform random sampling some leaf edges'
-  // quadrilaterals are refused by Rules 1, 2 or 6, and the leaf stays. Pin that each
-  // remaining leaf has a traced refusal, and that Step 6 removes most leaves.
+  // quadrilaterals are refused by Rules 1, 2 or 6, and the leaf stays; under the
+  // paper's step6_partner reading (docs/spec/readings.md) a leaf edge whose nearest
+  // edge in its search space is not almost parallel gets no quadrilateral (traced
+  // as def4 on e), nor one without any edge in its search space (rule07_search_space).
+  // Pin that each remaining leaf has a traced refusal, and that Step 6 removes most leaves.
   testing::RandomPoints random(3);
   std::vector<Point3> pts;
   for (int i = 0; i < 1000; ++i) {
@@ -197,9 +200,12 @@ TEST_CASE("Step 6 on a randomly sampled open cylinder: every remaining leaf was 
     ++leaves6;
     const EdgeKey e = edge_key(v, sdg6.neighbours(v).front());
     const std::string key = "e = [" + std::to_string(set.input_index[e.first]) + "," + std::to_string(set.input_index[e.second]) + "]";
+    const std::vector<std::size_t> leaf_edge = {e.first, e.second};
     for (const Decision& d : trace.decisions())
-      if (d.step == 6 && !d.accepted && d.note.find(key) != std::string::npos &&
-          (d.rule == "rule01_overlaying_edges" || d.rule == "rule02_thin_triangle" || d.rule == "rule06_quadrilateral")) {
+      if (d.step == 6 && !d.accepted &&
+          ((d.note.find(key) != std::string::npos &&
+            (d.rule == "rule01_overlaying_edges" || d.rule == "rule02_thin_triangle" || d.rule == "rule06_quadrilateral")) ||
+           (d.candidate == leaf_edge && (d.rule == "def4" || d.rule == "rule07_search_space")))) {
         ++explained;
         break;
       }
