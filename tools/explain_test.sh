@@ -9,6 +9,7 @@
 #  - diff of sdg's mesh with itself renumbered (equal, status 0), with a
 #    face dropped and one added (status 1, both listed, with the trace's
 #    reasons), and with CGAL's Advancing Front mesh of the same points;
+#  - ranks of Step 7 print in full (10000, not 1e+04);
 #  - render writes non-empty PNGs whose pixel statistics differ between stages.
 set -u
 sdg=$1 sample=$2 afsr=$3
@@ -96,6 +97,19 @@ expect "diff of graphs: the deleted edge and why" "$work/diff3.txt" "^  1 4: .*S
 [ $? -eq 0 ] && ok "diff of a graph with itself: status 0" || fail "diff of a graph with itself: not status 0"
 "$sdg" diff "$work/sqstages/sdg6.obj" "$work/sqstages/mesh.obj" --trace "$work/squares.jsonl" >"$work/diff6.txt"
 expect "diff of SDG(6) and the mesh: the closing edges" "$work/diff6.txt" "mesh.obj: [0-9]+ edges of its faces; [0-9]+ common, 0 only in A, [1-9][0-9]* only in B"
+
+# --- explain: ranks in full ---------------------------------------------------
+# An even sphere of 1000 points: Step 7 considers more than 10000 edge pairs;
+# the 10000th is told with its rank in full (not 1e+04).
+"$sample" even-sphere 1000 -o "$work/sphere.xyz" >/dev/null
+"$sdg" reconstruct "$work/sphere.xyz" -o "$work/sphere.off" --trace "$work/sphere.jsonl" --quiet >/dev/null ||
+  fail "reconstruct sphere"
+late=$(grep '"step":7' "$work/sphere.jsonl" | grep -m1 '"rank":10000\.0' | grep -o '"candidate":\[[0-9,]*\]' | grep -o '[0-9][0-9,]*' | tr , ' ')
+if [ -z "$late" ]; then fail "no Step 7 decision of rank 10000 on the sphere"; else
+  "$sdg" explain "$work/sphere.jsonl" --face $late >"$work/late.txt" || fail "explain --face $late"
+  expect "a rank of five digits in full" "$work/late.txt" "rank 10000 in the queue"
+  if grep -q "e+0" "$work/late.txt"; then fail "a number in exponent form: $(grep -m1 'e+0' "$work/late.txt")"; fi
+fi
 
 # --- render -------------------------------------------------------------------
 "$sample" even-two-spheres 600 -o "$work/two.xyz" >/dev/null

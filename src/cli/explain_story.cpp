@@ -14,6 +14,13 @@ std::string fmt(double v) {
   return buffer;
 }
 
+// A count or a position (ranks, face numbers), in full: 14260, not 1.426e+04.
+std::string count(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.0f", v);
+  return buffer;
+}
+
 std::string join(const std::vector<std::size_t>& v, const char* sep, std::size_t limit = 16) {
   std::string out;
   for (std::size_t i = 0; i < v.size() && i < limit; ++i) out += (i ? sep : "") + std::to_string(v[i]);
@@ -153,7 +160,7 @@ std::string event_sentence(const TraceEvent& e) {
   if (e.rule.rfind("rule03", 0) == 0 && e.values.contains("limit")) {
     s += "; |ab| = " + fmt(value(e, "length")) + " > " + fmt(value(e, "clustering_factormax")) + " × " +
          fmt(value(e, "nbhd_average_length")) + " = " + fmt(value(e, "limit")) +
-         " (clustering_factormax × the average length of the " + fmt(value(e, "nbhd_edges")) +
+         " (clustering_factormax × the average length of the " + count(value(e, "nbhd_edges")) +
          " edges of Nbhd(witness))";
   } else if (e.rule.rfind("rule04", 0) == 0 && e.values.contains("centroid_distance")) {
     s += "; the centroid connection makes " + fmt(value(e, "angle_to_normal1")) + "° and " +
@@ -163,8 +170,8 @@ std::string event_sentence(const TraceEvent& e) {
          fmt(value(e, "smallest_ring_distance"));
   } else if (e.step == 7 && e.values.contains("rank")) {
     s += "; angle " + fmt(value(e, "angle")) + "° at " + std::to_string(c[0]) + ", rank " +
-         fmt(value(e, "rank")) + " in the queue";
-    if (e.values.contains("face")) s += ", face number " + fmt(value(e, "face"));
+         count(value(e, "rank")) + " in the queue";
+    if (e.values.contains("face")) s += ", face number " + count(value(e, "face"));
   } else {
     numbers = false;
     for (const auto& [name, v] : e.values.items()) s += "; " + name + " = " + fmt(v.get<double>());
@@ -379,7 +386,7 @@ std::string story_text(const nlohmann::json& s) {
       out << "final faces (Step 7):\n";
       for (const auto& f : s["faces"])
         out << "  " << f["face"][0] << ' ' << f["face"][1] << ' ' << f["face"][2] << " (face number "
-            << f["number"].get<double>() << ", rank " << f["rank"].get<double>() << ")\n";
+            << count(f["number"].get<double>()) << ", rank " << count(f["rank"].get<double>()) << ")\n";
     }
   }
   return out.str();

@@ -1,7 +1,9 @@
 // `sdg view IN_OR_STAGES -o viewer.html [--trace T] [--disable NAME]...`: one self-contained HTML
 // file (works from file://, no network) that steps through the point set,
 // SDG(1) .. SDG(6) and the triangle filling in insertion order, and explains
-// a clicked point, edge or face with the texts of `sdg explain`. The page is
+// a clicked point, edge or face with the texts of `sdg explain` (picked with
+// depth among what is drawn), finds an index typed in and outlines Step 7's
+// refused edge pairs by the rule that refused them. The page is
 // tools/viewer/ assembled at build time with its pinned npm libraries
 // (build/viewer/viewer_template.html; SDG_VIEWER_TEMPLATE overrides the path);
 // this command fills in the data. IN_OR_STAGES: a point file (reconstructed
@@ -24,6 +26,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <set>
 #include <stdexcept>
 
 namespace sdg::cli {
@@ -78,6 +81,27 @@ nlohmann::json scene_data(const StageScene& scene) {
   return data;
 }
 
+// Step 7's refused edge pairs, each triangle once per refusing rule (its
+// first refusal): data.refusals flat [a, b, c, rule index, trace line],
+// data.refusal_rules the rule names, data.refusal_titles their titles.
+void add_refusals(nlohmann::json& data, const std::vector<TraceEvent>& events) {
+  std::map<std::string, std::size_t> rule_index;
+  std::set<std::pair<Triangle, std::string>> seen;
+  std::vector<std::size_t> flat;
+  for (const TraceEvent& e : events) {
+    if (e.step != 7 || e.accepted || e.candidate.size() != 3 || e.rule == "face_exists") continue;
+    const Triangle t = make_triangle(e.candidate[0], e.candidate[1], e.candidate[2]);
+    if (!seen.insert({t, e.rule}).second) continue;
+    const auto [it, fresh] = rule_index.try_emplace(e.rule, rule_index.size());
+    flat.insert(flat.end(), {e.candidate[0], e.candidate[1], e.candidate[2], it->second, e.line});
+  }
+  std::vector<std::string> names(rule_index.size()), titles(rule_index.size());
+  for (const auto& [name, i] : rule_index) names[i] = name, titles[i] = rule_name(name);
+  data["refusals"] = flat;
+  data["refusal_rules"] = names;
+  data["refusal_titles"] = titles;
+}
+
 // At most this many characters of a story go into the page (the file stays small).
 constexpr std::size_t kStoryChars = 1200;
 
@@ -127,8 +151,14 @@ int run_view(const ViewOptions& o) {
   data["source"] = o.source;
   // The rule set that produced the stages: the trace's first line (docs/spec/rules.md).
   for (const TraceEvent& e : events)
-    if (e.step == 0 && e.rule == "rule_set") data["rules"] = e.note;
+    if (e.step == 0 && e.rule == "rule_set") {
+      data["rules"] = e.note;
+      const auto disabled = disabled_in_rule_set_note(e.note);
+      data["captions"] = nlohmann::json::array();
+      for (int s = 0; s <= 7; ++s) data["captions"].push_back(stage_caption(s, disabled));
+    }
   if (!events.empty()) data["readings"] = reading_set_text(events);
+  add_refusals(data, events);
   if (!std::filesystem::is_directory(o.source) || !o.trace.empty())
     index = std::make_unique<TraceIndex>(std::move(events));
   if (index) data["explain_gz"] = gzip_base64(explanations(scene, *index).dump());  // unpacked by the page
