@@ -123,6 +123,17 @@ add_test(NAME "cli: render for teaching" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample> ${PROJECT_SOURCE_DIR}/fixtures/scenarios)
 set_tests_properties("cli: render for teaching" PROPERTIES LABELS explain)
 
+# docs/tutorial.md against its own example: every quoted number and explain/diff excerpt.
+add_test(NAME "docs: the tutorial's numbers and quotes match its example"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tutorial/tutorial_test.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                 $<TARGET_FILE:sdg_afsr>)
+set_tests_properties("docs: the tutorial's numbers and quotes match its example" PROPERTIES LABELS docs TIMEOUT 300)
+
+# docs/gallery.md's picture captions against the runs of the examples they name.
+add_test(NAME "docs: the gallery's captions match their examples"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/examples/gallery_test.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties("docs: the gallery's captions match their examples" PROPERTIES LABELS docs TIMEOUT 300)
+
 # sdg view in headless Chromium: stages change what is drawn, no console errors.
 add_test(NAME "browser: sdg view" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.sh
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)

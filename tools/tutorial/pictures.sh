@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
-# Regenerates the pictures of docs/tutorial.md (docs/images/tutorial/) from a
-# generated example, so that every step has something to show: an evenly
-# sampled torus (sdg-sample even-torus 1200) and beside it a sphere
-# (even-sphere 400, scaled by 0.6 to the torus's density, centred at x = 2.55),
-# both deterministic. Also prints the explanations the tutorial quotes.
+# Regenerates the pictures of docs/tutorial.md (docs/images/tutorial/) from its
+# example (tools/tutorial/example.sh: a torus and a sphere, deterministic), so
+# that every step has something to show. Also prints the explanations the
+# tutorial quotes (tools/tutorial/tutorial_test.sh checks them against the text).
 # Usage: tools/tutorial/pictures.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -11,10 +10,8 @@ build="${1:-build}"
 out=docs/images/tutorial
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$build/sdg-sample" even-torus 1200 -o "$work/torus.xyz"
-"$build/sdg-sample" even-sphere 400 -o "$work/sphere.xyz"
-{ cat "$work/torus.xyz"; awk '{ printf "%.6f %.6f %.6f\n", 0.6 * $1 + 2.55, 0.6 * $2, 0.6 * $3 }' "$work/sphere.xyz"; } >"$work/two.xyz"
-"$build/sdg" reconstruct "$work/two.xyz" -o "$work/two.off" --stages-dir "$work/stages" --trace "$work/trace.jsonl"
+tools/tutorial/example.sh "$build" "$work"
+cat "$work/reconstruct.txt"
 mkdir -p "$out"
 "$build/sdg" render "$work/stages" -o "$out" --size 720x480 --fill 1 --view -70,30
 deleted=$(grep '"step":4' "$work/trace.jsonl" | grep '"verdict":"rejected"' | head -1 |
