@@ -10,6 +10,7 @@
 #    face dropped and one added (status 1, both listed, with the trace's
 #    reasons), and with CGAL's Advancing Front mesh of the same points;
 #  - ranks of Step 7 print in full (10000, not 1e+04);
+#  - refusals told with their deciding numbers (explain_deciding_check.py);
 #  - render writes non-empty PNGs whose pixel statistics differ between stages.
 set -u
 sdg=$1 sample=$2 afsr=$3
@@ -110,6 +111,36 @@ if [ -z "$late" ]; then fail "no Step 7 decision of rank 10000 on the sphere"; e
   expect "a rank of five digits in full" "$work/late.txt" "rank 10000 in the queue"
   if grep -q "e+0" "$work/late.txt"; then fail "a number in exponent form: $(grep -m1 'e+0' "$work/late.txt")"; fi
 fi
+
+# --- explain: deciding numbers -------------------------------------------------
+# Poisson-disk samples (a cube, a plane with a hole, a torus, a cup): the
+# first refusal by each rule below, told
+# by explain with the points, states its deciding quantity against the
+# threshold, and the value agrees with tools/explain_deciding_check.py's own
+# computation from the coordinates.
+for shape in pd-cube:600 pd-plane-hole:600 pd-torus:800 pd-cup:800; do
+  count=${shape#*:} shape=${shape%:*}
+  "$sample" $shape $count -o "$work/$shape.xyz" >/dev/null
+  "$sdg" reconstruct "$work/$shape.xyz" -o "$work/$shape.off" --trace "$work/$shape.jsonl" --quiet >/dev/null ||
+    fail "reconstruct $shape"
+done
+deciding() {  # SHAPE RULE STEP
+  if python3 "$(dirname "$0")/explain_deciding_check.py" "$sdg" "$work/$1.jsonl" "$work/$1.xyz" "$2" "$3" \
+      >"$work/deciding.txt"; then ok "deciding number: $(cat "$work/deciding.txt")"; else fail "$(cat "$work/deciding.txt")"; fi
+}
+deciding pd-plane-hole rule01 5
+deciding pd-torus rule01 6
+# The same refusal told under a threshold it does not cross: "not <", and a hint at the parameters.
+line=$(grep -n '"rule":"rule01_overlaying_edges","step":6' "$work/pd-torus.jsonl" | grep '"rejected"' | head -1 | cut -d: -f1)
+edge=$(sed -n "${line}p" "$work/pd-torus.jsonl" | grep -o '"candidate":\[[0-9,]*\]' | grep -o '[0-9][0-9,]*' | tr , ' ')
+"$sdg" explain "$work/pd-torus.jsonl" --edge $edge --points "$work/pd-torus.xyz" --param edge_overlay_anglemin=5 >"$work/r1.txt"
+expect "Rule 1 under another threshold: not beyond it" "$work/r1.txt" \
+  "\[trace line $line\].*overlay_plane_angle = 9\.93[0-9]*° at [0-9]+–[0-9]+ not < 5° \(edge_overlay_anglemin as given to explain"
+"$sdg" explain "$work/pd-torus.jsonl" --edge $edge --points "$work/pd-torus.xyz" --json >"$work/r1.json"
+expect "JSON: the deciding number" "$work/r1.json" '"quantity": "overlay_plane_angle"'
+"$sdg" explain "$work/pd-torus.jsonl" --edge $edge >"$work/r1-nopoints.txt"
+if grep -q "overlay_plane_angle" "$work/r1-nopoints.txt"; then fail "a deciding number without the points"; else ok "no deciding number without the points"; fi
+deciding pd-plane-hole rule01 7
 
 # --- render -------------------------------------------------------------------
 "$sample" even-two-spheres 600 -o "$work/two.xyz" >/dev/null

@@ -2,9 +2,13 @@
 //  [--points IN]`: the story of one element through the stages
 // (cli/explain_story.hpp). A .jsonl argument is a trace of `sdg reconstruct
 // --trace`; anything else is a point file, reconstructed here with the trace
-// kept in memory (--param/--params/--brute as for reconstruct). Indices are
-// those of the input file. Exit status 0, or 2 for bad usage or input.
+// kept in memory (--param/--params/--brute as for reconstruct). With the
+// points (the input, or --points with a trace) every refusal with a deciding
+// number (cli/explain_deciding.hpp) states it against its threshold, the
+// parameters being those given here. Indices are those of the input file.
+// Exit status 0, or 2 for bad usage or input.
 #include "cli/commands.hpp"
+#include "cli/explain_deciding.hpp"
 #include "cli/explain_story.hpp"
 #include "cli/pipeline_run.hpp"
 
@@ -24,23 +28,24 @@ struct ExplainOptions {
   AlgorithmOptions algorithm;
 };
 
-std::vector<std::array<double, 3>> doubles_of(const std::string& path) {
+std::vector<std::array<double, 3>> doubles_of(const std::vector<Point3>& points) {
   std::vector<std::array<double, 3>> out;
-  for (const Point3& p : read_mesh_file(path).vertices) out.push_back({p.x.get_d(), p.y.get_d(), p.z.get_d()});
+  for (const Point3& p : points) out.push_back({p.x.get_d(), p.y.get_d(), p.z.get_d()});
   return out;
 }
 
 int run_explain(const ExplainOptions& o, const CLI::App& sub) {
   std::vector<TraceEvent> events;
-  std::vector<std::array<double, 3>> coordinates;
+  std::vector<Point3> points;  // exact, input order (empty: a trace without --points)
   if (is_trace_file(o.source)) {
     events = read_trace_file(o.source);
-    if (!o.points.empty()) coordinates = doubles_of(o.points);
+    if (!o.points.empty()) points = read_mesh_file(o.points).vertices;
   } else {
     const PipelineRun run = run_on_input(o.source, o.algorithm, true);
     events = trace_events(run.trace, run.points);
-    coordinates = doubles_of(o.source);
+    points = read_mesh_file(o.source).vertices;
   }
+  const std::vector<std::array<double, 3>> coordinates = doubles_of(points);
   const TraceIndex index(std::move(events));
   const std::size_t n = coordinates.empty() ? index.point_count_hint() : coordinates.size();
   auto check = [&](std::size_t i) {
@@ -57,6 +62,7 @@ int run_explain(const ExplainOptions& o, const CLI::App& sub) {
     check(o.point);
     story = point_story(index, o.point, coordinates.empty() ? nullptr : &coordinates);
   }
+  if (!points.empty()) add_deciding_numbers(story, index.events(), points, o.algorithm.params.resolve());
   if (o.json)
     std::cout << story.dump(2) << '\n';
   else
@@ -77,7 +83,7 @@ Runner add_explain_command(CLI::App& app) {
   edge->excludes(face)->excludes(point);
   face->excludes(point);
   sub->add_flag("--json", o->json, "Write the story as JSON");
-  sub->add_option("--points", o->points, "With a trace: the input points (for the Definition 5 sum)");
+  sub->add_option("--points", o->points, "With a trace: the input points (for the Definition 5 sum and the deciding numbers of refusals)");
   o->algorithm.add_to(*sub);
   sub->callback([sub] {
     if (!sub->count("--edge") && !sub->count("--face") && !sub->count("--point"))

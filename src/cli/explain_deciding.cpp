@@ -1,0 +1,133 @@
+#include "cli/explain_deciding.hpp"
+
+#include "sdg/exact/angle_predicates.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace sdg::cli {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The angle between two exact non-zero vectors in degrees (display only:
+// atan2 of |u × v| and u · v in doubles of the exact vectors).
+double degrees_between(const Vector3& u, const Vector3& v) {
+  const double ux = u.x.get_d(), uy = u.y.get_d(), uz = u.z.get_d();
+  const double vx = v.x.get_d(), vy = v.y.get_d(), vz = v.z.get_d();
+  const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+  return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), ux * vx + uy * vy + uz * vz) * 180 / kPi;
+}
+
+// The interior dihedral angle at ab between abc and abd (angle_predicates.hpp), in degrees.
+double dihedral_degrees(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  return degrees_between(cross(b - a, c - a), cross(b - a, d - a));
+}
+
+bool has_prefix(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+// The new edge ab a refusal judged: the candidate edge, or a Step 7 pair's closing edge.
+std::optional<std::array<std::size_t, 2>> judged_edge(const TraceEvent& e) {
+  if (e.candidate.size() == 2) return std::array<std::size_t, 2>{e.candidate[0], e.candidate[1]};
+  if (e.candidate.size() == 3) return std::array<std::size_t, 2>{e.candidate[1], e.candidate[2]};
+  return std::nullopt;
+}
+
+nlohmann::json number(const char* quantity, double value, std::vector<std::size_t> at, const char* relation,
+                      const char* threshold, const Rational& threshold_value, bool decides) {
+  return {{"quantity", quantity},   {"value", value},
+          {"at", std::move(at)},    {"relation", relation},
+          {"threshold", threshold}, {"threshold_value", threshold_value.get_d()},
+          {"decides", decides}};
+}
+
+// Rule 1: ab against the witness edge cd; the smaller of the two plane angles decides.
+std::optional<nlohmann::json> rule01(const TraceEvent& e, const std::vector<Point3>& p, const Params& params) {
+  const auto ab = judged_edge(e);
+  if (!ab || e.witness_kind != "edge" || e.witness.size() != 2) return std::nullopt;
+  const Point3 &a = p[(*ab)[0]], &b = p[(*ab)[1]], &c = p[e.witness[0]], &d = p[e.witness[1]];
+  if (collinear(a, b, c) || collinear(a, b, d) || collinear(c, d, a) || collinear(c, d, b))
+    return std::nullopt;  // collinear overlapping edges: no plane angle, the rule refuses them outright
+  const AngleThreshold flat(Rational(180) - params.edge_overlay_anglemin);
+  const double at_ab = 180 - dihedral_degrees(a, b, c, d), at_cd = 180 - dihedral_degrees(c, d, a, b);
+  const bool ab_first = at_ab <= at_cd;
+  const bool decides = compare_dihedral_angle(a, b, c, d, flat) == CGAL::LARGER ||
+                       compare_dihedral_angle(c, d, a, b, flat) == CGAL::LARGER;
+  return number("overlay_plane_angle", ab_first ? at_ab : at_cd,
+                ab_first ? std::vector<std::size_t>{(*ab)[0], (*ab)[1]} : e.witness, "<", "edge_overlay_anglemin",
+                params.edge_overlay_anglemin, decides);
+}
+
+// Enough digits that a value beside its threshold does not print as the threshold.
+std::string degrees_text(double v, double threshold) {
+  char buffer[40];
+  for (int digits = 4; digits <= 12; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    char other[40];
+    std::snprintf(other, sizeof other, "%.*g", digits, threshold);
+    if (v == threshold || std::string(buffer) != other) break;
+  }
+  return buffer;
+}
+
+std::string threshold_text(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
+}
+
+void add_to_events(nlohmann::json& j, const std::map<std::size_t, const TraceEvent*>& by_line,
+                   const std::vector<Point3>& points, const Params& params) {
+  if (j.is_array()) {
+    for (auto& x : j) add_to_events(x, by_line, points, params);
+    return;
+  }
+  if (!j.is_object()) return;
+  if (j.contains("line") && j["line"].is_number() && j.contains("sentence") && j["sentence"].is_string()) {
+    const auto it = by_line.find(j["line"].get<std::size_t>());
+    if (it != by_line.end())
+      if (auto d = deciding_number(*it->second, points, params)) {
+        j["sentence"] = j["sentence"].get<std::string>() + "; " + deciding_text(*d);
+        j["deciding"] = *d;
+      }
+    return;
+  }
+  for (auto& [key, value] : j.items()) add_to_events(value, by_line, points, params);
+}
+
+}  // namespace
+
+std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::vector<Point3>& points,
+                                              const Params& params) {
+  if (e.accepted) return std::nullopt;
+  for (std::size_t i : e.candidate)
+    if (i >= points.size()) return std::nullopt;
+  for (std::size_t i : e.witness)
+    if (i >= points.size()) return std::nullopt;
+  if (has_prefix(e.rule, "rule01")) return rule01(e, points, params);
+  return std::nullopt;
+}
+
+std::string deciding_text(const nlohmann::json& d) {
+  const double value = d["value"].get<double>(), threshold = d["threshold_value"].get<double>();
+  std::string at;
+  for (std::size_t i : d["at"].get<std::vector<std::size_t>>()) at += (at.empty() ? "" : "–") + std::to_string(i);
+  const std::string relation = d["relation"].get<std::string>();
+  std::string s = d["quantity"].get<std::string>() + " = " + degrees_text(value, threshold) + "° at " + at + " ";
+  if (d["decides"].get<bool>())
+    s += relation + " " + threshold_text(threshold) + "° (" + d["threshold"].get<std::string>() + ")";
+  else
+    s += "not " + relation + " " + threshold_text(threshold) + "° (" + d["threshold"].get<std::string>() +
+         " as given to explain: was the trace made with other parameters?)";
+  return s;
+}
+
+void add_deciding_numbers(nlohmann::json& story, const std::vector<TraceEvent>& events,
+                          const std::vector<Point3>& points, const Params& params) {
+  std::map<std::size_t, const TraceEvent*> by_line;
+  for (const TraceEvent& e : events) by_line[e.line] = &e;
+  add_to_events(story, by_line, points, params);
+}
+
+}  // namespace sdg::cli

@@ -1,0 +1,43 @@
+// The number that decided a refusal, recomputed by `sdg explain` from the
+// points and the refusal's candidate and witness (the trace itself is not
+// changed): the quantity the rule compares, named for what it is, its value,
+// the threshold under the parameter's own name, and whether the exact
+// comparison (sdg/exact/angle_predicates.hpp) puts the quantity beyond the
+// threshold. The value in degrees is display only; the comparison is exact.
+// The quantities (docs/spec/explain.md, "Deciding numbers"):
+//   Rule 1  overlay_plane_angle  the angle between the planes of the
+//           tetrahedron abcd's two faces at ab (or at cd), 180° minus the
+//           interior dihedral angle, < edge_overlay_anglemin
+// Thresholds are the parameters given to explain (--param/--params; the
+// defaults otherwise): a trace made with other parameters shows "not beyond".
+#pragma once
+
+#include "cli/trace_events.hpp"
+
+#include "sdg/core/params.hpp"
+#include "sdg/exact/rational.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sdg::cli {
+
+// {"quantity", "value" (degrees), "at" (input indices), "relation" ("<", "<=", ">"),
+//  "threshold" (the parameter's name), "threshold_value", "decides" (exact)};
+// nullopt for an event without a deciding number here (an acceptance, another
+// rule, or an index outside the points).
+std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::vector<Point3>& points,
+                                              const Params& params);
+
+// "overlay_plane_angle = 9.932° at 577–597 < 25° (edge_overlay_anglemin)".
+std::string deciding_text(const nlohmann::json& deciding);
+
+// Every event object of a story (an object with "line" and "sentence") whose
+// event has a deciding number gains "deciding" and the text after its sentence.
+void add_deciding_numbers(nlohmann::json& story, const std::vector<TraceEvent>& events,
+                          const std::vector<Point3>& points, const Params& params);
+
+}  // namespace sdg::cli
