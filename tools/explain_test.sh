@@ -141,6 +141,7 @@ expect "JSON: the deciding number" "$work/r1.json" '"quantity": "overlay_plane_a
 "$sdg" explain "$work/pd-torus.jsonl" --edge $edge >"$work/r1-nopoints.txt"
 if grep -q "overlay_plane_angle" "$work/r1-nopoints.txt"; then fail "a deciding number without the points"; else ok "no deciding number without the points"; fi
 deciding pd-plane-hole rule01 7
+deciding pd-cube rule02 7
 
 # --- render -------------------------------------------------------------------
 "$sample" even-two-spheres 600 -o "$work/two.xyz" >/dev/null

@@ -59,6 +59,21 @@ std::optional<nlohmann::json> rule01(const TraceEvent& e, const std::vector<Poin
                 params.edge_overlay_anglemin, decides);
 }
 
+// Rule 2: ab and the witness point q; the smaller angle at a or at b in abq decides.
+std::optional<nlohmann::json> rule02(const TraceEvent& e, const std::vector<Point3>& p, const Params& params) {
+  const auto ab = judged_edge(e);
+  if (!ab || e.witness_kind != "point" || e.witness.size() != 1) return std::nullopt;
+  const std::size_t ia = (*ab)[0], ib = (*ab)[1], iq = e.witness[0];
+  const Point3 &a = p[ia], &b = p[ib], &q = p[iq];
+  if (q == a || q == b) return std::nullopt;
+  const double at_a = degrees_between(b - a, q - a), at_b = degrees_between(a - b, q - b);
+  const AngleThreshold thin(params.thin_triangle_anglemin);
+  const bool decides = compare_angle(b - a, q - a, thin) == CGAL::SMALLER ||
+                       compare_angle(a - b, q - b, thin) == CGAL::SMALLER;
+  return number("thin_angle", std::min(at_a, at_b), {at_a <= at_b ? ia : ib}, "<", "thin_triangle_anglemin",
+                params.thin_triangle_anglemin, decides);
+}
+
 // Enough digits that a value beside its threshold does not print as the threshold.
 std::string degrees_text(double v, double threshold) {
   char buffer[40];
@@ -106,6 +121,7 @@ std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::ve
   for (std::size_t i : e.witness)
     if (i >= points.size()) return std::nullopt;
   if (has_prefix(e.rule, "rule01")) return rule01(e, points, params);
+  if (has_prefix(e.rule, "rule02")) return rule02(e, points, params);
   return std::nullopt;
 }
 

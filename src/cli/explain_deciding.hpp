@@ -8,6 +8,7 @@
 //   Rule 1  overlay_plane_angle  the angle between the planes of the
 //           tetrahedron abcd's two faces at ab (or at cd), 180° minus the
 //           interior dihedral angle, < edge_overlay_anglemin
+//   Rule 2  thin_angle           the angle at a or b in the triangle abp, < thin_triangle_anglemin
 // Thresholds are the parameters given to explain (--param/--params; the
 // defaults otherwise): a trace made with other parameters shows "not beyond".
 #pragma once
@@ -32,7 +33,7 @@ namespace sdg::cli {
 std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::vector<Point3>& points,
                                               const Params& params);
 
-// "overlay_plane_angle = 9.932° at 577–597 < 25° (edge_overlay_anglemin)".
+// "thin_angle = 9.43° at 206 < 10° (thin_triangle_anglemin)".
 std::string deciding_text(const nlohmann::json& deciding);
 
 // Every event object of a story (an object with "line" and "sentence") whose
