@@ -113,12 +113,13 @@ if [ -z "$late" ]; then fail "no Step 7 decision of rank 10000 on the sphere"; e
 fi
 
 # --- explain: deciding numbers -------------------------------------------------
-# Poisson-disk samples (a cube, a plane with a hole, a torus, a cup): the
+# Poisson-disk samples (a cube, a plane with a hole, a torus, a cup) and an
+# even cup: the
 # first refusal by each rule below, told
 # by explain with the points, states its deciding quantity against the
 # threshold, and the value agrees with tools/explain_deciding_check.py's own
 # computation from the coordinates.
-for shape in pd-cube:600 pd-plane-hole:600 pd-torus:800 pd-cup:800; do
+for shape in pd-cube:600 pd-plane-hole:600 pd-torus:800 pd-cup:800 even-cup:600; do
   count=${shape#*:} shape=${shape%:*}
   "$sample" $shape $count -o "$work/$shape.xyz" >/dev/null
   "$sdg" reconstruct "$work/$shape.xyz" -o "$work/$shape.off" --trace "$work/$shape.jsonl" --quiet >/dev/null ||
@@ -142,6 +143,7 @@ expect "JSON: the deciding number" "$work/r1.json" '"quantity": "overlay_plane_a
 if grep -q "overlay_plane_angle" "$work/r1-nopoints.txt"; then fail "a deciding number without the points"; else ok "no deciding number without the points"; fi
 deciding pd-plane-hole rule01 7
 deciding pd-cube rule02 7
+deciding even-cup rule11 7
 
 # --- render -------------------------------------------------------------------
 "$sample" even-two-spheres 600 -o "$work/two.xyz" >/dev/null

@@ -2,6 +2,7 @@
 
 #include "sdg/exact/angle_predicates.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -74,13 +75,37 @@ std::optional<nlohmann::json> rule02(const TraceEvent& e, const std::vector<Poin
                 params.thin_triangle_anglemin, decides);
 }
 
-// Enough digits that a value beside its threshold does not print as the threshold.
+// Rule 11: the triangle abc and the witness point q over it; the smallest
+// interior dihedral angle at an edge xy between xyz and xyq decides (q on an
+// edge: 0°).
+std::optional<nlohmann::json> rule11(const TraceEvent& e, const std::vector<Point3>& p, const Params& params) {
+  if (e.candidate.size() != 3 || e.witness_kind != "point" || e.witness.size() != 1) return std::nullopt;
+  const auto& t = e.candidate;
+  const Point3& q = p[e.witness[0]];
+  const AngleThreshold overlay(params.overlay_anglemin);
+  double smallest = 360;
+  std::vector<std::size_t> at;
+  bool decides = false;
+  for (int k = 0; k < 3; ++k) {
+    const Point3 &x = p[t[k]], &y = p[t[(k + 1) % 3]], &z = p[t[(k + 2) % 3]];
+    if (collinear(x, y, z)) return std::nullopt;
+    const bool on_edge = collinear(x, y, q);
+    const double angle = on_edge ? 0 : dihedral_degrees(x, y, z, q);
+    decides = decides || on_edge || compare_dihedral_angle(x, y, z, q, overlay) != CGAL::LARGER;
+    if (angle < smallest) smallest = angle, at = {t[k], t[(k + 1) % 3]};
+  }
+  return number("overlay_dihedral", smallest, at, "<=", "overlay_anglemin", params.overlay_anglemin, decides);
+}
+
+// Two decimals (three below 10°), more when a value beside its threshold
+// would print as the threshold; 0 for exactly 0.
 std::string degrees_text(double v, double threshold) {
+  if (v == 0) return "0";
   char buffer[40];
-  for (int digits = 4; digits <= 12; ++digits) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+  for (int decimals = std::fabs(v) < 10 ? 3 : 2; decimals <= 12; ++decimals) {
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
     char other[40];
-    std::snprintf(other, sizeof other, "%.*g", digits, threshold);
+    std::snprintf(other, sizeof other, "%.*f", decimals, threshold);
     if (v == threshold || std::string(buffer) != other) break;
   }
   return buffer;
@@ -122,6 +147,7 @@ std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::ve
     if (i >= points.size()) return std::nullopt;
   if (has_prefix(e.rule, "rule01")) return rule01(e, points, params);
   if (has_prefix(e.rule, "rule02")) return rule02(e, points, params);
+  if (has_prefix(e.rule, "rule11")) return rule11(e, points, params);
   return std::nullopt;
 }
 

@@ -9,6 +9,9 @@
 //           tetrahedron abcd's two faces at ab (or at cd), 180° minus the
 //           interior dihedral angle, < edge_overlay_anglemin
 //   Rule 2  thin_angle           the angle at a or b in the triangle abp, < thin_triangle_anglemin
+//   Rule 11 overlay_dihedral     the interior dihedral angle at an edge xy of the
+//           triangle between it and x y q (q the witness point over it; the
+//           smallest of the three), <= overlay_anglemin ("exceed" fails)
 // Thresholds are the parameters given to explain (--param/--params; the
 // defaults otherwise): a trace made with other parameters shows "not beyond".
 #pragma once
