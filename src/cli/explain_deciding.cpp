@@ -97,6 +97,25 @@ std::optional<nlohmann::json> rule11(const TraceEvent& e, const std::vector<Poin
   return number("overlay_dihedral", smallest, at, "<=", "overlay_anglemin", params.overlay_anglemin, decides);
 }
 
+// Rule 12: the candidate face and the witness face at their common edge xy;
+// the interior dihedral angle there (a fold-over: near 0°) decides.
+std::optional<nlohmann::json> rule12(const TraceEvent& e, const std::vector<Point3>& p, const Params& params) {
+  if (e.candidate.size() != 3 || e.witness_kind != "face" || e.witness.size() != 3) return std::nullopt;
+  std::vector<std::size_t> shared;
+  std::size_t z = 0, w = 0;
+  for (std::size_t i : e.candidate)
+    if (std::count(e.witness.begin(), e.witness.end(), i)) shared.push_back(i); else z = i;
+  for (std::size_t i : e.witness)
+    if (!std::count(e.candidate.begin(), e.candidate.end(), i)) w = i;
+  if (shared.size() != 2) return std::nullopt;
+  const Point3 &x = p[shared[0]], &y = p[shared[1]];
+  if (collinear(x, y, p[z]) || collinear(x, y, p[w])) return std::nullopt;
+  const bool decides =
+      compare_dihedral_angle(x, y, p[z], p[w], AngleThreshold(params.facepair_anglemin)) == CGAL::SMALLER;
+  return number("fold_dihedral", dihedral_degrees(x, y, p[z], p[w]), {std::min(shared[0], shared[1]),
+                std::max(shared[0], shared[1])}, "<", "facepair_anglemin", params.facepair_anglemin, decides);
+}
+
 // Two decimals (three below 10°), more when a value beside its threshold
 // would print as the threshold; 0 for exactly 0.
 std::string degrees_text(double v, double threshold) {
@@ -148,6 +167,7 @@ std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::ve
   if (has_prefix(e.rule, "rule01")) return rule01(e, points, params);
   if (has_prefix(e.rule, "rule02")) return rule02(e, points, params);
   if (has_prefix(e.rule, "rule11")) return rule11(e, points, params);
+  if (has_prefix(e.rule, "rule12")) return rule12(e, points, params);
   return std::nullopt;
 }
 

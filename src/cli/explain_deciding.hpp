@@ -12,6 +12,8 @@
 //   Rule 11 overlay_dihedral     the interior dihedral angle at an edge xy of the
 //           triangle between it and x y q (q the witness point over it; the
 //           smallest of the three), <= overlay_anglemin ("exceed" fails)
+//   Rule 12 fold_dihedral        the interior dihedral angle between the
+//           candidate and the witness face at their common edge, < facepair_anglemin
 // Thresholds are the parameters given to explain (--param/--params; the
 // defaults otherwise): a trace made with other parameters shows "not beyond".
 #pragma once
