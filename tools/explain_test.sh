@@ -145,6 +145,7 @@ deciding pd-plane-hole rule01 7
 deciding pd-cube rule02 7
 deciding even-cup rule11 7
 deciding pd-cup rule12 7
+deciding pd-cup rule13 7
 
 # --- render -------------------------------------------------------------------
 "$sample" even-two-spheres 600 -o "$work/two.xyz" >/dev/null

@@ -116,6 +116,16 @@ std::optional<nlohmann::json> rule12(const TraceEvent& e, const std::vector<Poin
                 std::max(shared[0], shared[1])}, "<", "facepair_anglemin", params.facepair_anglemin, decides);
 }
 
+// Rule 13: the edge pair pa, pb of a Step 7 candidate [p, a, b]; its angle at p decides.
+std::optional<nlohmann::json> rule13(const TraceEvent& e, const std::vector<Point3>& p, const Params& params) {
+  if (e.candidate.size() != 3) return std::nullopt;
+  const Point3 &q = p[e.candidate[0]], &a = p[e.candidate[1]], &b = p[e.candidate[2]];
+  if (a == q || b == q) return std::nullopt;
+  const bool decides = compare_angle_at(q, a, b, AngleThreshold(params.edgepair_anglemax)) == CGAL::LARGER;
+  return number("edge_pair_angle", degrees_between(a - q, b - q), {e.candidate[0]}, ">", "edgepair_anglemax",
+                params.edgepair_anglemax, decides);
+}
+
 // Two decimals (three below 10°), more when a value beside its threshold
 // would print as the threshold; 0 for exactly 0.
 std::string degrees_text(double v, double threshold) {
@@ -168,6 +178,7 @@ std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::ve
   if (has_prefix(e.rule, "rule02")) return rule02(e, points, params);
   if (has_prefix(e.rule, "rule11")) return rule11(e, points, params);
   if (has_prefix(e.rule, "rule12")) return rule12(e, points, params);
+  if (has_prefix(e.rule, "rule13")) return rule13(e, points, params);
   return std::nullopt;
 }
 

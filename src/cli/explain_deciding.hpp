@@ -14,6 +14,7 @@
 //           smallest of the three), <= overlay_anglemin ("exceed" fails)
 //   Rule 12 fold_dihedral        the interior dihedral angle between the
 //           candidate and the witness face at their common edge, < facepair_anglemin
+//   Rule 13 edge_pair_angle      the angle of the edge pair at p, > edgepair_anglemax
 // Thresholds are the parameters given to explain (--param/--params; the
 // defaults otherwise): a trace made with other parameters shows "not beyond".
 #pragma once
