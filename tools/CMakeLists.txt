@@ -134,6 +134,11 @@ add_test(NAME "docs: the gallery's captions match their examples"
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/examples/gallery_test.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties("docs: the gallery's captions match their examples" PROPERTIES LABELS docs TIMEOUT 300)
 
+# docs/course.md: every command of the worksheet run, its output as shown.
+add_test(NAME "docs: the course worksheet's commands give the observations shown"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/course/course_test.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties("docs: the course worksheet's commands give the observations shown" PROPERTIES LABELS docs TIMEOUT 300)
+
 # sdg view in headless Chromium: stages change what is drawn, no console errors.
 add_test(NAME "browser: sdg view" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.sh
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
