@@ -62,7 +62,7 @@ int run_explain(const ExplainOptions& o, const CLI::App& sub) {
     check(o.point);
     story = point_story(index, o.point, coordinates.empty() ? nullptr : &coordinates);
   }
-  if (!points.empty()) add_deciding_numbers(story, index.events(), points, o.algorithm.params.resolve());
+  if (!points.empty()) DecidingNumbers(index.events(), points, o.algorithm.params.resolve()).add_to(story);
   if (o.json)
     std::cout << story.dump(2) << '\n';
   else

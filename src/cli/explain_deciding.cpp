@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
+#include <utility>
 
 namespace sdg::cli {
 namespace {
@@ -196,11 +196,12 @@ std::string deciding_text(const nlohmann::json& d) {
   return s;
 }
 
-void add_deciding_numbers(nlohmann::json& story, const std::vector<TraceEvent>& events,
-                          const std::vector<Point3>& points, const Params& params) {
-  std::map<std::size_t, const TraceEvent*> by_line;
-  for (const TraceEvent& e : events) by_line[e.line] = &e;
-  add_to_events(story, by_line, points, params);
+DecidingNumbers::DecidingNumbers(const std::vector<TraceEvent>& events, const std::vector<Point3>& points,
+                                 Params params)
+    : points_(points), params_(std::move(params)) {
+  for (const TraceEvent& e : events) by_line_[e.line] = &e;
 }
+
+void DecidingNumbers::add_to(nlohmann::json& story) const { add_to_events(story, by_line_, points_, params_); }
 
 }  // namespace sdg::cli

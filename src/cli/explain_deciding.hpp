@@ -26,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,7 +45,16 @@ std::string deciding_text(const nlohmann::json& deciding);
 
 // Every event object of a story (an object with "line" and "sentence") whose
 // event has a deciding number gains "deciding" and the text after its sentence.
-void add_deciding_numbers(nlohmann::json& story, const std::vector<TraceEvent>& events,
-                          const std::vector<Point3>& points, const Params& params);
+// Prepared once for many stories (the events by trace line).
+class DecidingNumbers {
+ public:
+  DecidingNumbers(const std::vector<TraceEvent>& events, const std::vector<Point3>& points, Params params);
+  void add_to(nlohmann::json& story) const;
+
+ private:
+  std::map<std::size_t, const TraceEvent*> by_line_;
+  const std::vector<Point3>& points_;
+  Params params_;
+};
 
 }  // namespace sdg::cli

@@ -1,7 +1,8 @@
 // `sdg view IN_OR_STAGES -o viewer.html [--trace T] [--disable NAME]...`: one self-contained HTML
 // file (works from file://, no network) that steps through the point set,
 // SDG(1) .. SDG(6) and the triangle filling in insertion order, and explains
-// a clicked point, edge or face with the texts of `sdg explain` (picked with
+// a clicked point, edge or face with the texts of `sdg explain` (with the
+// deciding numbers of refusals when IN is a point file; picked with
 // depth among what is drawn), finds an index typed in and outlines Step 7's
 // refused edge pairs by the rule that refused them. The page is
 // tools/viewer/ assembled at build time with its pinned npm libraries
@@ -11,6 +12,7 @@
 // explanations). The page names the rule set (--disable/--enable, recorded in
 // the trace's first line; docs/spec/rules.md).
 #include "cli/commands.hpp"
+#include "cli/explain_deciding.hpp"
 #include "cli/explain_story.hpp"
 #include "cli/packed_text.hpp"
 #include "cli/pipeline_run.hpp"
@@ -113,20 +115,25 @@ std::string brief(std::string text) {
 }
 
 // The texts of `sdg explain` for every point, every edge of a stage and every face.
-nlohmann::json explanations(const StageScene& scene, const TraceIndex& index) {
+// deciding: the deciding numbers of refusals, when the exact points are known.
+nlohmann::json explanations(const StageScene& scene, const TraceIndex& index, const DecidingNumbers* deciding) {
   nlohmann::json out = {{"point", nlohmann::json::object()}, {"edge", nlohmann::json::object()},
                         {"face", nlohmann::json::object()}};
+  auto text = [&](nlohmann::json story) {
+    if (deciding) deciding->add_to(story);
+    return brief(story_text(story));
+  };
   for (std::size_t p = 0; p < scene.points.size(); ++p)
-    out["point"][std::to_string(p)] = brief(story_text(point_story(index, p, &scene.points)));
+    out["point"][std::to_string(p)] = text(point_story(index, p, &scene.points));
   std::set<Edge> edges;
   for (const auto& stage : scene.stages)
     for (const SceneEdge& e : stage) edges.insert({e.a, e.b});
   for (const Edge& e : edges)
-    out["edge"][std::to_string(e.first) + " " + std::to_string(e.second)] = brief(story_text(edge_story(index, e)));
+    out["edge"][std::to_string(e.first) + " " + std::to_string(e.second)] = text(edge_story(index, e));
   for (const auto& f : scene.faces) {
     const Triangle t = make_triangle(f[0], f[1], f[2]);
     out["face"][std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2])] =
-        brief(story_text(face_story(index, t)));
+        text(face_story(index, t));
   }
   return out;
 }
@@ -139,11 +146,13 @@ int run_view(const ViewOptions& o) {
   StageScene scene;
   std::unique_ptr<TraceIndex> index;
   std::vector<TraceEvent> events;
+  std::vector<Point3> exact;  // input order, from a point file (the deciding numbers of refusals)
   if (std::filesystem::is_directory(o.source)) {
     scene = scene_from_stages_dir(o.source);
     if (!o.trace.empty()) events = read_trace_file(o.trace);
   } else {
     const PipelineRun run = run_on_input(o.source, o.algorithm, true);
+    exact = read_mesh_file(o.source).vertices;
     scene = scene_from_pipeline(run.points, run.result);
     events = trace_events(run.trace, run.points);
   }
@@ -161,7 +170,10 @@ int run_view(const ViewOptions& o) {
   add_refusals(data, events);
   if (!std::filesystem::is_directory(o.source) || !o.trace.empty())
     index = std::make_unique<TraceIndex>(std::move(events));
-  if (index) data["explain_gz"] = gzip_base64(explanations(scene, *index).dump());  // unpacked by the page
+  std::unique_ptr<DecidingNumbers> deciding;
+  if (index && !exact.empty())
+    deciding = std::make_unique<DecidingNumbers>(index->events(), exact, o.algorithm.params.resolve());
+  if (index) data["explain_gz"] = gzip_base64(explanations(scene, *index, deciding.get()).dump());  // unpacked by the page
   std::string json = data.dump();
   for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3) json.replace(at, 2, "<\\/");
   std::string page = read_file_bytes(path);

@@ -13,7 +13,8 @@
 # selected and explained, an index out of range is refused); Step 7's
 # refusals by rule (the list names every rule that refused in the trace,
 # each rule draws and its legend counts exactly the trace's refused
-# triangles); no script error or console error. Skips (77) when chromium or
+# triangles); the explanations state refusals' deciding numbers; no script
+# error or console error. Skips (77) when chromium or
 # the viewer page (npm libraries at build time) is missing.
 set -u
 sdg=$1 sample=$2
@@ -143,6 +144,8 @@ if (two) {
 if (cube) {
   checkPicking('cube', cube); checkFind('cube', cube);
   const rules = checkRefusals('cube', cube);
+  if (!(cube.deciding > 0)) fail('cube: no explanation states a deciding number (e.g. fold_dihedral = X° at I–J < 60° (facepair_anglemin))');
+  else console.log(`cube: ${cube.deciding} explanations state a deciding number against its threshold`);
   if (rules.length < 3) fail(`cube: the trace refuses by ${rules.length} rules only (the test wants several): ${rules}`);
 }
 process.exit(failures ? 1 : 0);

@@ -470,6 +470,9 @@
       result.find.push(typed(`${F[0]} ${F[1]}`), typed(`${F[0]} ${F[1]} ${F[2]}`));
     }
     result.find.push(typed(String(n + 5)));
+    // The explanations state refusals' deciding numbers against their thresholds (sdg explain's texts).
+    const texts = data.explain ? [...Object.values(data.explain.edge), ...Object.values(data.explain.face)] : [];
+    result.deciding = texts.filter((t) => /_angle = [0-9.]+° at [0-9–]+ (<|<=|>) [0-9.]+° \(\w+\)/.test(t)).length;
     const pre = document.createElement('pre');
     pre.id = 'selftest-result';
     pre.textContent = JSON.stringify(result);
