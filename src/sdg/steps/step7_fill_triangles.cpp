@@ -6,6 +6,7 @@
 #include "sdg/graph/trace_numbers.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/rule02_thin_triangle.hpp"
+#include "sdg/rules/rule03_graph_clustering.hpp"
 #include "sdg/rules/rule09_triangle_incidence.hpp"
 #include "sdg/rules/rule10_triangle_intersection.hpp"
 #include "sdg/rules/rule11_overlaying_faces.hpp"
@@ -124,6 +125,7 @@ class Filler {
         faces_(points_.size()),
         rule01_(context.params),
         rule02_(context.params, context.readings),
+        rule03_(context.params),
         rule11_(context.params),
         rule02_induced_(context.readings.is("rule02_in_step7", "induced_triangle")),
         rule13_border_pairs_(context.readings.is("rule13_scope", "border_pairs")),
@@ -286,6 +288,7 @@ class Filler {
     refusals_.assign(rules_.size(), 0);
     // The closing pass's attempts: Rule 13 lifted; then Rule 2 as well; then Rule 12 as well.
     const std::vector<std::set<std::string>> lifted = {{"rule13"}, {"rule13", "rule02"}, {"rule13", "rule02", "rule12"}};
+    closing_lifted_ = {"Rule 13", "Rules 13 and 2", "Rules 13, 2 and 12"};
     for (const auto& names : lifted) {
       closing_attempts_.emplace_back();
       for (const auto& r : rules_)
@@ -623,8 +626,9 @@ class Filler {
   bool close_loop(const BoundaryLoop& loop) {
     std::map<std::size_t, std::size_t> fans_before;
     for (std::size_t x : loop.points) fans_before[x] = fan_count(x);
-    for (const auto& attempt : closing_attempts_) {
-      closing_rules_ = &attempt;
+    for (std::size_t k = 0; k < closing_attempts_.size(); ++k) {
+      closing_rules_ = &closing_attempts_[k];
+      lifted_text_ = closing_lifted_[k];
       if (close_component(loop.points, [&](const std::vector<EdgeKey>& new_edges) {
       for (const auto& list : {loop.edges, new_edges})
         for (const EdgeKey& e : list)
@@ -639,6 +643,25 @@ class Filler {
         return true;
     }
     return false;
+  }
+
+  // Rule 3's condition 1 on a new edge ab of the closing pass, in the graph
+  // with ab: |ab| at most clustering_factormax times the average length of the
+  // edges near each end. The pass adds only edges that Step 4 would keep: a
+  // chord across a real hole is long against the edges around its ends, the
+  // closing edge of a void of a random sample is not (docs/spec/readings.md).
+  Verdict closing_edge_rule03(std::size_t a, std::size_t b) {
+    const EdgeKey ab = edge_key(a, b);
+    graph_.add_edge(a, b, 7);
+    Verdict v = Verdict::accept();
+    const PointKdTree* index = context_.brute || !kd_ ? nullptr : &*kd_;
+    for (std::size_t p : {ab.first, ab.second})
+      if (!rule03_length_holds_at(points_, graph_, p, ab, rule03_, index)) {
+        v = Verdict::rejected_by_point(p);
+        break;
+      }
+    graph_.remove_edge(a, b);
+    return v;
   }
 
   bool close_component(std::vector<std::size_t> points,
@@ -662,12 +685,17 @@ class Filler {
       queue.pop();
       const Face t = canonical_face(e.p, e.a, e.b);
       if (faces_.contains(t)) continue;
-      if (const auto [failed, verdict] = first_failure(*closing_rules_, TriangleCandidate{graph_, faces_, e.p, e.a, e.b, t});
-          failed) {
+      auto [failed, verdict] = first_failure(*closing_rules_, TriangleCandidate{graph_, faces_, e.p, e.a, e.b, t});
+      std::string refusing = failed ? failed->name : "";
+      if (!failed && !graph_.has_edge(e.a, e.b)) {
+        verdict = closing_edge_rule03(e.a, e.b);
+        if (!verdict.accepted) refusing = "rule03";
+      }
+      if (!refusing.empty()) {
         if (trace_.enabled()) {
           Decision d;
           d.step = 7;
-          d.rule = failed->name;
+          d.rule = refusing;
           d.candidate = {e.p, e.a, e.b};
           d.witness_kind = verdict.witness_kind;
           d.witness = verdict.witness;
@@ -691,7 +719,7 @@ class Filler {
         d.rule = "close_holes";
         d.candidate = {e.p, e.a, e.b};
         d.accepted = true;
-        d.note = "closing pass (beyond the paper): Rule 13 lifted, every other rule holds";
+        d.note = "closing pass (beyond the paper): " + lifted_text_ + " lifted, Rule 3 on its new edges, every other rule holds";
         decisions.push_back(std::move(d));
       }
     }
@@ -740,6 +768,7 @@ class Filler {
   FaceSet faces_;
   Rule01 rule01_;
   Rule02 rule02_;
+  Rule03 rule03_;  // the closing pass's new edges (close_holes)
   Rule11 rule11_;
   bool rule02_induced_, rule13_border_pairs_, rule14_all_corners_;  // readings (docs/spec/readings.md)
   AngleThreshold facepair_, edgepair_;
@@ -756,6 +785,8 @@ class Filler {
   StepRules<TriangleCandidate> rules_;
   std::vector<StepRules<TriangleCandidate>> closing_attempts_;  // rules_ with bounds lifted (close_holes)
   const StepRules<TriangleCandidate>* closing_rules_ = nullptr;  // the current attempt's
+  std::vector<std::string> closing_lifted_;  // per attempt: the rules it lifts, in words
+  std::string lifted_text_;                  // the current attempt's
   std::size_t closed_components_ = 0;
   std::vector<std::size_t> refusals_;  // per position in rules_
   std::size_t accepted_ = 0, face_exists_ = 0;
