@@ -57,6 +57,31 @@ void merge(std::vector<SceneEdge>& edges, const std::vector<SceneEdge>& more) {
   });
 }
 
+// A witness as written: a bare index list or {"kind": K, "indices": [...]}.
+std::vector<std::size_t> witness_ids(const Json& w) {
+  return (w.is_object() ? w.at("indices") : w).get<std::vector<std::size_t>>();
+}
+
+std::vector<std::array<std::size_t, 3>> faces_of(const Json& list, std::size_t n, const std::string& path) {
+  std::vector<std::array<std::size_t, 3>> out;
+  for (const Json& f : list) {
+    const std::array<std::size_t, 3> t{f.at(0).get<std::size_t>(), f.at(1).get<std::size_t>(), f.at(2).get<std::size_t>()};
+    if (t[0] >= n || t[1] >= n || t[2] >= n) throw InputError(path + ": bad face");
+    out.push_back(t);
+  }
+  return out;
+}
+
+// The rule or definition a kind names, for captions: "Rule 9", "Definition 4".
+std::string kind_name(const std::string& kind) {
+  const std::string number = std::to_string(std::stoi(kind.substr(kind.find_first_of("0123456789"))));
+  return (kind.compare(0, 3, "def") == 0 ? "Definition " : kind.compare(0, 4, "rule") == 0 ? "Rule " : "Step ") + number;
+}
+
+bool is_one_of(const std::string& kind, std::initializer_list<const char*> kinds) {
+  return std::any_of(kinds.begin(), kinds.end(), [&](const char* k) { return kind == k; });
+}
+
 }  // namespace
 
 bool is_scenario_file(const std::string& path) {
@@ -78,9 +103,13 @@ ScenarioPicture scenario_picture(const std::string& path) {
     for (const Point3& p : exact) out.scene.points.push_back({p.x.get_d(), p.y.get_d(), p.z.get_d()});
     const std::size_t n = exact.size();
     std::vector<SceneEdge> graph;
+    const bool edge_pair = is_one_of(kind, {"rule07", "def4"});
     if (j.contains("graph")) {
       graph = edges_of(j["graph"], 1, 0, n, path);
-    } else {  // Step 2 scenarios without a graph start from SDG(1), computed here
+    } else if (edge_pair) {  // the two edges of the candidate [a, b, c, d]
+      const Json c = j.at("candidate");
+      graph = edges_of(Json::array({{c.at(0), c.at(1)}, {c.at(2), c.at(3)}}), 1, 0, n, path);
+    } else if (kind == "step2" || kind == "pipeline") {  // start from SDG(1), computed here
       const PointSet points = make_point_set(exact, path);
       Trace trace(false);
       const Params params;
@@ -96,29 +125,70 @@ ScenarioPicture scenario_picture(const std::string& path) {
     r.story.push_back(j.value("description", ""));
     r.occlude = false;
     r.labels = true;
-    if (kind == "rule01" || kind == "rule02") {
-      r.stage = 1;
+    const std::vector<SceneEdge> given = graph;  // the earlier stages show only the given graph
+    const std::string verdict = expect.value("verdict", "");
+    if (expect.contains("witness")) {
+      const Json& w = expect["witness"];
+      const std::vector<std::size_t> ids = witness_ids(w);
+      if (w.is_object() && w.value("kind", "") == "objects")  // a point of each object, not an edge
+        for (std::size_t id : ids) r.highlights.push_back({{id}, Highlight::Role::kWitness});
+      else
+        r.highlights.push_back({ids, Highlight::Role::kWitness});
+      r.witness_label = "expected witness";
+    }
+    if (is_one_of(kind, {"rule01", "rule02", "rule03", "rule06", "rule08"})) {
+      r.stage = kind == "rule03" ? 3 : kind == "rule06" || kind == "rule08" ? 5 : 1;
       const Json c = j.at("candidate");
       r.highlights.push_back({{c.at(0).get<std::size_t>(), c.at(1).get<std::size_t>()}, Highlight::Role::kCandidate});
-      const std::string verdict = expect.value("verdict", "");
       r.highlight_label = "candidate edge (expected " + verdict + ")";
-      if (expect.contains("witness")) {
-        r.highlights.push_back({expect["witness"].get<std::vector<std::size_t>>(), Highlight::Role::kWitness});
-        r.witness_label = "expected witness";
-      }
-      r.caption = (kind == "rule01" ? "Rule 1 on the candidate edge: " : "Rule 2 on the candidate edge: ") + verdict;
+      r.caption = kind_name(kind) + " on the candidate edge: " + verdict;
+    } else if (edge_pair) {
+      r.stage = 1;
+      for (const SceneEdge& e : graph) r.highlights.push_back({{e.a, e.b}, Highlight::Role::kCandidate});
+      r.highlight_label = "the edges ab, cd";
+      r.caption = kind_name(kind) + (kind == "def4" ? ", ab and cd almost parallel: " : ", cd in the search space of ab: ") + verdict;
+    } else if (is_one_of(kind, {"rule09", "rule10", "rule11", "rule12", "rule13", "rule14", "def5"})) {
+      r.stage = 7;  // the given faces, SDG(6) = the given graph, the candidate triangle p a b
+      out.scene.faces = faces_of(j.value("faces", Json::array()), n, path);
+      out.scene.has_mesh = !out.scene.faces.empty();
+      r.highlights.push_back({j.at("candidate").get<std::vector<std::size_t>>(), Highlight::Role::kCandidate});
+      r.highlight_label = "candidate triangle (expected " + verdict + ")";
+      r.caption = kind_name(kind) + " on the candidate triangle: " + verdict;
+    } else if (kind == "def1" || kind == "def2") {
+      r.stage = 3;
+      const Json c = j.at("candidate");
+      const Json walk = chain_edges(c, kind == "def1");
+      for (const Json& e : walk)
+        r.highlights.push_back({{e.at(0).get<std::size_t>(), e.at(1).get<std::size_t>()}, Highlight::Role::kCandidate});
+      r.highlight_label = kind == "def1" ? "the cycle" : "the path";
+      r.caption = kind_name(kind) + (kind == "def1" ? ", a ring: " : ", a path: ") + verdict;
+    } else if (kind == "step1") {
+      r.stage = 1;
+      graph = edges_of(expect.value("edges", Json::array()), 1, 0, n, path);
+      r.caption = "Step 1: the expected EMST";
+    } else if (kind == "step4") {
+      r.stage = 4;
+      const std::vector<SceneEdge> deleted = edges_of(expect.value("deleted", Json::array()), 1, 0, n, path);
+      graph.erase(std::remove_if(graph.begin(), graph.end(),
+                                 [&](const SceneEdge& e) {
+                                   return std::any_of(deleted.begin(), deleted.end(),
+                                                      [&](const SceneEdge& d) { return d.a == e.a && d.b == e.b; });
+                                 }),
+                  graph.end());
+      r.caption = deleted.empty() ? "Step 4: no edge expected to be deleted" : "Step 4: the expected deletions";
+    } else if (kind == "step5") {
+      r.stage = 5;
+      merge(graph, edges_of(expect.value("added", Json::array()), 5, 0, n, path));
+      r.caption = expect.value("added", Json::array()).empty() ? "Step 5: no edge expected"
+                                                               : "Step 5: the expected path connections";
+    } else if (kind == "step7") {
+      r.stage = 7;
+      out.scene.faces = faces_of(expect.value("faces", Json::array()), n, path);
+      out.scene.has_mesh = !out.scene.faces.empty();
+      r.caption = "Step 7: the expected triangles";
     } else if (kind == "step2") {
       r.stage = 2;
       merge(graph, edges_of(expect.value("added", Json::array()), 2, 0, n, path));
-      for (const Json& d : expect.value("decisions", Json::array()))
-        if (d.value("verdict", "") == "rejected") {
-          r.highlights.push_back({d.at("candidate").get<std::vector<std::size_t>>(), Highlight::Role::kCandidate});
-          if (d.contains("witness"))
-            r.highlights.push_back({d["witness"].get<std::vector<std::size_t>>(), Highlight::Role::kWitness});
-          r.story.push_back("expected: " + d.at("candidate").dump() + " refused by " + d.value("rule", "?"));
-        }
-      r.highlight_label = "refused candidate";
-      r.witness_label = "expected witness";
       r.caption = "Step 2: the expected new edges in blue";
     } else if (kind == "step3") {
       r.stage = 3;
@@ -141,17 +211,22 @@ ScenarioPicture scenario_picture(const std::string& path) {
     } else {
       throw InputError(path + ": unknown scenario kind '" + kind + "'");
     }
+    for (const Json& d : expect.value("decisions", Json::array()))  // a step's expected refusals
+      if (d.value("verdict", "") == "rejected") {
+        r.highlights.push_back({d.at("candidate").get<std::vector<std::size_t>>(), Highlight::Role::kCandidate});
+        if (d.contains("witness")) r.highlights.push_back({witness_ids(d["witness"]), Highlight::Role::kWitness});
+        r.story.push_back("expected: " + d.at("candidate").dump() + " refused by " + d.value("rule", "?"));
+        r.highlight_label = "refused candidate";
+        r.witness_label = "expected witness";
+      }
     std::sort(graph.begin(), graph.end(), [](const SceneEdge& x, const SceneEdge& y) {
       return std::tie(x.a, x.b) < std::tie(y.a, y.b);
     });
-    out.scene.stages.assign(std::size_t(r.stage), graph);
-    // Earlier stages: only the given graph (so that nothing shows as deleted).
-    for (int k = 0; k + 1 < r.stage; ++k) {
-      std::vector<SceneEdge> given;
-      for (const SceneEdge& e : graph)
-        if (e.step == 1) given.push_back(e);
-      out.scene.stages[std::size_t(k)] = given;
-    }
+    // The last stage drawn before the mesh holds the graph; the earlier ones
+    // only the given graph (so that nothing shows as deleted but Step 4's deletions).
+    const int last = std::min(r.stage, 6);
+    out.scene.stages.assign(std::size_t(last), given);
+    out.scene.stages[std::size_t(last - 1)] = graph;
   } catch (const nlohmann::json::exception& x) {
     throw InputError(path + ": not a scenario fixture (" + x.what() + ")");
   }

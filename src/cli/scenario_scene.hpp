@@ -1,9 +1,12 @@
-// A scenario fixture (fixtures/README.md: points, the current graph, a
-// candidate and the expected verdict) as a picture: the graph as drawn by
-// `sdg render`, the candidate highlighted (dashed when it is expected to be
-// rejected), the expected witness in the witness colour, the expected Step 2
-// edges in Step 2's colour and the expected rings and paths in theirs. The
-// fixture is drawn as written; nothing is evaluated here.
+// A scenario fixture (docs/spec/scenarios.md: points, the current graph and
+// faces, a candidate and the expected verdict) as a picture: the given graph
+// (and faces) as drawn by `sdg render`, the candidate highlighted (an edge,
+// the two edges of Rule 7 and Definition 4, a triangle p a b, a cycle or a
+// path), the expected witness in the witness colour, and a step's expected
+// result in that step's colours (new edges, Step 4's deletions, rings and
+// paths, Step 7's triangles) with its expected refusals. The fixture is drawn
+// as written; only a Step 2 or pipeline fixture without a graph gets SDG(1)
+// computed.
 #pragma once
 
 #include "cli/stage_scene.hpp"
@@ -14,7 +17,7 @@
 namespace sdg::cli {
 
 struct ScenarioPicture {
-  StageScene scene;          // one stage (SDG(1), SDG(2) or SDG(3) by kind)
+  StageScene scene;          // SDG(1) .. SDG(k) by kind (the given graph before the last), faces for Step 7 kinds
   PictureRequest request;    // stage, highlights, title, caption, story
 };
 
