@@ -472,7 +472,7 @@
     result.find.push(typed(String(n + 5)));
     // The explanations state refusals' deciding numbers against their thresholds (sdg explain's texts).
     const texts = data.explain ? [...Object.values(data.explain.edge), ...Object.values(data.explain.face)] : [];
-    result.deciding = texts.filter((t) => /_angle = [0-9.]+° at [0-9–]+ (<|<=|>) [0-9.]+° \(\w+\)/.test(t)).length;
+    result.deciding = texts.filter((t) => /_(angle|dihedral) = [0-9.]+° at [0-9–]+ (<|<=|>) [0-9.]+° \((\w+_angle(min|max))\)/.test(t)).length;
     const pre = document.createElement('pre');
     pre.id = 'selftest-result';
     pre.textContent = JSON.stringify(result);
