@@ -70,13 +70,23 @@ const std::vector<ReadingInfo>& reading_registry() {
        {{"pair_point", "the triangulation around the edge pair's point p stays optimal"},
         {"all_corners", "the triangulations around all three corners of the triangle stay optimal"}},
        in_profiles("pair_point", "pair_point", "pair_point"), false, "docs/spec/readings.md#rule14_scope"},
+      {"step7_pair_revisit", "Step 7",
+       "Among all pairs of incident edges not yet inducing a triangle, one with the smallest enclosing angle is "
+       "chosen ... This process is continued as long as suitable pairs of edges exist (Section 3); WHILE there is an "
+       "edge pair of the Graph G which was not yet considered (Operation 4)",
+       {{"once", "every edge pair is considered once (Operation 4), a Rule 14 refusal again when its point gets a face"},
+        {"until_no_insertion",
+         "after the queue, every refused pair whose triangle is still missing is considered again, in angle order, "
+         "as long as a round inserts a face"}},
+       in_profiles("once", "once", "once"), false, "docs/spec/readings.md#step7_pair_revisit"},
       {"close_holes", "after Step 7 (extension)",
        "the user should be able to apply some kind of re-engineering of the reconstructed object(s) ... The types of "
        "interaction can be generating new rules (and parameters)",
        {{"off", "the mesh is Step 7's"},
         {"on",
-         "every boundary component is filled again by Step 7's edge-pair procedure on its points with Rule 13 lifted "
-         "and every other rule applying; the fill is kept only when it closes the component"}},
+         "every boundary loop is filled again by Step 7's edge-pair procedure on its points with Rule 13 lifted (then "
+         "Rules 13 and 2, then 13, 2 and 12) and Rule 3 on the new edges; the fill is kept only when it closes the "
+         "loop"}},
        in_profiles("off", "off", "on"), true, "docs/spec/readings.md#close_holes"},
   };
   return table;

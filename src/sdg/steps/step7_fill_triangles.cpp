@@ -155,12 +155,28 @@ class Filler {
         for (std::size_t j = i + 1; j < n.size(); ++j) push(p, n[i], n[j]);
     }
     Step7Result result{Sdg{}, {}, 0, {}};
-    while (!queue_.empty()) {
-      const EdgePair pair = queue_.top();
-      queue_.pop();
-      ++result.pairs_considered;
-      consider(pair, result.pairs_considered);
-      if (progress && result.pairs_considered % 1000 == 0) progress(double(result.pairs_considered) / double(pushed_.size()));
+    auto drain = [&] {
+      while (!queue_.empty()) {
+        const EdgePair pair = queue_.top();
+        queue_.pop();
+        ++result.pairs_considered;
+        consider(pair, result.pairs_considered);
+        if (progress && result.pairs_considered % 1000 == 0)
+          progress(double(result.pairs_considered) / double(pushed_.size()));
+      }
+    };
+    drain();
+    while (revisit_ && !refused_.empty()) {  // reading step7_pair_revisit = until_no_insertion
+      const std::size_t faces_before = faces_.size();
+      std::vector<EdgePair> again;
+      again.swap(refused_);
+      for (const EdgePair& e : again)
+        if (!faces_.contains(canonical_face(e.p, e.a, e.b))) {
+          pushed_.erase(e.p, std::min(e.a, e.b), std::max(e.a, e.b));
+          push(e.p, e.a, e.b);
+        }
+      drain();
+      if (faces_.size() == faces_before) break;
     }
     if (context_.readings.is("close_holes", "on")) close_holes();
     result.graph = std::move(graph_);
@@ -308,6 +324,7 @@ class Filler {
     if (failed) {
       ++refusals_[std::size_t(failed - rules_.data())];
       if (failed->name == "rule14") refused14_[e.p].push_back({e.a, e.b});
+      if (revisit_) refused_.push_back(e);
       record(e, rank, failed->name, &verdict, "");
       return;
     }
@@ -788,6 +805,8 @@ class Filler {
   std::vector<std::string> closing_lifted_;  // per attempt: the rules it lifts, in words
   std::string lifted_text_;                  // the current attempt's
   std::size_t closed_components_ = 0;
+  const bool revisit_ = context_.readings.is("step7_pair_revisit", "until_no_insertion");
+  std::vector<EdgePair> refused_;  // the pairs refused since the last round (revisit_)
   std::vector<std::size_t> refusals_;  // per position in rules_
   std::size_t accepted_ = 0, face_exists_ = 0;
 };

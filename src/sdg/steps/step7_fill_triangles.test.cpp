@@ -2,6 +2,7 @@
 
 #include "sdg/core/face_set.hpp"
 #include "sdg/io/point_set.hpp"
+#include "sdg/pipeline.hpp"
 #include "sdg/steps/step1_emst.hpp"
 #include "sdg/steps/step2_leaf_extension.hpp"
 #include "sdg/steps/step7_mesh_topology.hpp"
@@ -235,4 +236,25 @@ TEST_CASE("Step 7: a pair refused by Rule 14 is considered again when a face is 
   for (const Decision& d : run.trace.decisions())
     if (d.candidate == pair) verdicts.push_back(d.accepted ? "accepted" : d.rule);
   CHECK(verdicts == std::vector<std::string>{"rule14", "accepted"});
+}
+
+TEST_CASE("Step 7 under step7_pair_revisit = until_no_insertion: revisiting refused pairs inserts no further face on uniform samples",
+          "[step7][readings]") {
+  // Measured (docs/spec/readings.md#step7_pair_revisit): the refusals that a
+  // later face could lift are Rule 14's, and `once` already reconsiders those;
+  // every other refusal stands once made. Pin that the two readings give the
+  // same faces, in the same order, on uniform random samples with holes.
+  for (const std::uint64_t seed : {1u, 6u}) {
+    testing::RandomPoints random(seed);
+    const PointSet set = make_point_set(random.sphere(300), "sphere");
+    const Params params;
+    ReadingSet once = ReadingSet::profile("paper"), revisit = once;
+    revisit.set("step7_pair_revisit", "until_no_insertion");
+    Trace trace_once(false), trace_revisit(false);
+    const PipelineResult a = run_pipeline({set, params, false, {}, 1, once}, kFinalStage, trace_once);
+    const PipelineResult b = run_pipeline({set, params, false, {}, 1, revisit}, kFinalStage, trace_revisit);
+    CAPTURE(seed);
+    REQUIRE(!a.faces.empty());
+    CHECK(a.faces == b.faces);
+  }
 }
