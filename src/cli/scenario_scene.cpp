@@ -103,7 +103,7 @@ ScenarioPicture scenario_picture(const std::string& path) {
     for (const Point3& p : exact) out.scene.points.push_back({p.x.get_d(), p.y.get_d(), p.z.get_d()});
     const std::size_t n = exact.size();
     std::vector<SceneEdge> graph;
-    const bool edge_pair = is_one_of(kind, {"rule07", "def4"});
+    const bool edge_pair = is_one_of(kind, {"rule07", "def3", "def4"});
     if (j.contains("graph")) {
       graph = edges_of(j["graph"], 1, 0, n, path);
     } else if (edge_pair) {  // the two edges of the candidate [a, b, c, d]
@@ -130,14 +130,16 @@ ScenarioPicture scenario_picture(const std::string& path) {
     if (expect.contains("witness")) {
       const Json& w = expect["witness"];
       const std::vector<std::size_t> ids = witness_ids(w);
-      if (w.is_object() && w.value("kind", "") == "objects")  // a point of each object, not an edge
+      if (w.is_object() && is_one_of(w.value("kind", ""), {"objects", "rings"}))  // points, not one polygon
         for (std::size_t id : ids) r.highlights.push_back({{id}, Highlight::Role::kWitness});
       else
         r.highlights.push_back({ids, Highlight::Role::kWitness});
       r.witness_label = "expected witness";
     }
-    if (is_one_of(kind, {"rule01", "rule02", "rule03", "rule06", "rule08"})) {
-      r.stage = kind == "rule03" ? 3 : kind == "rule06" || kind == "rule08" ? 5 : 1;
+    if (is_one_of(kind, {"rule01", "rule02", "rule03", "rule04", "rule05", "rule06", "rule08"})) {
+      r.stage = is_one_of(kind, {"rule03", "rule04", "rule05"}) ? 3 : kind == "rule06" || kind == "rule08" ? 5 : 1;
+      for (const Json& ring : j.value("rings", Json::array())) merge(graph, edges_of(chain_edges(ring, true), 1, kRing, n, path));
+      for (const Json& p : j.value("paths", Json::array())) merge(graph, edges_of(chain_edges(p, false), 1, kPath, n, path));
       const Json c = j.at("candidate");
       r.highlights.push_back({{c.at(0).get<std::size_t>(), c.at(1).get<std::size_t>()}, Highlight::Role::kCandidate});
       r.highlight_label = "candidate edge (expected " + verdict + ")";
@@ -146,7 +148,10 @@ ScenarioPicture scenario_picture(const std::string& path) {
       r.stage = 1;
       for (const SceneEdge& e : graph) r.highlights.push_back({{e.a, e.b}, Highlight::Role::kCandidate});
       r.highlight_label = "the edges ab, cd";
-      r.caption = kind_name(kind) + (kind == "def4" ? ", ab and cd almost parallel: " : ", cd in the search space of ab: ") + verdict;
+      r.caption = kind_name(kind) + (kind == "def4"   ? ", ab and cd almost parallel: "
+                                     : kind == "def3" ? ", ab and cd almost perpendicular: "
+                                                      : ", cd in the search space of ab: ") +
+                  verdict;
     } else if (is_one_of(kind, {"rule09", "rule10", "rule11", "rule12", "rule13", "rule14", "def5"})) {
       r.stage = 7;  // the given faces, SDG(6) = the given graph, the candidate triangle p a b
       out.scene.faces = faces_of(j.value("faces", Json::array()), n, path);
@@ -225,7 +230,11 @@ ScenarioPicture scenario_picture(const std::string& path) {
     // The last stage drawn before the mesh holds the graph; the earlier ones
     // only the given graph (so that nothing shows as deleted but Step 4's deletions).
     const int last = std::min(r.stage, 6);
-    out.scene.stages.assign(std::size_t(last), given);
+    std::vector<SceneEdge> earlier = given;
+    std::sort(earlier.begin(), earlier.end(), [](const SceneEdge& x, const SceneEdge& y) {
+      return std::tie(x.a, x.b) < std::tie(y.a, y.b);
+    });
+    out.scene.stages.assign(std::size_t(last), earlier);
     out.scene.stages[std::size_t(last - 1)] = graph;
   } catch (const nlohmann::json::exception& x) {
     throw InputError(path + ": not a scenario fixture (" + x.what() + ")");

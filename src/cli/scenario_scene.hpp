@@ -1,7 +1,7 @@
 // A scenario fixture (docs/spec/scenarios.md: points, the current graph and
 // faces, a candidate and the expected verdict) as a picture: the given graph
 // (and faces) as drawn by `sdg render`, the candidate highlighted (an edge,
-// the two edges of Rule 7 and Definition 4, a triangle p a b, a cycle or a
+// the two edges of Rule 7 and Definitions 3 and 4, a triangle p a b, a cycle or a
 // path), the expected witness in the witness colour, and a step's expected
 // result in that step's colours (new edges, Step 4's deletions, rings and
 // paths, Step 7's triangles) with its expected refusals. The fixture is drawn
