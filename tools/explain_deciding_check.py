@@ -20,6 +20,7 @@ sdg, trace, xyz, rule, step = sys.argv[1:6]
 step = int(step)
 P = [list(map(float, l.split()[:3])) for l in open(xyz) if l.strip()]
 DEFAULTS = {"edge_overlay_anglemin": 25, "thin_triangle_anglemin": 10, "overlay_anglemin": 45,
+            "quadri_edge_anglemin": 20,
             "facepair_anglemin": 60, "edgepair_anglemax": 120}
 
 
@@ -46,6 +47,11 @@ def expected(e):
         q = w[0]
         return "thin_angle", min(angle(sub(P[b], P[a]), sub(P[q], P[a])), angle(sub(P[a], P[b]), sub(P[q], P[b]))), \
             "<", "thin_triangle_anglemin"
+    if e["rule"].startswith("rule06"):
+        x = (set(c) & set(w)).pop()
+        y = (set(c) - {x}).pop()
+        z = (set(w) - {x}).pop()
+        return "quadri_edge_angle", angle(sub(P[y], P[x]), sub(P[z], P[x])), "<", "quadri_edge_anglemin"
     if e["rule"].startswith("rule11"):
         t, q = c, w[0]
         values = [dihedral(t[k], t[(k + 1) % 3], t[(k + 2) % 3], q) for k in range(3)]

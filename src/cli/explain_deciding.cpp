@@ -75,6 +75,23 @@ std::optional<nlohmann::json> rule02(const TraceEvent& e, const std::vector<Poin
                 params.thin_triangle_anglemin, decides);
 }
 
+// Rule 6: the new edge xy and the witness edge xw at its end point x; their
+// angle at x decides.
+std::optional<nlohmann::json> rule06(const TraceEvent& e, const std::vector<Point3>& p, const Params& params) {
+  if (e.candidate.size() != 2 || e.witness_kind != "edge" || e.witness.size() != 2) return std::nullopt;
+  const auto& c = e.candidate;
+  const auto& w = e.witness;
+  std::size_t x, y, z;
+  if (w[0] == c[0] || w[0] == c[1]) x = w[0], z = w[1];
+  else if (w[1] == c[0] || w[1] == c[1]) x = w[1], z = w[0];
+  else return std::nullopt;
+  y = x == c[0] ? c[1] : c[0];
+  if (p[y] == p[x] || p[z] == p[x]) return std::nullopt;
+  const bool decides = compare_angle_at(p[x], p[y], p[z], AngleThreshold(params.quadri_edge_anglemin)) == CGAL::SMALLER;
+  return number("quadri_edge_angle", degrees_between(p[y] - p[x], p[z] - p[x]), {x}, "<", "quadri_edge_anglemin",
+                params.quadri_edge_anglemin, decides);
+}
+
 // Rule 11: the triangle abc and the witness point q over it; the smallest
 // interior dihedral angle at an edge xy between xyz and xyq decides (q on an
 // edge: 0°).
@@ -176,6 +193,7 @@ std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::ve
     if (i >= points.size()) return std::nullopt;
   if (has_prefix(e.rule, "rule01")) return rule01(e, points, params);
   if (has_prefix(e.rule, "rule02")) return rule02(e, points, params);
+  if (has_prefix(e.rule, "rule06")) return rule06(e, points, params);
   if (has_prefix(e.rule, "rule11")) return rule11(e, points, params);
   if (has_prefix(e.rule, "rule12")) return rule12(e, points, params);
   if (has_prefix(e.rule, "rule13")) return rule13(e, points, params);

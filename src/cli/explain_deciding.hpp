@@ -9,6 +9,8 @@
 //           tetrahedron abcd's two faces at ab (or at cd), 180° minus the
 //           interior dihedral angle, < edge_overlay_anglemin
 //   Rule 2  thin_angle           the angle at a or b in the triangle abp, < thin_triangle_anglemin
+//   Rule 6  quadri_edge_angle    the angle at x between the new edge xy and the
+//           witness edge xw, < quadri_edge_anglemin
 //   Rule 11 overlay_dihedral     the interior dihedral angle at an edge xy of the
 //           triangle between it and x y q (q the witness point over it; the
 //           smallest of the three), <= overlay_anglemin ("exceed" fails)
