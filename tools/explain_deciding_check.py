@@ -20,7 +20,7 @@ sdg, trace, xyz, rule, step = sys.argv[1:6]
 step = int(step)
 P = [list(map(float, l.split()[:3])) for l in open(xyz) if l.strip()]
 DEFAULTS = {"edge_overlay_anglemin": 25, "thin_triangle_anglemin": 10, "overlay_anglemin": 45,
-            "quadri_edge_anglemin": 20,
+            "quadri_edge_anglemin": 20, "almost_parallel_classifier_anglemax": 30,
             "facepair_anglemin": 60, "edgepair_anglemax": 120}
 
 
@@ -52,6 +52,9 @@ def expected(e):
         y = (set(c) - {x}).pop()
         z = (set(w) - {x}).pop()
         return "quadri_edge_angle", angle(sub(P[y], P[x]), sub(P[z], P[x])), "<", "quadri_edge_anglemin"
+    if e["rule"] == "def4":
+        alpha = angle(sub(P[c[1]], P[c[0]]), sub(P[w[1]], P[w[0]]))
+        return "line_angle", min(alpha, 180 - alpha), ">=", "almost_parallel_classifier_anglemax"
     if e["rule"].startswith("rule11"):
         t, q = c, w[0]
         values = [dihedral(t[k], t[(k + 1) % 3], t[(k + 2) % 3], q) for k in range(3)]
@@ -83,7 +86,7 @@ if sentence is None:
     print(f"FAIL: explain does not tell trace line {line}:\n{out}")
     sys.exit(1)
 quantity, value, relation, parameter = expected(e)
-m = re.search(re.escape(quantity) + r" = ([0-9.e+-]+)° at ([0-9–]+) (<=|<|>) ([0-9.]+)° \((\w+)\)", sentence)
+m = re.search(re.escape(quantity) + r" = ([0-9.e+-]+)° at ([0-9–]+) (<=|<|>=|>) ([0-9.]+)° \((\w+)\)", sentence)
 if not m:
     print(f"FAIL: no '{quantity} = X° at I {relation} Y° ({parameter})' in:\n  {sentence}")
     sys.exit(1)
@@ -94,7 +97,8 @@ if abs(float(said) - value) > 0.01:
 if said_relation != relation or said_parameter != parameter or float(threshold) != DEFAULTS[parameter]:
     problems.append(f"threshold {said_relation} {threshold}° ({said_parameter}), expected {relation} "
                     f"{DEFAULTS[parameter]}° ({parameter})")
-beyond = {"<": value < DEFAULTS[parameter], "<=": value <= DEFAULTS[parameter], ">": value > DEFAULTS[parameter]}
+beyond = {"<": value < DEFAULTS[parameter], "<=": value <= DEFAULTS[parameter], ">": value > DEFAULTS[parameter],
+          ">=": value >= DEFAULTS[parameter]}
 if not beyond[relation]:
     problems.append(f"the value {value:.4f}° is not {relation} {DEFAULTS[parameter]}°")
 if problems:

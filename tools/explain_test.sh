@@ -144,6 +144,7 @@ if grep -q "overlay_plane_angle" "$work/r1-nopoints.txt"; then fail "a deciding 
 deciding pd-plane-hole rule01 7
 deciding pd-cube rule02 7
 deciding pd-plane-hole rule06 6
+deciding pd-cube def4 6
 deciding even-cup rule11 7
 deciding pd-cup rule12 7
 deciding pd-cup rule13 7

@@ -1,5 +1,6 @@
 #include "cli/explain_deciding.hpp"
 
+#include "sdg/defs/def4_almost_parallel.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 
 #include <algorithm>
@@ -90,6 +91,19 @@ std::optional<nlohmann::json> rule06(const TraceEvent& e, const std::vector<Poin
   const bool decides = compare_angle_at(p[x], p[y], p[z], AngleThreshold(params.quadri_edge_anglemin)) == CGAL::SMALLER;
   return number("quadri_edge_angle", degrees_between(p[y] - p[x], p[z] - p[x]), {x}, "<", "quadri_edge_anglemin",
                 params.quadri_edge_anglemin, decides);
+}
+
+// Definition 4 in Step 6: e and the nearest edge e1 of its search space; the
+// smaller angle between their lines, not below the bound, decides that e1 is
+// not almost parallel.
+std::optional<nlohmann::json> def4(const TraceEvent& e, const std::vector<Point3>& p, const Params& params) {
+  if (e.candidate.size() != 2 || e.witness_kind != "edge" || e.witness.size() != 2) return std::nullopt;
+  const Vector3 u = p[e.candidate[1]] - p[e.candidate[0]], v = p[e.witness[1]] - p[e.witness[0]];
+  if (is_zero(u) || is_zero(v)) return std::nullopt;
+  const double alpha = degrees_between(u, v);
+  const bool decides = !almost_parallel(u, v, Def4(params));
+  return number("line_angle", std::min(alpha, 180 - alpha), e.witness, ">=", "almost_parallel_classifier_anglemax",
+                params.almost_parallel_classifier_anglemax, decides);
 }
 
 // Rule 11: the triangle abc and the witness point q over it; the smallest
@@ -194,6 +208,7 @@ std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::ve
   if (has_prefix(e.rule, "rule01")) return rule01(e, points, params);
   if (has_prefix(e.rule, "rule02")) return rule02(e, points, params);
   if (has_prefix(e.rule, "rule06")) return rule06(e, points, params);
+  if (e.rule == "def4") return def4(e, points, params);
   if (has_prefix(e.rule, "rule11")) return rule11(e, points, params);
   if (has_prefix(e.rule, "rule12")) return rule12(e, points, params);
   if (has_prefix(e.rule, "rule13")) return rule13(e, points, params);

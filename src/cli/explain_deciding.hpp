@@ -11,6 +11,8 @@
 //   Rule 2  thin_angle           the angle at a or b in the triangle abp, < thin_triangle_anglemin
 //   Rule 6  quadri_edge_angle    the angle at x between the new edge xy and the
 //           witness edge xw, < quadri_edge_anglemin
+//   Def. 4  line_angle           the smaller angle between the lines of e and of
+//           the nearest edge e1 of its search space, >= almost_parallel_classifier_anglemax
 //   Rule 11 overlay_dihedral     the interior dihedral angle at an edge xy of the
 //           triangle between it and x y q (q the witness point over it; the
 //           smallest of the three), <= overlay_anglemin ("exceed" fails)

@@ -198,5 +198,12 @@ for command, text in blocks:
 agree(r"there are (\d+) of them, of average\s+length", "Step 4: the edges of Nbhd(0)",
       int(re.search(r"the (\d+) edges of Nbhd", run([sdg, "explain", f"{work}/trace.jsonl", "--edge", "0", "1416"])).group(1)))
 
+said = re.search(r"their lines make ([0-9.]+)°", doc)
+quote = re.search(r"line_angle = ([0-9.]+)° at 1198–1199", doc)
+if not said or not quote or said.group(1) != quote.group(1):
+    fail("the prose's angle between the lines of 24–0 and 1198–1199 is not the quoted line_angle")
+else:
+    ok(f"the prose's line angle {said.group(1)}° is the quoted one")
+
 print(f"{failures} failure(s)" if failures else "the tutorial agrees with its example")
 sys.exit(1 if failures else 0)
