@@ -20,7 +20,7 @@ sdg, trace, xyz, rule, step = sys.argv[1:6]
 step = int(step)
 P = [list(map(float, l.split()[:3])) for l in open(xyz) if l.strip()]
 DEFAULTS = {"edge_overlay_anglemin": 25, "thin_triangle_anglemin": 10, "overlay_anglemin": 45,
-            "quadri_edge_anglemin": 20, "almost_parallel_classifier_anglemax": 30,
+            "quadri_edge_anglemin": 20, "path_classifier_anglemin": 170, "almost_parallel_classifier_anglemax": 30,
             "facepair_anglemin": 60, "edgepair_anglemax": 120}
 
 
@@ -47,6 +47,10 @@ def expected(e):
         q = w[0]
         return "thin_angle", min(angle(sub(P[b], P[a]), sub(P[q], P[a])), angle(sub(P[a], P[b]), sub(P[q], P[b]))), \
             "<", "thin_triangle_anglemin"
+    if e["rule"].startswith("rule05"):
+        x, y = w
+        z = (set(c) - {x}).pop()
+        return "path_angle", angle(sub(P[y], P[x]), sub(P[z], P[x])), "<", "path_classifier_anglemin"
     if e["rule"].startswith("rule06"):
         x = (set(c) & set(w)).pop()
         y = (set(c) - {x}).pop()

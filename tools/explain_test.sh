@@ -143,6 +143,7 @@ expect "JSON: the deciding number" "$work/r1.json" '"quantity": "overlay_plane_a
 if grep -q "overlay_plane_angle" "$work/r1-nopoints.txt"; then fail "a deciding number without the points"; else ok "no deciding number without the points"; fi
 deciding pd-plane-hole rule01 7
 deciding pd-cube rule02 7
+deciding pd-cube rule05 5
 deciding pd-plane-hole rule06 6
 deciding pd-cube def4 6
 deciding even-cup rule11 7

@@ -1,5 +1,6 @@
 #include "cli/explain_deciding.hpp"
 
+#include "sdg/defs/def2_path.hpp"
 #include "sdg/defs/def4_almost_parallel.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 
@@ -74,6 +75,19 @@ std::optional<nlohmann::json> rule02(const TraceEvent& e, const std::vector<Poin
                        compare_angle(a - b, q - b, thin) == CGAL::SMALLER;
   return number("thin_angle", std::min(at_a, at_b), {at_a <= at_b ? ia : ib}, "<", "thin_triangle_anglemin",
                 params.thin_triangle_anglemin, decides);
+}
+
+// Rule 5, "Definition 2 fails at the witness end edge": the connection e = xz
+// and the end edge xy of the path at x; their angle at x decides.
+std::optional<nlohmann::json> rule05(const TraceEvent& e, const std::vector<Point3>& p, const Params& params) {
+  if (e.candidate.size() != 2 || e.witness_kind != "edge" || e.witness.size() != 2) return std::nullopt;
+  const std::size_t x = e.witness[0], y = e.witness[1];
+  if (x != e.candidate[0] && x != e.candidate[1]) return std::nullopt;
+  const std::size_t z = x == e.candidate[0] ? e.candidate[1] : e.candidate[0];
+  if (p[y] == p[x] || p[z] == p[x]) return std::nullopt;
+  const bool decides = !path_angle_holds(p[y], p[x], p[z], Def2(params));
+  return number("path_angle", degrees_between(p[y] - p[x], p[z] - p[x]), {x}, "<", "path_classifier_anglemin",
+                params.path_classifier_anglemin, decides);
 }
 
 // Rule 6: the new edge xy and the witness edge xw at its end point x; their
@@ -207,6 +221,7 @@ std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::ve
     if (i >= points.size()) return std::nullopt;
   if (has_prefix(e.rule, "rule01")) return rule01(e, points, params);
   if (has_prefix(e.rule, "rule02")) return rule02(e, points, params);
+  if (has_prefix(e.rule, "rule05")) return rule05(e, points, params);
   if (has_prefix(e.rule, "rule06")) return rule06(e, points, params);
   if (e.rule == "def4") return def4(e, points, params);
   if (has_prefix(e.rule, "rule11")) return rule11(e, points, params);

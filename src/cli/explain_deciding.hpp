@@ -9,6 +9,8 @@
 //           tetrahedron abcd's two faces at ab (or at cd), 180° minus the
 //           interior dihedral angle, < edge_overlay_anglemin
 //   Rule 2  thin_angle           the angle at a or b in the triangle abp, < thin_triangle_anglemin
+//   Rule 5  path_angle           Definition 2 at a path end x: the angle at x between
+//           the connection xz and the path's end edge xy (the witness), < path_classifier_anglemin
 //   Rule 6  quadri_edge_angle    the angle at x between the new edge xy and the
 //           witness edge xw, < quadri_edge_anglemin
 //   Def. 4  line_angle           the smaller angle between the lines of e and of
