@@ -386,18 +386,20 @@ class Filler {
   }
 
   // --- Extension beyond the paper: closing the holes (reading close_holes = on,
-  // docs/spec/readings.md#close_holes). Each boundary component (edges with one
-  // triangle, joined through their points, with the faceless graph edges at
-  // them) is filled by the same edge-pair procedure restricted to its points,
-  // every rule but Rule 13 applying; the fill is kept when it closes the
-  // component (no edge with one triangle left at its points, each of them with
-  // one fan), and undone otherwise.
+  // docs/spec/readings.md#close_holes). Each boundary loop (traced within
+  // fans, with the points in no face that have an edge to it) is filled by the
+  // same edge-pair procedure restricted to its points: first with Rule 13
+  // lifted, then Rules 13 and 2, then 13, 2 and 12, and with Rule 3 on every
+  // new edge; a fill is kept when it closes the loop (no edge of it or of the
+  // fill with one triangle left, no point with more fans than before), and
+  // undone otherwise.
   //
-  // Before filling, the pass takes out what keeps a component from closing: at
-  // a point with several fans, every fan but one (the largest closed fan, else
+  // Before filling, the pass takes out what keeps a loop from closing: at a
+  // point with several fans, every fan but one (the largest closed fan, else
   // the largest fan; ties: the fan with the earliest face), and every piece of
-  // at most two faces. The faces taken out at the points of a component that
-  // does not close are put back.
+  // at most two faces. At a loop that does not close, the faces taken out at
+  // its points are put back where a corner would otherwise be left with no
+  // face; the other ones (extra fans, flaps) stay out.
   void close_holes() {
     std::vector<Face> removed = faces_to_take_out();
     if (!removed.empty()) {
@@ -411,17 +413,20 @@ class Filler {
     }
     for (const BoundaryLoop& loop : boundary_loops()) {
       if (close_loop(loop)) continue;
-      // put back the faces taken out at its points
+      // put back the faces taken out at its points that a point needs (one of
+      // its corners has no face left); the others (extra fans, flaps) stay out
       const std::set<std::size_t> members(loop.points.begin(), loop.points.end());
       for (const Face& f : removed)
         if (members.count(f[0]) || members.count(f[1]) || members.count(f[2])) {
           if (faces_.contains(f)) continue;
+          if (std::all_of(f.begin(), f.end(), [&](std::size_t v) { return !faces_.at_vertex(v).empty(); })) continue;
           faces_.add(f);
           face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
           for (std::size_t v : f) fans_[v].reset();
         }
     }
   }
+
 
   void rebuild_faces(const std::vector<Face>& faces) {
     faces_ = FaceSet(points_.size());
@@ -562,41 +567,6 @@ class Filler {
     return loops;
   }
 
-  // The points of each boundary component, each sorted; components in
-  // increasing size, ties by their smallest point.
-  std::vector<std::vector<std::size_t>> boundary_components() const {
-    const std::size_t n = points_.size();
-    std::vector<std::size_t> parent(n);
-    for (std::size_t v = 0; v < n; ++v) parent[v] = v;
-    auto find = [&](std::size_t v) {
-      while (parent[v] != v) v = parent[v] = parent[parent[v]];
-      return v;
-    };
-    std::vector<bool> on_boundary(n, false);
-    for (const EdgeKey& e : graph_.edges()) {
-      if (faces_.at_edge(e.first, e.second).size() != 1) continue;
-      on_boundary[e.first] = on_boundary[e.second] = true;
-      parent[find(e.first)] = find(e.second);
-    }
-    // a point in no face joins the component of a boundary point it has an edge to
-    for (std::size_t v = 0; v < n; ++v) {
-      if (!faces_.at_vertex(v).empty()) continue;
-      for (std::size_t w : graph_.neighbours(v))
-        if (on_boundary[w]) {
-          on_boundary[v] = true;
-          parent[find(v)] = find(w);
-        }
-    }
-    std::map<std::size_t, std::vector<std::size_t>> by_root;
-    for (std::size_t v = 0; v < n; ++v)
-      if (on_boundary[v]) by_root[find(v)].push_back(v);
-    std::vector<std::vector<std::size_t>> out;
-    for (auto& [root, members] : by_root) out.push_back(std::move(members));
-    std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) {
-      return std::make_pair(x.size(), x.front()) < std::make_pair(y.size(), y.front());
-    });
-    return out;
-  }
 
   // Edges at x with fewer than two triangles.
   std::vector<std::size_t> open_neighbours(std::size_t x) const {
@@ -604,16 +574,6 @@ class Filler {
     for (std::size_t y : graph_.neighbours(x))
       if (faces_.at_edge(x, y).size() < 2) out.push_back(y);
     return out;
-  }
-
-  bool component_closed(const std::vector<std::size_t>& points) const {
-    for (std::size_t x : points) {
-      if (faces_.at_vertex(x).empty()) return false;
-      for (std::size_t y : graph_.neighbours(x))
-        if (faces_.at_edge(x, y).size() == 1) return false;
-      if (fan_count(x) != 1) return false;
-    }
-    return true;
   }
 
   // The number of fans of the faces at x (joined through the edges at x).
@@ -682,7 +642,7 @@ class Filler {
   }
 
   bool close_component(std::vector<std::size_t> points,
-                       const std::function<bool(const std::vector<EdgeKey>&)>& closed_test = {}) {
+                       const std::function<bool(const std::vector<EdgeKey>&)>& closed_test) {
     const std::size_t faces_before = faces_.size();
     std::vector<EdgeKey> new_edges;
     std::vector<Decision> decisions, refusals;
@@ -743,7 +703,7 @@ class Filler {
     for (const EdgeKey& k : new_edges) points.push_back(k.first), points.push_back(k.second);
     std::sort(points.begin(), points.end());
     points.erase(std::unique(points.begin(), points.end()), points.end());
-    const bool closed = closed_test ? closed_test(new_edges) : component_closed(points);
+    const bool closed = closed_test(new_edges);
     if (closed) {
       closed_components_++;
       for (Decision& d : decisions) trace_.record(std::move(d));
