@@ -1,0 +1,60 @@
+// The number that decided a refusal, recomputed by `sdg explain` from the
+// points and the refusal's candidate and witness (the trace itself is not
+// changed): the quantity the rule compares, named for what it is, its value,
+// the threshold under the parameter's own name, and whether the exact
+// comparison (sdg/exact/angle_predicates.hpp) puts the quantity beyond the
+// threshold. The value in degrees is display only; the comparison is exact.
+// The quantities (docs/spec/explain.md, "Deciding numbers"):
+//   Rule 1  overlay_plane_angle  the angle between the planes of the
+//           tetrahedron abcd's two faces at ab (or at cd), 180° minus the
+//           interior dihedral angle, < edge_overlay_anglemin
+//   Rule 2  thin_angle           the angle at a or b in the triangle abp, < thin_triangle_anglemin
+//   Rule 11 overlay_dihedral     the interior dihedral angle at an edge xy of the
+//           triangle between it and x y q (q the witness point over it; the
+//           smallest of the three), <= overlay_anglemin ("exceed" fails)
+//   Rule 12 fold_dihedral        the interior dihedral angle between the
+//           candidate and the witness face at their common edge, < facepair_anglemin
+//   Rule 13 edge_pair_angle      the angle of the edge pair at p, > edgepair_anglemax
+// Thresholds are the parameters given to explain (--param/--params; the
+// defaults otherwise): a trace made with other parameters shows "not beyond".
+#pragma once
+
+#include "cli/trace_events.hpp"
+
+#include "sdg/core/params.hpp"
+#include "sdg/exact/rational.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sdg::cli {
+
+// {"quantity", "value" (degrees), "at" (input indices), "relation" ("<", "<=", ">"),
+//  "threshold" (the parameter's name), "threshold_value", "decides" (exact)};
+// nullopt for an event without a deciding number here (an acceptance, another
+// rule, or an index outside the points).
+std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::vector<Point3>& points,
+                                              const Params& params);
+
+// "thin_angle = 9.43° at 206 < 10° (thin_triangle_anglemin)".
+std::string deciding_text(const nlohmann::json& deciding);
+
+// Every event object of a story (an object with "line" and "sentence") whose
+// event has a deciding number gains "deciding" and the text after its sentence.
+// Prepared once for many stories (the events by trace line).
+class DecidingNumbers {
+ public:
+  DecidingNumbers(const std::vector<TraceEvent>& events, const std::vector<Point3>& points, Params params);
+  void add_to(nlohmann::json& story) const;
+
+ private:
+  std::map<std::size_t, const TraceEvent*> by_line_;
+  const std::vector<Point3>& points_;
+  Params params_;
+};
+
+}  // namespace sdg::cli
