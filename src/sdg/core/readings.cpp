@@ -85,7 +85,7 @@ const std::vector<ReadingInfo>& reading_registry() {
        {{"off", "the mesh is Step 7's"},
         {"on",
          "every boundary loop is filled again by Step 7's edge-pair procedure on its points with Rule 13 lifted (then "
-         "Rules 13 and 2, then 13, 2 and 12) and Rule 3 on the new edges; the fill is kept only when it closes the "
+         "Rules 13 and 2, then 13, 2 and 12, then 13, 2, 12 and 11) and Rule 3 on the new edges; the fill is kept only when it closes the "
          "loop"}},
        in_profiles("off", "off", "on"), true, "docs/spec/readings.md#close_holes"},
   };

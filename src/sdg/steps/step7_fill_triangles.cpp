@@ -302,9 +302,9 @@ class Filler {
     }
     append_user_rules(context_.rules, context_, 7, context_.rules.triangle_rules(), rules_);
     refusals_.assign(rules_.size(), 0);
-    // The closing pass's attempts: Rule 13 lifted; then Rule 2 as well; then Rule 12 as well.
-    const std::vector<std::set<std::string>> lifted = {{"rule13"}, {"rule13", "rule02"}, {"rule13", "rule02", "rule12"}};
-    closing_lifted_ = {"Rule 13", "Rules 13 and 2", "Rules 13, 2 and 12"};
+    // The closing pass's attempts: Rule 13 lifted; then Rule 2 as well; then Rule 12; then Rule 11.
+    const std::vector<std::set<std::string>> lifted = {{"rule13"}, {"rule13", "rule02"}, {"rule13", "rule02", "rule12"}, {"rule13", "rule02", "rule12", "rule11"}};
+    closing_lifted_ = {"Rule 13", "Rules 13 and 2", "Rules 13, 2 and 12", "Rules 13, 2, 12 and 11"};
     for (const auto& names : lifted) {
       closing_attempts_.emplace_back();
       for (const auto& r : rules_)
@@ -389,7 +389,8 @@ class Filler {
   // docs/spec/readings.md#close_holes). Each boundary loop (traced within
   // fans, with the points in no face that have an edge to it) is filled by the
   // same edge-pair procedure restricted to its points: first with Rule 13
-  // lifted, then Rules 13 and 2, then 13, 2 and 12, and with Rule 3 on every
+  // lifted, then Rules 13 and 2, then 13, 2 and 12, then 13, 2, 12 and 11
+  // (a point of the opposite wall of a thin part above the gap), with Rule 3 on every
   // new edge; a fill is kept when it closes the loop (no edge of it or of the
   // fill with one triangle left, no point with more fans than before), and
   // undone otherwise.
