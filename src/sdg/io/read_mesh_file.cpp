@@ -1,5 +1,6 @@
 // Dispatch on the format (given, from the extension, or from the first bytes),
 // and whole-file reading with clear errors.
+#include "sdg/io/file_extension.hpp"
 #include "sdg/io/input_error.hpp"
 #include "sdg/io/raw_mesh.hpp"
 
@@ -14,18 +15,6 @@
 
 namespace sdg {
 namespace {
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return s;
-}
-
-std::string extension_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  return lower(path.substr(dot + 1));
-}
 
 // A stream without a name to go by: standard input, a pipe, a character device.
 bool is_stream(const std::string& path) {
@@ -73,10 +62,10 @@ std::string read_file_bytes(const std::string& path) {
 
 RawMesh read_mesh_file(const std::string& path, const std::string& format) {
   const std::string name = input_name(path);
-  std::string kind = lower(format);
+  std::string kind = lower_case(format);
   if (!kind.empty() && !is_input_format(kind))
     throw InputError("unknown input format '" + format + "' (expected xyz, pwn, ply, off or obj)");
-  if (kind.empty()) kind = extension_of(path);
+  if (kind.empty()) kind = file_extension(path);
   const bool sniff = !is_input_format(kind) && is_stream(path);
   if (!is_input_format(kind) && !sniff)
     throw InputError(name + ": unknown file type" + (kind.empty() ? " (no extension" : " (." + kind) +

@@ -1,6 +1,7 @@
 #include "sdg/io/writers.hpp"
 
 #include "sdg/io/atomic_file.hpp"
+#include "sdg/io/file_extension.hpp"
 #include "sdg/io/decimal.hpp"
 
 #include <algorithm>
@@ -13,21 +14,9 @@
 namespace sdg {
 namespace {
 
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::string extension_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  return lower(path.substr(dot + 1));
-}
-
 std::string output_format(const std::string& path, const std::string& format, const std::string& what,
                           const std::vector<std::string>& allowed) {
-  const std::string kind = format.empty() ? extension_of(path) : lower(format);
+  const std::string kind = format.empty() ? file_extension(path) : lower_case(format);
   if (std::find(allowed.begin(), allowed.end(), kind) != allowed.end()) return kind;
   std::string list;
   for (const std::string& a : allowed) list += (list.empty() ? "." : ", .") + a;

@@ -578,25 +578,7 @@ class Filler {
   }
 
   // The number of fans of the faces at x (joined through the edges at x).
-  std::size_t fan_count(std::size_t x) const {
-    const auto& ids = faces_.at_vertex(x);
-    std::vector<std::size_t> parent(ids.size());
-    for (std::size_t k = 0; k < ids.size(); ++k) parent[k] = k;
-    auto find = [&](std::size_t k) {
-      while (parent[k] != k) k = parent[k] = parent[parent[k]];
-      return k;
-    };
-    std::map<std::size_t, std::size_t> first_at;  // other corner -> position of a face there
-    for (std::size_t k = 0; k < ids.size(); ++k)
-      for (std::size_t v : faces_.faces()[ids[k]]) {
-        if (v == x) continue;
-        const auto [it, fresh] = first_at.emplace(v, k);
-        if (!fresh) parent[find(k)] = find(it->second);
-      }
-    std::size_t roots = 0;
-    for (std::size_t k = 0; k < ids.size(); ++k) roots += find(k) == k;
-    return roots;
-  }
+  std::size_t fan_count(std::size_t x) const { return fans_at(x).size(); }
 
   // Fills the loop; kept when none of its edges and of the new edges has one
   // triangle left, no point of it has more fans than before, and each point
