@@ -1,0 +1,338 @@
+// Extension beyond the paper: closing the holes (reading close_holes = on,
+// docs/spec/readings.md#close_holes). Each boundary loop (traced within
+// fans, with the points in no face that have an edge to it) is filled by the
+// same edge-pair procedure restricted to its points: first with Rule 13
+// lifted, then Rules 13 and 2, then 13, 2 and 12, then 13, 2, 12 and 11
+// (a point of the opposite wall of a thin part above the gap), with Rule 3 on every
+// new edge; a fill is kept when it closes the loop (no edge of it or of the
+// fill with one triangle left, no point with more fans than before), and
+// undone otherwise.
+//
+// Before filling, the pass takes out what keeps a loop from closing: at a
+// point with several fans, every fan but one (the largest closed fan, else
+// the largest fan; ties: the fan with the earliest face), and every piece of
+// at most two faces. At a loop that does not close, the faces taken out at
+// its points are put back where a corner would otherwise be left with no
+// face; the other ones (extra fans, flaps) stay out.
+#include "sdg/steps/step7_filler.hpp"
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <optional>
+#include <queue>
+#include <set>
+
+namespace sdg::step7 {
+
+// The closing pass's attempts: Rule 13 lifted; then Rule 2 as well; then Rule 12; then Rule 11.
+void Filler::bind_closing_attempts() {
+  const std::vector<std::set<std::string>> lifted = {{"rule13"}, {"rule13", "rule02"}, {"rule13", "rule02", "rule12"}, {"rule13", "rule02", "rule12", "rule11"}};
+  closing_lifted_ = {"Rule 13", "Rules 13 and 2", "Rules 13, 2 and 12", "Rules 13, 2, 12 and 11"};
+  for (const auto& names : lifted) {
+    closing_attempts_.emplace_back();
+    for (const auto& r : rules_)
+      if (!names.count(r.name)) closing_attempts_.back().push_back(r);
+  }
+}
+
+void Filler::close_holes() {
+  std::vector<Face> removed = faces_to_take_out();
+  if (!removed.empty()) {
+    std::set<Face> out(removed.begin(), removed.end());
+    std::vector<Face> kept;
+    for (const Face& f : faces_.faces())
+      if (!out.count(f)) kept.push_back(f);
+    rebuild_faces(kept);
+    for (const Face& f : removed)
+      for (std::size_t v : f) fans_.reset(v);
+  }
+  for (const BoundaryLoop& loop : boundary_loops()) {
+    if (close_loop(loop)) continue;
+    // put back the faces taken out at its points that a point needs (one of
+    // its corners has no face left); the others (extra fans, flaps) stay out
+    const std::set<std::size_t> members(loop.points.begin(), loop.points.end());
+    for (const Face& f : removed)
+      if (members.count(f[0]) || members.count(f[1]) || members.count(f[2])) {
+        if (faces_.contains(f)) continue;
+        if (std::all_of(f.begin(), f.end(), [&](std::size_t v) { return !faces_.at_vertex(v).empty(); })) continue;
+        faces_.add(f);
+        face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
+        for (std::size_t v : f) fans_.reset(v);
+      }
+  }
+}
+
+void Filler::rebuild_faces(const std::vector<Face>& faces) {
+  faces_ = FaceSet(points_.size());
+  face_boxes_ = FaceBoxTree();
+  for (const Face& f : faces) {
+    faces_.add(f);
+    face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
+  }
+}
+
+// The fans at x: groups of face ids joined through the edges at x, each
+// sorted, in order of their first face.
+std::vector<std::vector<std::size_t>> Filler::fans_at(std::size_t x) const {
+  const auto& ids = faces_.at_vertex(x);
+  std::vector<std::size_t> parent(ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) parent[k] = k;
+  auto find = [&](std::size_t k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  std::map<std::size_t, std::size_t> first_at;
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    for (std::size_t v : faces_.faces()[ids[k]]) {
+      if (v == x) continue;
+      const auto [it, fresh] = first_at.emplace(v, k);
+      if (!fresh) parent[find(k)] = find(it->second);
+    }
+  std::map<std::size_t, std::vector<std::size_t>> groups;
+  for (std::size_t k = 0; k < ids.size(); ++k) groups[find(k)].push_back(ids[k]);
+  std::vector<std::vector<std::size_t>> out;
+  for (auto& [root, members] : groups) out.push_back(std::move(members));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool Filler::fan_is_closed(std::size_t x, const std::vector<std::size_t>& fan) const {
+  std::map<std::size_t, int> seen;
+  for (std::size_t id : fan)
+    for (std::size_t v : faces_.faces()[id])
+      if (v != x) ++seen[v];
+  return std::all_of(seen.begin(), seen.end(), [](const auto& kv) { return kv.second == 2; });
+}
+
+std::vector<Face> Filler::faces_to_take_out() const {
+  std::set<std::size_t> out;
+  for (std::size_t x = 0; x < points_.size(); ++x) {
+    const auto fans = fans_at(x);
+    if (fans.size() < 2) continue;
+    std::size_t keep = 0;
+    bool keep_closed = fan_is_closed(x, fans[0]);
+    for (std::size_t k = 1; k < fans.size(); ++k) {
+      const bool closed = fan_is_closed(x, fans[k]);
+      if (std::make_pair(closed, fans[k].size()) > std::make_pair(keep_closed, fans[keep].size())) {
+        keep = k;
+        keep_closed = closed;
+      }
+    }
+    for (std::size_t k = 0; k < fans.size(); ++k)
+      if (k != keep) out.insert(fans[k].begin(), fans[k].end());
+  }
+  for (const std::vector<std::size_t>& piece : small_pieces(2)) out.insert(piece.begin(), piece.end());
+  std::vector<Face> faces;
+  for (std::size_t id : out) faces.push_back(faces_.faces()[id]);
+  return faces;
+}
+
+// The pieces (faces joined through edges) of at most `limit` faces.
+std::vector<std::vector<std::size_t>> Filler::small_pieces(std::size_t limit) const {
+  std::vector<std::vector<std::size_t>> out;
+  std::vector<bool> seen(faces_.size(), false);
+  for (std::size_t start = 0; start < faces_.size(); ++start) {
+    if (seen[start]) continue;
+    std::vector<std::size_t> piece{start}, stack{start};
+    seen[start] = true;
+    while (!stack.empty()) {
+      const Face f = faces_.faces()[stack.back()];
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k)
+        for (std::size_t id : faces_.at_edge(f[k], f[(k + 1) % 3]))
+          if (!seen[id]) {
+            seen[id] = true;
+            piece.push_back(id);
+            stack.push_back(id);
+          }
+    }
+    if (piece.size() <= limit) out.push_back(piece);
+  }
+  return out;
+}
+
+// The boundary loops, traced through fans: from an edge xy with one triangle,
+// at y the loop continues along the other edge with one triangle of the fan of
+// y that holds that triangle. In increasing size, ties by their smallest point.
+std::vector<Filler::BoundaryLoop> Filler::boundary_loops() const {
+  std::vector<EdgeKey> boundary;
+  for (const EdgeKey& e : graph_.edges())
+    if (faces_.at_edge(e.first, e.second).size() == 1) boundary.push_back(e);
+  std::set<EdgeKey> unvisited(boundary.begin(), boundary.end());
+  std::vector<BoundaryLoop> loops;
+  while (!unvisited.empty()) {
+    BoundaryLoop loop;
+    const EdgeKey start = *unvisited.begin();
+    std::size_t x = start.first, y = start.second;
+    for (;;) {
+      const EdgeKey e = edge_key(x, y);
+      if (!unvisited.erase(e)) break;
+      loop.edges.push_back(e);
+      const std::size_t face = faces_.at_edge(x, y).front();
+      std::optional<std::size_t> next;
+      for (const std::vector<std::size_t>& fan : fans_at(y)) {
+        if (std::find(fan.begin(), fan.end(), face) == fan.end()) continue;
+        for (std::size_t id : fan)
+          for (std::size_t z : faces_.faces()[id])
+            if (z != y && z != x && faces_.at_edge(y, z).size() == 1 && unvisited.count(edge_key(y, z))) next = z;
+      }
+      if (!next) break;
+      x = y;
+      y = *next;
+    }
+    std::set<std::size_t> points;
+    for (const EdgeKey& e : loop.edges) points.insert({e.first, e.second});
+    for (std::size_t v : std::vector<std::size_t>(points.begin(), points.end()))
+      for (std::size_t w : graph_.neighbours(v))
+        if (faces_.at_vertex(w).empty()) points.insert(w);
+    loop.points.assign(points.begin(), points.end());
+    loops.push_back(std::move(loop));
+  }
+  std::sort(loops.begin(), loops.end(), [](const BoundaryLoop& l, const BoundaryLoop& m) {
+    return std::make_pair(l.edges.size(), l.points.front()) < std::make_pair(m.edges.size(), m.points.front());
+  });
+  return loops;
+}
+
+// Edges at x with fewer than two triangles.
+std::vector<std::size_t> Filler::open_neighbours(std::size_t x) const {
+  std::vector<std::size_t> out;
+  for (std::size_t y : graph_.neighbours(x))
+    if (faces_.at_edge(x, y).size() < 2) out.push_back(y);
+  return out;
+}
+
+// The number of fans of the faces at x (joined through the edges at x).
+std::size_t Filler::fan_count(std::size_t x) const { return fans_at(x).size(); }
+
+// Fills the loop; kept when none of its edges and of the new edges has one
+// triangle left, no point of it has more fans than before, and each point
+// of it that had no face has one closed fan.
+bool Filler::close_loop(const BoundaryLoop& loop) {
+  std::map<std::size_t, std::size_t> fans_before;
+  for (std::size_t x : loop.points) fans_before[x] = fan_count(x);
+  for (std::size_t k = 0; k < closing_attempts_.size(); ++k) {
+    closing_rules_ = &closing_attempts_[k];
+    lifted_text_ = closing_lifted_[k];
+    if (close_component(loop.points, [&](const std::vector<EdgeKey>& new_edges) {
+    for (const auto& list : {loop.edges, new_edges})
+      for (const EdgeKey& e : list)
+        if (faces_.at_edge(e.first, e.second).size() == 1) return false;
+    for (const auto& [x, before] : fans_before) {
+      const std::size_t now = fan_count(x);
+      if (now > std::max<std::size_t>(before, 1)) return false;
+      if (before == 0 && now != 1) return false;
+    }
+    return true;
+  }))
+      return true;
+  }
+  return false;
+}
+
+// Rule 3's condition 1 on a new edge ab of the closing pass, in the graph
+// with ab: |ab| at most clustering_factormax times the average length of the
+// edges near each end. The pass adds only edges that Step 4 would keep: a
+// chord across a real hole is long against the edges around its ends, the
+// closing edge of a void of a random sample is not (docs/spec/readings.md).
+Verdict Filler::closing_edge_rule03(std::size_t a, std::size_t b) {
+  const EdgeKey ab = edge_key(a, b);
+  graph_.add_edge(a, b, 7);
+  Verdict v = Verdict::accept();
+  const PointKdTree* index = context_.brute || !kd_ ? nullptr : &*kd_;
+  for (std::size_t p : {ab.first, ab.second})
+    if (!rule03_length_holds_at(points_, graph_, p, ab, rule03_, index)) {
+      v = Verdict::rejected_by_point(p);
+      break;
+    }
+  graph_.remove_edge(a, b);
+  return v;
+}
+
+bool Filler::close_component(std::vector<std::size_t> points,
+                             const std::function<bool(const std::vector<EdgeKey>&)>& closed_test) {
+  const std::size_t faces_before = faces_.size();
+  std::vector<EdgeKey> new_edges;
+  std::vector<Decision> decisions, refusals;
+  EdgePairQueue queue(LaterPair{&keys_});
+  std::set<std::array<std::size_t, 3>> pushed;
+  auto push = [&](std::size_t p, std::size_t a, std::size_t b) {
+    if (a > b) std::swap(a, b);
+    if (pushed.insert({p, a, b}).second) queue.push(make_pair_at(points_, keys_, p, a, b));
+  };
+  for (std::size_t x : points) {
+    const std::vector<std::size_t> open = open_neighbours(x);
+    for (std::size_t i = 0; i < open.size(); ++i)
+      for (std::size_t j = i + 1; j < open.size(); ++j) push(x, open[i], open[j]);
+  }
+  while (!queue.empty()) {
+    const EdgePair e = queue.top();
+    queue.pop();
+    const Face t = canonical_face(e.p, e.a, e.b);
+    if (faces_.contains(t)) continue;
+    auto [failed, verdict] = first_failure(*closing_rules_, TriangleCandidate{graph_, faces_, e.p, e.a, e.b, t});
+    std::string refusing = failed ? failed->name : "";
+    if (!failed && !graph_.has_edge(e.a, e.b)) {
+      verdict = closing_edge_rule03(e.a, e.b);
+      if (!verdict.accepted) refusing = "rule03";
+    }
+    if (!refusing.empty()) {
+      if (trace_.enabled()) {
+        Decision d;
+        d.step = 7;
+        d.rule = refusing;
+        d.candidate = {e.p, e.a, e.b};
+        d.witness_kind = verdict.witness_kind;
+        d.witness = verdict.witness;
+        d.note = "closing pass refusal";
+        refusals.push_back(std::move(d));
+      }
+      continue;
+    }
+    faces_.add(t);
+    face_boxes_.insert(faces_.size() - 1, triangle_box(points_, t));
+    if (graph_.add_edge(e.a, e.b, 7)) {
+      new_edges.push_back(edge_key(e.a, e.b));
+      if (edge_boxes_) edge_boxes_->insert(edge_key(e.a, e.b), rule01_reach_box(points_, edge_key(e.a, e.b), rule01_));
+      for (const auto& [x, y] : {std::pair{e.a, e.b}, std::pair{e.b, e.a}})
+        for (std::size_t z : open_neighbours(x))
+          if (z != y) push(x, y, z);
+    }
+    if (trace_.enabled()) {
+      Decision d;
+      d.step = 7;
+      d.rule = "close_holes";
+      d.candidate = {e.p, e.a, e.b};
+      d.accepted = true;
+      d.note = "closing pass (beyond the paper): " + lifted_text_ + " lifted, Rule 3 on its new edges, every other rule holds";
+      decisions.push_back(std::move(d));
+    }
+  }
+  for (const EdgeKey& k : new_edges) points.push_back(k.first), points.push_back(k.second);
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  const bool closed = closed_test(new_edges);
+  if (closed) {
+    closed_components_++;
+    for (Decision& d : decisions) trace_.record(std::move(d));
+  } else {
+    for (Decision& d : refusals) trace_.record(std::move(d));
+    while (faces_.size() > faces_before) faces_.pop_back();
+    for (const EdgeKey& k : new_edges) graph_.remove_edge(k.first, k.second);
+  }
+  for (std::size_t x : points) fans_.reset(x);
+  if (trace_.enabled()) {
+    Decision d;
+    d.step = 7;
+    d.rule = "close_holes";
+    d.candidate = points;
+    d.accepted = closed;
+    d.note = closed ? "boundary component closed (" + std::to_string(faces_.size() - faces_before) + " faces)"
+                    : "boundary component not closed by the pass: left as it was";
+    trace_.record(std::move(d));
+  }
+  return closed;
+}
+
+}  // namespace sdg::step7

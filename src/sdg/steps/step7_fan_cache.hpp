@@ -1,0 +1,54 @@
+// Definition 5's triangulation around each point for Step 7's Rule 14 ("p
+// fulfills Rule 14"): one TriangulationAroundPoint per point, built on first
+// use from the current G (N(p)) and the faces of FT at p, kept while they
+// stay the same and brought up to date when they change (docs/spec/def5.md,
+// docs/spec/step7.md). Internal to Step 7.
+#pragma once
+
+#include "sdg/core/face_set.hpp"
+#include "sdg/defs/def5_optimal_triangulation.hpp"
+#include "sdg/graph/sdg.hpp"
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace sdg::step7 {
+
+class FanCache {
+ public:
+  // graph and faces are read at each call: they are Step 7's G and FT as they grow.
+  FanCache(const std::vector<Point3>& points, const Sdg& graph, const FaceSet& faces,
+           const TriangleIntersection& intersection)
+      : points_(points), graph_(graph), faces_(faces), intersection_(intersection), fans_(points.size()),
+        fan_faces_(points.size(), std::size_t(-1)) {}
+
+  // The fan at p, with N(p) from the graph (unless neighbours_from_graph is
+  // false: then its neighbours stay as last set) and the faces at p kept.
+  TriangulationAroundPoint& fan(std::size_t p, bool neighbours_from_graph = true);
+
+  // fan(x), its neighbours completed by y when the closing edge xy is not yet
+  // in the graph (Rule 14 at a corner of the triangle other than the pair's
+  // point, reading rule14_scope = all_corners). The next fan(x) sees the
+  // changed neighbour count and resets the cache.
+  TriangulationAroundPoint& fan_with(std::size_t x, std::size_t y);
+
+  // Forget the fan at x (its faces changed other than by insertion).
+  void reset(std::size_t x) { fans_[x].reset(); }
+
+  // Once every edge at x has two faces, Rule 9 refuses every further triangle
+  // at x (each has two edges at x), so x gets no new face or edge and Rule 14,
+  // after Rule 9, is never asked about x again: free the fan's memos
+  // (docs/spec/def5.md, memory).
+  void release_closed_fan(std::size_t x);
+
+ private:
+  const std::vector<Point3>& points_;
+  const Sdg& graph_;
+  const FaceSet& faces_;
+  const TriangleIntersection& intersection_;
+  std::vector<std::unique_ptr<TriangulationAroundPoint>> fans_;
+  std::vector<std::size_t> fan_faces_;  // faces at p when fans_[p] was last given its kept set
+};
+
+}  // namespace sdg::step7

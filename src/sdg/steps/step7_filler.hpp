@@ -1,0 +1,114 @@
+// Step 7's state and its parts (Mencl & Müller, Operations 2–4; the contract
+// is in step7_fill_triangles.hpp and docs/spec/step7.md). One Filler runs
+// Step 7 once; its member functions live by job in
+// - step7_fill_triangles.cpp: the main loop (queue the edge pairs, consider
+//   each, insert the accepted triangles, reconsider Rule 14's refusals);
+// - step7_rule_binding.cpp: Step 7's rules from the registry, bound to the
+//   step's graph, faces and indices, and the trace line of each decision;
+// - step7_close_holes.cpp: the closing pass (reading close_holes = on,
+//   beyond the paper).
+// Internal to Step 7.
+#pragma once
+
+#include "sdg/core/face_set.hpp"
+#include "sdg/exact/angle_predicates.hpp"
+#include "sdg/exact/triangle_intersection.hpp"
+#include "sdg/rules/rule01_overlaying_edges.hpp"
+#include "sdg/rules/rule02_thin_triangle.hpp"
+#include "sdg/rules/rule03_graph_clustering.hpp"
+#include "sdg/rules/rule11_overlaying_faces.hpp"
+#include "sdg/rules/step_rules.hpp"
+#include "sdg/spatial/edge_box_tree.hpp"
+#include "sdg/spatial/face_box_tree.hpp"
+#include "sdg/spatial/point_kd_tree.hpp"
+#include "sdg/steps/step7_edge_pairs.hpp"
+#include "sdg/steps/step7_fan_cache.hpp"
+#include "sdg/steps/step7_fill_triangles.hpp"
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sdg::step7 {
+
+class Filler {
+ public:
+  Filler(const Context& context, const Sdg& graph, Trace& trace);
+  Filler(const Filler&) = delete;  // the bound rules point into this object
+  Filler& operator=(const Filler&) = delete;
+
+  Step7Result run(const std::function<void(double)>& progress);
+
+ private:
+  // --- the main loop (step7_fill_triangles.cpp)
+  void push(std::size_t p, std::size_t a, std::size_t b);
+  // rank: the pair's position in the order of the queue (1 = taken first).
+  void consider(const EdgePair& e, std::size_t rank);
+  void insert(const EdgePair& e, const Face& t);
+
+  // --- the rules and the trace (step7_rule_binding.cpp)
+  void bind_rules();
+  // The trace line of a decision, built only when the trace is on.
+  void record(const EdgePair& e, std::size_t rank, const std::string& rule, const Verdict* refusal, const char* note,
+              bool accepted = false);
+  // The verdict counts of the report: "accepted", "face_exists" and each refusing rule.
+  std::map<std::string, std::size_t> verdicts() const;
+
+  // --- the closing pass (step7_close_holes.cpp)
+  // A boundary loop: its edges (one triangle each) in order around the hole,
+  // and its points with the points in no face that have an edge to one of them.
+  struct BoundaryLoop {
+    std::vector<EdgeKey> edges;
+    std::vector<std::size_t> points;  // sorted
+  };
+  void bind_closing_attempts();
+  void close_holes();
+  void rebuild_faces(const std::vector<Face>& faces);
+  std::vector<std::vector<std::size_t>> fans_at(std::size_t x) const;
+  bool fan_is_closed(std::size_t x, const std::vector<std::size_t>& fan) const;
+  std::vector<Face> faces_to_take_out() const;
+  std::vector<std::vector<std::size_t>> small_pieces(std::size_t limit) const;
+  std::vector<BoundaryLoop> boundary_loops() const;
+  std::vector<std::size_t> open_neighbours(std::size_t x) const;
+  std::size_t fan_count(std::size_t x) const;
+  bool close_loop(const BoundaryLoop& loop);
+  Verdict closing_edge_rule03(std::size_t a, std::size_t b);
+  bool close_component(std::vector<std::size_t> points,
+                       const std::function<bool(const std::vector<EdgeKey>&)>& closed_test);
+
+  const Context& context_;
+  const std::vector<Point3>& points_;
+  Trace& trace_;
+  Sdg graph_;
+  FaceSet faces_;
+  Rule01 rule01_;
+  Rule02 rule02_;
+  Rule03 rule03_;  // the closing pass's new edges (close_holes)
+  Rule11 rule11_;
+  bool rule02_induced_, rule13_border_pairs_, rule14_all_corners_;  // readings (docs/spec/readings.md)
+  AngleThreshold facepair_, edgepair_;
+  TriangleIntersection intersection_;
+  std::optional<EdgeBoxTree> edge_boxes_;
+  std::optional<PointKdTree> kd_;
+  FaceBoxTree face_boxes_;
+  PushedPairs pushed_;
+  FanCache fans_;
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> refused14_;  // per point: (a, b) refused by Rule 14
+  ExactKeys keys_;
+  EdgePairQueue queue_;
+  StepRules<TriangleCandidate> rules_;
+  std::vector<StepRules<TriangleCandidate>> closing_attempts_;  // rules_ with bounds lifted (close_holes)
+  const StepRules<TriangleCandidate>* closing_rules_ = nullptr;  // the current attempt's
+  std::vector<std::string> closing_lifted_;  // per attempt: the rules it lifts, in words
+  std::string lifted_text_;                  // the current attempt's
+  std::size_t closed_components_ = 0;
+  const bool revisit_;  // reading step7_pair_revisit = until_no_insertion
+  std::vector<EdgePair> refused_;  // the pairs refused since the last round (revisit_)
+  std::vector<std::size_t> refusals_;  // per position in rules_
+  std::size_t accepted_ = 0, face_exists_ = 0;
+};
+
+}  // namespace sdg::step7
