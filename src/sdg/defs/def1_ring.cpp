@@ -1,5 +1,7 @@
 #include "sdg/defs/def1_ring.hpp"
 
+#include "sdg/exact/turn_predicate.hpp"
+
 namespace sdg {
 namespace {
 
@@ -37,8 +39,7 @@ bool ring_angle_holds(const Point3& a, const Point3& v, const Point3& b, const D
 }
 
 bool ring_turn_holds(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3) {
-  const Vector3 e1 = p1 - p0, e2 = p2 - p1, e3 = p3 - p2;
-  return sgn(dot(cross(e1, e2), cross(e1, e3))) > 0;
+  return turns_agree(p0, p1, p2, p3);
 }
 
 RingCheck check_ring(const std::vector<Point3>& points, const std::vector<std::size_t>& cycle, const Def1& def) {

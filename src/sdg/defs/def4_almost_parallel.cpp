@@ -11,14 +11,11 @@ bool almost_parallel(const Vector3& u, const Vector3& v, const Def4& def) {
   return compare_angle(u, v, def.angle_max) == CGAL::SMALLER || compare_angle(u, v, def.angle_max_supp) == CGAL::LARGER;
 }
 
-std::optional<bool> almost_parallel_filtered(const IntervalVector3& iu, const IntervalVector3& iv, const Def4& def) {
-  if (!certainly_nonzero(iu) || !certainly_nonzero(iv)) return std::nullopt;
-  const std::optional<Comparison> below = compare_angle_filtered(iu, iv, def.angle_max);
-  if (below == CGAL::SMALLER) return true;
-  const std::optional<Comparison> above = compare_angle_filtered(iu, iv, def.angle_max_supp);
-  if (above == CGAL::LARGER) return true;
-  if (below && above) return false;
-  return std::nullopt;
+// Almost parallel iff the angle is not in [θ, 180° − θ].
+std::optional<bool> almost_parallel_filtered(const SegmentEnclosure& e, const SegmentEnclosure& f, const Def4& def) {
+  const std::optional<bool> apart = direction_angle_in_band(e, f, def.angle_max, def.angle_max_supp);
+  if (!apart) return std::nullopt;
+  return !*apart;
 }
 
 }  // namespace sdg

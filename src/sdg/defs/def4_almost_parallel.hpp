@@ -9,7 +9,9 @@
 
 #include "sdg/core/params.hpp"
 #include "sdg/exact/angle_predicates.hpp"
-#include "sdg/exact/interval.hpp"
+#include "sdg/exact/segment_enclosure.hpp"
+
+#include <optional>
 
 namespace sdg {
 
@@ -22,9 +24,10 @@ struct Def4 {
 // True when the smaller angle between the lines of u and v is below θ (exact).
 bool almost_parallel(const Vector3& u, const Vector3& v, const Def4& def);
 
-// The same decision taken on enclosures iu ∋ u, iv ∋ v when the interval
-// filter of compare_angle decides it (both certainly non-zero, each needed
-// comparison decided); nullopt otherwise (then almost_parallel decides).
-std::optional<bool> almost_parallel_filtered(const IntervalVector3& iu, const IntervalVector3& iv, const Def4& def);
+// The same decision for the edges e = ab and f = cd (u = b − a, v = d − c)
+// taken on their enclosures when the filter decides it (both directions
+// certainly non-zero, each needed comparison decided); nullopt otherwise
+// (then almost_parallel decides).
+std::optional<bool> almost_parallel_filtered(const SegmentEnclosure& e, const SegmentEnclosure& f, const Def4& def);
 
 }  // namespace sdg

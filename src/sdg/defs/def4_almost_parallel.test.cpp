@@ -42,15 +42,17 @@ TEST_CASE("Definition 4 filtered: whenever the intervals decide, they agree with
     // v near u (or -u) half of the time, so that both answers occur often.
     Vector3 v{coordinate(), coordinate(), coordinate()};
     if (i % 2 == 0) v = {u.x * 3 + v.x / 8, u.y * 3 + v.y / 8, u.z * 3 + v.z / 8};
-    const std::optional<bool> filtered = almost_parallel_filtered(interval_of(u), interval_of(v), def);
+    const Point3 o{0, 0, 0}, a{u.x, u.y, u.z}, b{v.x, v.y, v.z};
+    const std::optional<bool> filtered = almost_parallel_filtered(SegmentEnclosure(o, a), SegmentEnclosure(o, b), def);
     if (!filtered) continue;
     ++decided;
     CHECK(*filtered == almost_parallel(u, v, def));
   }
   CHECK(decided > 2900);
   // A zero vector, and an enclosure of the exact 60° boundary, stay undecided.
-  CHECK_FALSE(almost_parallel_filtered(interval_of(Vector3{0, 0, 0}), interval_of(Vector3{1, 0, 0}), def));
+  const Point3 o{0, 0, 0};
+  CHECK_FALSE(almost_parallel_filtered(SegmentEnclosure(o, o), SegmentEnclosure(o, {1, 0, 0}), def));
   Params sixty;
   sixty.almost_parallel_classifier_anglemax = 60;
-  CHECK_FALSE(almost_parallel_filtered(interval_of(Vector3{1, 1, 0}), interval_of(Vector3{1, 0, 1}), Def4(sixty)));
+  CHECK_FALSE(almost_parallel_filtered(SegmentEnclosure(o, {1, 1, 0}), SegmentEnclosure(o, {1, 0, 1}), Def4(sixty)));
 }

@@ -1,17 +1,11 @@
 #include "sdg/defs/def5_optimal_triangulation.hpp"
 
-#include "sdg/exact/interval.hpp"
-
-#include <CGAL/Interval_nt.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <tuple>
 
 namespace sdg {
-
-using Interval = CGAL::Interval_nt<true>;
 
 TriangulationAroundPoint::TriangulationAroundPoint(const std::vector<Point3>& points, std::size_t p,
                                                    std::vector<std::size_t> neighbours,
@@ -100,7 +94,7 @@ struct Def5Search {
     std::vector<int> blocked;  // per admissible position: chosen triangles it intersects
     std::vector<const ExactAngle*> angles;
     std::vector<int> chosen;  // included admissible positions
-    Interval value{0};
+    AngleSumBounds value;
     bool has_marked = false;
   };
 
@@ -112,7 +106,7 @@ struct Def5Search {
   int forced = -1;                       // admissible position included from the start
   int marked = -1;                       // kExhaustive: the position whose completions are tracked
   std::vector<const ExactAngle*> best;   // kMaximize / kExhaustive: best so far; kReach: the target
-  Interval best_value{0};
+  AngleSumBounds best_value;
   bool have_best = false;
   std::vector<const ExactAngle*> best_forced;  // kExhaustive: best containing `marked`
   bool have_best_forced = false;
@@ -136,7 +130,7 @@ struct Def5Search {
       if (++s.degree[std::size_t(v)] == 2) {
         const ExactAngle& w = fan.weight(v, s.partner[std::size_t(v)][0], s.partner[std::size_t(v)][1]);
         s.angles.push_back(&w);
-        s.value += Interval(w.lo, w.hi);
+        s.value.add(w);
       }
     }
   }
@@ -157,8 +151,8 @@ struct Def5Search {
   // A certified upper bound of the value of every completion of s that decides
   // positions >= k (and never re-decides `forced`).
   double upper_bound(const State& s, int k) const {
-    Interval bound = s.value;
-    const Interval pi_up(std::nextafter(M_PI, 4.0));  // M_PI as a double is below π
+    AngleSumBounds bound = s.value;
+    const double pi_up = std::nextafter(M_PI, 4.0);  // M_PI as a double is below π
     for (std::size_t v = 0; v < s.degree.size(); ++v) {
       if (s.degree[v] == 2) continue;
       double gain = 0;
@@ -171,27 +165,27 @@ struct Def5Search {
           gain = std::max(gain, fan.weight(int(v), s.partner[v][0], int(v) == i ? j : i).hi);
         }
       }
-      if (s.degree[v] == 1) bound += Interval(gain);
-      else if (open >= 2) bound += pi_up;
+      if (s.degree[v] == 1) bound.add(gain, gain);
+      else if (open >= 2) bound.add(pi_up, pi_up);
     }
-    return bound.sup();
+    return bound.hi();
   }
 
   // Strictly better than `best` (exactly).
-  bool beats(const State& s, const std::vector<const ExactAngle*>& other, const Interval& other_value) const {
-    if (s.value.inf() > other_value.sup()) return true;
-    if (s.value.sup() < other_value.inf()) return false;
+  bool beats(const State& s, const std::vector<const ExactAngle*>& other, const AngleSumBounds& other_value) const {
+    if (s.value.lo() > other_value.hi()) return true;
+    if (s.value.hi() < other_value.lo()) return false;
     return compare_angle_sums(s.angles, other) == CGAL::LARGER;
   }
 
   void leaf(const State& s) {
     if (mode == kCollect) {
-      if (s.value.sup() >= best_value.inf() && compare_angle_sums(s.angles, best) == CGAL::EQUAL)
+      if (s.value.hi() >= best_value.lo() && compare_angle_sums(s.angles, best) == CGAL::EQUAL)
         for (int q : s.chosen) in_optimum[std::size_t(q)] = true;
       return;
     }
     if (mode == kReach) {
-      found = s.value.sup() >= best_value.inf() && compare_angle_sums(s.angles, best) != CGAL::SMALLER;
+      found = s.value.hi() >= best_value.lo() && compare_angle_sums(s.angles, best) != CGAL::SMALLER;
       return;
     }
     if (!have_best || beats(s, best, best_value)) best = s.angles, best_value = s.value, have_best = true;
@@ -205,7 +199,7 @@ struct Def5Search {
     if (found) return;
     if ((mode == kMaximize || mode == kReach) && have_best) {
       const double bound = upper_bound(s, k);
-      if (mode == kReach ? bound < best_value.inf() : bound <= best_value.inf()) return;
+      if (mode == kReach ? bound < best_value.lo() : bound <= best_value.lo()) return;
     }
     if (k == int(fan.admissible_.size())) return leaf(s);
     if (k != forced && includable(s, k)) {
@@ -235,8 +229,8 @@ void TriangulationAroundPoint::ensure_optimum() const {
   search.run(search.initial(), 0);
   nodes_ += search.nodes;
   optimum_ = search.best;
-  optimum_lo_ = search.best_value.inf();
-  optimum_hi_ = search.best_value.sup();
+  optimum_lo_ = search.best_value.lo();
+  optimum_hi_ = search.best_value.hi();
   optimum_known_ = true;
 }
 
@@ -247,7 +241,7 @@ bool TriangulationAroundPoint::in_optimal_triangulation(std::size_t x, std::size
   ensure_optimum();
   // Some completion containing p x y reaches the optimum.
   Def5Search reach{*this, Def5Search::kReach, q};
-  reach.best = optimum_, reach.best_value = Interval(optimum_lo_, optimum_hi_), reach.have_best = true;
+  reach.best = optimum_, reach.best_value = AngleSumBounds(optimum_lo_, optimum_hi_), reach.have_best = true;
   Def5Search::State s = reach.initial();
   reach.include(s, q);
   reach.run(s, 0);

@@ -19,7 +19,7 @@
 // - Completions keep the inserted triangles (the faces of FT at p). Nothing
 //   else (Rules 11–13) restricts them: Definition 5 names only the above.
 // - Ties are real (a flat fan): the value is compared exactly
-//   (def5_angle_sum.hpp), and a triangle is "in an optimal triangulation" when
+//   (exact/angle_sum.hpp), and a triangle is "in an optimal triangulation" when
 //   SOME optimal completion contains it — no tie order is needed.
 //
 // Search: depth-first over the admissible triangles in lexicographic order of
@@ -36,7 +36,7 @@
 #pragma once
 
 #include "sdg/core/face.hpp"
-#include "sdg/defs/def5_angle_sum.hpp"
+#include "sdg/exact/angle_sum.hpp"
 #include "sdg/exact/triangle_intersection.hpp"
 #include "sdg/graph/sdg.hpp"
 

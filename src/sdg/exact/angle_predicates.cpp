@@ -206,6 +206,18 @@ Comparison compare_angle_at(const Point3& p, const Point3& a, const Point3& b, c
   return compare_angle(a - p, b - p, theta);
 }
 
+int sign_dot(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  {
+    const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
+                              ic = unprotected_interval_of(c), id = unprotected_interval_of(d);
+    const FastInterval::Protector upward;
+    const FastInterval s = dot(ib - ia, id - ic);
+    if (s.inf() > 0) return 1;
+    if (s.sup() < 0) return -1;
+  }
+  return sgn(dot(b - a, d - c));
+}
+
 bool collinear(const Point3& p, const Point3& a, const Point3& b) {
   {
     const FastIntervalVector3 ip = unprotected_interval_of(p), ia = unprotected_interval_of(a),

@@ -1,4 +1,4 @@
-// Certified angle predicates (DESIGN §3): every angle rule of the paper is a
+// Certified angle predicates (docs/spec/exact.md): every angle rule of the paper is a
 // three-way comparison of an angle with a threshold, or of two angles.
 //
 // Angles are those between two vectors, in [0°, 180°]. Thresholds are any
@@ -82,6 +82,10 @@ using IntervalVector3 = BasicIntervalVector3<CGAL::Interval_nt<true>>;
 // caller that keeps enclosures of its points skip every exact subtraction.
 std::optional<Comparison> compare_angle_filtered(const IntervalVector3& u, const IntervalVector3& v,
                                                  const AngleThreshold& theta);
+
+// The sign (−1, 0, 1) of (b − a)·(d − c), exactly (an interval filter first):
+// whether the directions of ab and cd make an acute, right or obtuse angle.
+int sign_dot(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
 
 // p, a, b collinear (a == p or b == p included): (a − p) × (b − p) = 0 exactly.
 bool collinear(const Point3& p, const Point3& a, const Point3& b);

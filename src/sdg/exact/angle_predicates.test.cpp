@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <vector>
+
 using namespace sdg;
 
 namespace {
@@ -110,4 +112,28 @@ TEST_CASE("collinear: exact, also where the interval filter cannot decide", "[ex
   CHECK(collinear(p, a, a));                                  // a repeated point
   CHECK_FALSE(collinear(p, a, Point3{third, third, third + hair}));  // 10^-24 off the line
   CHECK_FALSE(collinear(p, a, Point3{1, 0, 0}));
+}
+
+TEST_CASE("sign_dot is the sign of (b − a)·(d − c), right angles and zero vectors included", "[exact]") {
+  std::vector<Point3> points;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 2; ++k) points.push_back({i, j, k});  // many exact right angles
+  points.push_back({q("0.1"), q("0.2"), q("0.3")});
+  points.push_back({q("1e-12"), q("1"), q("0")});  // a hair off a right angle
+  points.push_back({q("-3.25"), q("0.125"), q("7")});
+  std::size_t signs[3] = {0, 0, 0};
+  for (std::size_t a = 0; a < points.size(); ++a)
+    for (std::size_t b = 0; b < points.size(); b += 2)
+      for (std::size_t c = 1; c < points.size(); c += 3)
+        for (std::size_t d = 0; d < points.size(); ++d) {
+          const int plain = sgn((points[b] - points[a]).x * (points[d] - points[c]).x +
+                                (points[b] - points[a]).y * (points[d] - points[c]).y +
+                                (points[b] - points[a]).z * (points[d] - points[c]).z);
+          REQUIRE(sign_dot(points[a], points[b], points[c], points[d]) == plain);
+          ++signs[plain + 1];
+        }
+  CHECK(signs[0] > 100);
+  CHECK(signs[1] > 100);
+  CHECK(signs[2] > 100);
 }

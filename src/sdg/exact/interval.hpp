@@ -11,6 +11,7 @@
 // Otherwise CGAL's MPFR-based conversion.
 #pragma once
 
+#include "sdg/exact/box.hpp"
 #include "sdg/exact/rational.hpp"
 
 #include <CGAL/Interval_nt.h>
@@ -74,6 +75,18 @@ inline Interval protected_interval(const FastInterval& i) { return Interval(i.in
 inline FastInterval unprotected_interval_of(const Rational& q) { return unprotected(interval_of(q)); }
 inline FastIntervalVector3 unprotected_interval_of(const Point3& p) { return unprotected(interval_of(p)); }
 inline FastIntervalVector3 unprotected_interval_of(const Vector3& v) { return unprotected(interval_of(v)); }
+
+// A vector enclosure kept as a Box (its [inf, sup] per coordinate) and back.
+template <class I>
+Box box_of(const BasicIntervalVector3<I>& v) {
+  return {{v.x.inf(), v.y.inf(), v.z.inf()}, {v.x.sup(), v.y.sup(), v.z.sup()}};
+}
+inline IntervalVector3 interval_of(const Box& b) {
+  return {Interval(b.lo[0], b.hi[0]), Interval(b.lo[1], b.hi[1]), Interval(b.lo[2], b.hi[2])};
+}
+inline FastIntervalVector3 unprotected(const Box& b) {
+  return {FastInterval(b.lo[0], b.hi[0]), FastInterval(b.lo[1], b.hi[1]), FastInterval(b.lo[2], b.hi[2])};
+}
 
 template <class I>
 BasicIntervalVector3<I> operator-(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {

@@ -1,26 +1,8 @@
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 
-#include "sdg/exact/interval.hpp"
+#include "sdg/exact/point_filters.hpp"
 
 namespace sdg {
-namespace {
-
-// False only when the closest points of the two lines certainly do not lie
-// strictly inside both segments (or the lines are certainly not parallel and
-// this is certain): an interval filter in front of the exact test.
-bool may_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
-                            ic = unprotected_interval_of(c), id = unprotected_interval_of(d);
-  const FastInterval::Protector upward;
-  const FastIntervalVector3 u = ib - ia, v = id - ic, w = ia - ic;
-  const FastInterval uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);
-  const FastInterval denom = uu * vv - CGAL::square(uv);
-  if (denom.inf() <= 0) return true;  // possibly parallel: let the exact test decide
-  const FastInterval s_num = uv * vw - vv * uw, t_num = uu * vw - uv * uw;
-  return !(s_num.sup() <= 0 || (s_num - denom).inf() >= 0 || t_num.sup() <= 0 || (t_num - denom).inf() >= 0);
-}
-
-}  // namespace
 
 Rule01::Rule01(const Params& params)
     : flat(180 - params.edge_overlay_anglemin),
@@ -28,7 +10,7 @@ Rule01::Rule01(const Params& params)
       reach(bounded ? Rational(tan_upper_bound(params.edge_overlay_anglemin) / 2) : Rational(0)) {}
 
 bool edges_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d, const Rule01& rule) {
-  if (!may_overlay(a, b, c, d)) return false;
+  if (!closest_points_may_be_interior(a, b, c, d)) return false;
   const Vector3 u = b - a, v = d - c, w = a - c;
   const Vector3 n = cross(u, v);
   if (is_zero(n)) {
@@ -59,6 +41,15 @@ EdgeBoxTree rule01_index(const std::vector<Point3>& points, const Sdg& graph, co
   std::vector<std::pair<EdgeKey, Box>> entries;
   for (const EdgeKey& e : graph.edges()) entries.push_back({e, rule01_reach_box(points, e, rule)});
   return EdgeBoxTree(entries);
+}
+
+Rule01Index::Rule01Index(const RuleContext& context, const Sdg& graph, const Rule01& rule)
+    : points_(context.points.points), rule_(rule) {
+  if (!context.brute) tree_.emplace(rule01_index(points_, graph, rule_));
+}
+
+void Rule01Index::edge_added(const EdgeKey& e) {
+  if (tree_) tree_->insert(e, rule01_reach_box(points_, e, rule_));
 }
 
 namespace {

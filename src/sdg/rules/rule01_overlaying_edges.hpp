@@ -3,7 +3,7 @@
 // pairwise distinct) fulfills: both dihedral angles at ab and cd in the
 // tetrahedron abcd do not fall below edge_overlay_anglemin" (25°).
 //
-// Reading (docs/spec/rule01.md, DESIGN §4): word for word the rule rejects two
+// Reading (docs/spec/rule01.md): word for word the rule rejects two
 // parallel edges side by side and a flat fan, and accepts two edges crossing
 // on top of each other — the opposite of Figures 2 and 3(a). We read it as:
 // ab and cd OVERLAY when the closest points of their lines lie strictly inside
@@ -29,6 +29,7 @@
 #include "sdg/graph/sdg.hpp"
 #include "sdg/spatial/edge_box_tree.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace sdg {
@@ -49,6 +50,22 @@ Box rule01_reach_box(const std::vector<Point3>& points, const EdgeKey& e, const 
 
 // A EdgeBoxTree with every edge of `graph`.
 EdgeBoxTree rule01_index(const std::vector<Point3>& points, const Sdg& graph, const Rule01& rule);
+
+// Rule 1's index over a step's graph as the step adds edges: built from the
+// graph when the run is indexed, absent when it is brute (get() is null, and
+// rule01_overlaying_edges takes the brute form). The step calls edge_added
+// for each edge it adds. The context and the rule must outlive it.
+class Rule01Index {
+ public:
+  Rule01Index(const RuleContext& context, const Sdg& graph, const Rule01& rule);
+  const EdgeBoxTree* get() const { return tree_ ? &*tree_ : nullptr; }
+  void edge_added(const EdgeKey& e);
+
+ private:
+  const std::vector<Point3>& points_;
+  const Rule01& rule_;
+  std::optional<EdgeBoxTree> tree_;
+};
 
 // The candidate ab against every edge of the graph (the rule's words).
 Verdict rule01_overlaying_edges_brute(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,

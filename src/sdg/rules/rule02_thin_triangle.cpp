@@ -1,6 +1,6 @@
 #include "sdg/rules/rule02_thin_triangle.hpp"
 
-#include "sdg/exact/interval.hpp"
+#include "sdg/exact/point_filters.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,18 +8,9 @@
 namespace sdg {
 namespace {
 
-// False when p is certainly not beside the segment ab, i.e. an angle at a or b
-// is certainly >= 90° (intervals); the exact test decides everything else.
-bool may_be_beside(const Point3& a, const Point3& b, const Point3& p) {
-  const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
-                            ip = unprotected_interval_of(p);
-  const FastInterval::Protector upward;
-  return dot(ib - ia, ip - ia).sup() > 0 && dot(ia - ib, ip - ib).sup() > 0;
-}
-
 // makes_thin_triangle for p distinct from a and b.
 bool thin_with_distinct_point(const Point3& a, const Point3& b, const Point3& p, const Rule02& rule) {
-  if (!may_be_beside(a, b, p)) return false;  // filter
+  if (!may_be_beside_segment(a, b, p)) return false;  // filter
   const Vector3 ab = b - a, ap = p - a, ba = a - b, bp = p - b;
   // Beside the segment: both angles at a and b below 90°.
   if (sgn(dot(ab, ap)) <= 0 || sgn(dot(ba, bp)) <= 0) return false;

@@ -1,37 +1,11 @@
 #include "sdg/rules/rule03_graph_clustering.hpp"
 
-#include "sdg/exact/interval.hpp"
+#include "sdg/exact/length_predicates.hpp"
 #include "sdg/spatial/box.hpp"
 
-#include <CGAL/CORE_Expr.h>
-#include <CGAL/Interval_nt.h>
-#include <CGAL/mpq_class.h>
-
 #include <algorithm>
-#include <optional>
 
 namespace sdg {
-namespace {
-
-CORE::Expr exact(const Rational& r) { return CORE::Expr(CORE::BigRat(r.get_mpq_t())); }
-
-// Enclosures of |pq|² and |pq| from enclosures of the points (no exact
-// subtraction), under one rounding guard per call.
-Interval squared_distance_enclosure(const Point3& p, const Point3& q) {
-  const FastIntervalVector3 ip = unprotected_interval_of(p), iq = unprotected_interval_of(q);
-  const FastInterval::Protector upward;
-  const FastIntervalVector3 d = ip - iq;
-  return protected_interval(CGAL::square(d.x) + CGAL::square(d.y) + CGAL::square(d.z));
-}
-
-Interval distance_enclosure(const Point3& p, const Point3& q) {
-  const FastIntervalVector3 ip = unprotected_interval_of(p), iq = unprotected_interval_of(q);
-  const FastInterval::Protector upward;
-  const FastIntervalVector3 d = ip - iq;
-  return protected_interval(CGAL::sqrt(CGAL::square(d.x) + CGAL::square(d.y) + CGAL::square(d.z)));
-}
-
-}  // namespace
 
 Rule03::Rule03(const Params& params) : factor(params.clustering_factormax) {}
 
@@ -46,16 +20,8 @@ std::vector<EdgeKey> clustering_neighbourhood(const std::vector<Point3>& points,
                                               const EdgeKey& ab, const PointKdTree* index,
                                               const Adjacency* adjacency) {
   const Point3& centre = points[p];
-  const Interval radius_enclosure = squared_distance_enclosure(points[ab.first], points[ab.second]);
-  std::optional<Rational> radius_squared;  // exact, once a filter is undecided
-  // dist(q, p)² <= |ab|²: decided on the enclosures when they are apart, else exactly.
-  auto inside = [&](std::size_t q) {
-    const Interval d = squared_distance_enclosure(points[q], centre);
-    if (d.sup() <= radius_enclosure.inf()) return true;
-    if (d.inf() > radius_enclosure.sup()) return false;
-    if (!radius_squared) radius_squared = squared_distance(points[ab.first], points[ab.second]);
-    return squared_distance(points[q], centre) <= *radius_squared;
-  };
+  const ClosedBall ball(centre, points[ab.first], points[ab.second]);
+  auto inside = [&](std::size_t q) { return ball.contains(points[q]); };
   std::vector<EdgeKey> out;
   if (index == nullptr) {
     for (const EdgeKey& e : graph.edges())
@@ -80,22 +46,7 @@ std::vector<EdgeKey> clustering_neighbourhood(const std::vector<Point3>& points,
 
 Comparison compare_with_average_length(const std::vector<Point3>& points, const EdgeKey& ab,
                                        const std::vector<EdgeKey>& nbhd, const Rational& factor) {
-  auto squared = [&](const EdgeKey& e) { return squared_distance(points[e.first], points[e.second]); };
-  const Rational k(static_cast<unsigned long>(nbhd.size()));
-  {  // the filter, on enclosures of the points: no exact arithmetic
-    auto length = [&](const EdgeKey& e) { return distance_enclosure(points[e.first], points[e.second]); };
-    const Interval lhs = interval_of(k) * length(ab);
-    Interval sum(0);
-    for (const EdgeKey& e : nbhd) sum += length(e);
-    const Interval rhs = interval_of(factor) * sum;
-    if (lhs.sup() < rhs.inf()) return CGAL::SMALLER;
-    if (lhs.inf() > rhs.sup()) return CGAL::LARGER;
-  }
-  const CORE::Expr lhs = exact(k) * CORE::sqrt(exact(squared(ab)));
-  CORE::Expr sum(0);
-  for (const EdgeKey& e : nbhd) sum += CORE::sqrt(exact(squared(e)));
-  const int c = lhs.cmp(exact(factor) * sum);
-  return c < 0 ? CGAL::SMALLER : c > 0 ? CGAL::LARGER : CGAL::EQUAL;
+  return compare_scaled_length_sum(points, ab, Rational(static_cast<unsigned long>(nbhd.size())), nbhd, factor);
 }
 
 bool rule03_length_holds_at(const std::vector<Point3>& points, const Sdg& graph, std::size_t p, const EdgeKey& ab,

@@ -10,9 +10,8 @@
 //    Nbhd(a) and Nbhd(b) (its end point a lies at distance 0 from a): the
 //    literal set. Each edge counts once, even when both end points are inside.
 //  - "does not exceed ... by more than a factor": passes when k·|ab| <= f·Σ|e|
-//    (k = |Nbhd(p)|), decided exactly: an interval filter on the square
-//    roots, then CORE::Expr, which decides sums of square roots exactly
-//    (equality included) when the filter cannot.
+//    (k = |Nbhd(p)|), decided exactly, equality included
+//    (compare_scaled_length_sum, exact/length_predicates.hpp).
 //  - The graph is the one Step 4 received (SDG(3)); see step4_clustering.hpp.
 //
 // Brute form: every edge of the graph is tested for Nbhd(p). Indexed form: a

@@ -14,15 +14,9 @@ bool in_search_space(const std::vector<Point3>& points, const EdgeKey& e, const 
          compare_angle(v, along, rule.angle_min_supp) != CGAL::LARGER;
 }
 
-std::optional<bool> in_search_space_filtered(const IntervalVector3& v, const IntervalVector3& along,
+std::optional<bool> in_search_space_filtered(const SegmentEnclosure& e, const SegmentEnclosure& e1,
                                              const Rule07& rule) {
-  if (!certainly_nonzero(v) || !certainly_nonzero(along)) return std::nullopt;
-  const std::optional<Comparison> low = compare_angle_filtered(v, along, rule.angle_min);
-  if (low == CGAL::SMALLER) return false;
-  const std::optional<Comparison> high = compare_angle_filtered(v, along, rule.angle_min_supp);
-  if (high == CGAL::LARGER) return false;
-  if (low && high) return true;
-  return std::nullopt;
+  return midpoint_offset_angle_in_band(e, e1, rule.angle_min, rule.angle_min_supp);
 }
 
 }  // namespace sdg

@@ -13,9 +13,10 @@
 
 #include "sdg/core/params.hpp"
 #include "sdg/exact/angle_predicates.hpp"
-#include "sdg/exact/interval.hpp"
+#include "sdg/exact/segment_enclosure.hpp"
 #include "sdg/graph/sdg.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace sdg {
@@ -29,10 +30,11 @@ struct Rule07 {
 // True when e1 lies in the search space of e.
 bool in_search_space(const std::vector<Point3>& points, const EdgeKey& e, const EdgeKey& e1, const Rule07& rule);
 
-// The same decision on enclosures: v ∋ (a1 + b1) − (a + b), along ∋ b − a,
-// when the interval filter decides it (v and along certainly non-zero, each
-// needed comparison decided); nullopt otherwise (then in_search_space decides).
-std::optional<bool> in_search_space_filtered(const IntervalVector3& v, const IntervalVector3& along,
+// The same decision for e = ab and e1 = a1b1 taken on their enclosures
+// (v = (a1 + b1) − (a + b), along = b − a) when the filter decides it (v and
+// along certainly non-zero, each needed comparison decided); nullopt
+// otherwise (then in_search_space decides).
+std::optional<bool> in_search_space_filtered(const SegmentEnclosure& e, const SegmentEnclosure& e1,
                                              const Rule07& rule);
 
 }  // namespace sdg

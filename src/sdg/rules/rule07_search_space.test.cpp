@@ -31,15 +31,14 @@ TEST_CASE("Rule 7 filtered: whenever the intervals decide, they agree with the e
   for (int i = 0; i < 3000; ++i) {
     std::vector<Point3> pts;
     for (int k = 0; k < 4; ++k) pts.push_back({coordinate(), coordinate(), coordinate()});
-    auto iv = [&](std::size_t k) { return interval_of(pts[k]); };
-    const IntervalVector3 s_e{iv(0).x + iv(1).x, iv(0).y + iv(1).y, iv(0).z + iv(1).z};
-    const IntervalVector3 s_e1{iv(2).x + iv(3).x, iv(2).y + iv(3).y, iv(2).z + iv(3).z};
-    const std::optional<bool> filtered = in_search_space_filtered(s_e1 - s_e, iv(1) - iv(0), rule);
+    const std::optional<bool> filtered =
+        in_search_space_filtered(SegmentEnclosure(pts[0], pts[1]), SegmentEnclosure(pts[2], pts[3]), rule);
     if (!filtered) continue;
     ++decided;
     CHECK(*filtered == in_search_space(pts, {0, 1}, {2, 3}, rule));
   }
   CHECK(decided > 2900);
-  // The exact 45° case of the first test (v = (4, 2, 0) − (2, 0, 0)) is left to the exact predicate.
-  CHECK_FALSE(in_search_space_filtered(interval_of(Vector3{2, 2, 0}), interval_of(Vector3{2, 0, 0}), rule));
+  // The exact 45° case (v = (2, 2, 0), along = (2, 0, 0)) is left to the exact predicate.
+  CHECK_FALSE(in_search_space_filtered(SegmentEnclosure({0, 0, 0}, {2, 0, 0}), SegmentEnclosure({1, 1, 0}, {3, 1, 0}),
+                                       rule));
 }

@@ -1,6 +1,6 @@
 #include "sdg/rules/rule11_overlaying_faces.hpp"
 
-#include "sdg/exact/interval.hpp"
+#include "sdg/exact/point_filters.hpp"
 #include "sdg/spatial/box.hpp"
 
 #include <algorithm>
@@ -14,31 +14,9 @@ Rule11::Rule11(const Params& params)
 
 namespace {
 
-// A certified filter, prepared once per triangle: true when the projection of p
-// certainly falls outside abc (interval arithmetic on the exact coordinates).
-class ProjectionFilter {
- public:
-  ProjectionFilter(const Point3& a, const Point3& b, const Point3& c)
-      : corner_{unprotected_interval_of(a), unprotected_interval_of(b), unprotected_interval_of(c)} {
-    const FastInterval::Protector upward;
-    n_ = cross(corner_[1] - corner_[0], corner_[2] - corner_[0]);
-    for (int k = 0; k < 3; ++k) edge_[k] = corner_[(k + 1) % 3] - corner_[k];
-  }
-  bool certainly_outside(const Point3& p) const {
-    const FastIntervalVector3 q = unprotected_interval_of(p);
-    const FastInterval::Protector upward;
-    for (int k = 0; k < 3; ++k)
-      if (dot(cross(edge_[k], q - corner_[k]), n_).sup() < 0) return true;
-    return false;
-  }
-
- private:
-  FastIntervalVector3 corner_[3], edge_[3], n_;
-};
-
 // The exact test (the header's overlays_face) after the filter.
 // Precondition: p is none of a, b, c.
-bool overlays_face_filtered(const ProjectionFilter& filter, const Point3& a, const Point3& b, const Point3& c,
+bool overlays_face_filtered(const TriangleProjectionFilter& filter, const Point3& a, const Point3& b, const Point3& c,
                             const Point3& p, const Rule11& rule) {
   if (filter.certainly_outside(p)) return false;
   const Vector3 n = cross(b - a, c - a);
@@ -63,7 +41,7 @@ bool overlays_face_filtered(const ProjectionFilter& filter, const Point3& a, con
 Verdict first_violator(const std::vector<Point3>& points, const Face& f, const Rule11& rule,
                        const std::vector<std::size_t>& order) {
   const Point3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
-  const ProjectionFilter filter(a, b, c);
+  const TriangleProjectionFilter filter(a, b, c);
   for (std::size_t i : order)  // the points are distinct: a corner is one of the indices of f
     if (i != f[0] && i != f[1] && i != f[2] && overlays_face_filtered(filter, a, b, c, points[i], rule))
       return Verdict::rejected_by_point(i);
@@ -74,7 +52,7 @@ Verdict first_violator(const std::vector<Point3>& points, const Face& f, const R
 
 bool overlays_face(const Point3& a, const Point3& b, const Point3& c, const Point3& p, const Rule11& rule) {
   if (p == a || p == b || p == c) return false;
-  return overlays_face_filtered(ProjectionFilter(a, b, c), a, b, c, p, rule);
+  return overlays_face_filtered(TriangleProjectionFilter(a, b, c), a, b, c, p, rule);
 }
 
 Verdict rule11_overlaying_faces_brute(const std::vector<Point3>& points, const Face& candidate, const Rule11& rule) {

@@ -28,11 +28,6 @@ Box inflate(const FastIntervalVector3& a, const FastIntervalVector3& b, const Fa
 
 }  // namespace
 
-Box point_box(const Point3& p) {
-  const FastIntervalVector3 q = unprotected_interval_of(p);
-  return {{q.x.inf(), q.y.inf(), q.z.inf()}, {q.x.sup(), q.y.sup(), q.z.sup()}};
-}
-
 Box segment_reach_box(const Point3& a, const Point3& b, const Rational& factor) {
   const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b);
   const FastInterval f = unprotected_interval_of(factor);

@@ -1,5 +1,6 @@
 // Conservative axis-aligned boxes in doubles around exact geometry, the only
-// floating-point objects of the spatial indices (DESIGN §3, §5).
+// floating-point objects of the spatial indices (docs/spec/exact.md,
+// "Filters"; the type itself is exact/box.hpp).
 //
 // Every box returned here CONTAINS the exact rational set it stands for: its
 // bounds come from CGAL interval arithmetic (directed rounding) on the exact
@@ -8,22 +9,16 @@
 // remains is taken by an exact predicate.
 #pragma once
 
+#include "sdg/exact/box.hpp"
 #include "sdg/exact/rational.hpp"
 
 namespace sdg {
-
-struct Box {
-  double lo[3], hi[3];
-};
 
 inline bool boxes_intersect(const Box& a, const Box& b) {
   for (int k = 0; k < 3; ++k)
     if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
   return true;
 }
-
-// The box of the point set {p}: [inf, sup] of each coordinate's interval.
-Box point_box(const Point3& p);
 
 // A box containing every point within distance factor·|ab| of the segment ab
 // (factor >= 0; a == b gives the point itself).

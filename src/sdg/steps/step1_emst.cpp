@@ -2,7 +2,7 @@
 
 #include "sdg/graph/partition.hpp"
 #include "sdg/spatial/delaunay_edges.hpp"
-#include "sdg/spatial/edge_length_order.hpp"
+#include "sdg/exact/edge_length_order.hpp"
 
 #include <vector>
 

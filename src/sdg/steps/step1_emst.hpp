@@ -4,7 +4,7 @@
 // EMST edge pq has an empty closed diametral ball, under our strict total
 // order of edges), so Kruskal runs on the Delaunay edges only.
 // Brute form: Prim's algorithm over all n(n−1)/2 pairs, the paper's words.
-// Both rank edges by the total order of spatial/edge_length_order.hpp, under
+// Both rank edges by the total order of exact/edge_length_order.hpp, under
 // which the EMST is unique, so both return the same tree edge for edge.
 #pragma once
 

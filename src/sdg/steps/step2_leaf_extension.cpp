@@ -1,6 +1,5 @@
 #include "sdg/steps/step2_leaf_extension.hpp"
 
-#include "sdg/exact/interval.hpp"
 #include "sdg/rules/new_edge_rules.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/rule02_thin_triangle.hpp"
@@ -25,7 +24,7 @@ std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& poi
   const EdgeKey bound_edge = reference ? *reference : edge_key(leaf, neighbour);
   const Rational max_squared = search.length_factor * search.length_factor *
                                squared_distance(points[bound_edge.first], points[bound_edge.second]);
-  const Interval max_enclosure = interval_of(max_squared);
+  const DoubleBounds max_enclosure = double_bounds(max_squared);
   const Box& lb = search.boxes[leaf];
   // The best point so far, bounds of its squared distance and, once needed, the exact value.
   std::optional<std::size_t> best;
@@ -35,14 +34,14 @@ std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& poi
     if (p == leaf) return;
     const Box& pb = search.boxes[p];
     const double lo = squared_distance_lower_bound(pb, lb), hi = squared_distance_upper_bound(pb, lb);
-    if (lo > max_enclosure.sup()) return;  // certainly beyond the length bound
+    if (lo > max_enclosure.hi) return;  // certainly beyond the length bound
     if (best && lo > best_hi) return;      // certainly farther than the best
     std::optional<Rational> d;
     auto exact = [&]() -> const Rational& {
       if (!d) d = squared_distance(points[p], l);
       return *d;
     };
-    if (!(hi <= max_enclosure.inf()) && exact() > max_squared) return;
+    if (!(hi <= max_enclosure.lo) && exact() > max_squared) return;
     if (best && !(hi < best_lo)) {  // ties: the smaller index, seen first
       if (!best_squared) best_squared = squared_distance(points[*best], l);
       if (exact() >= *best_squared) return;
@@ -108,11 +107,10 @@ Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
   const Rule02 rule02(context.params, context.readings);
   std::optional<PointKdTree> kd_tree;
   if (!context.brute) kd_tree.emplace(points);
-  std::optional<EdgeBoxTree> overlay_index;
-  if (!context.brute) overlay_index = rule01_index(points, graph, rule01);
+  Rule01Index overlay_index(context, graph, rule01);
   const PointKdTree* points_index = kd_tree ? &*kd_tree : nullptr;
   const StepRules<EdgeCandidate> rules =
-      bind_step_rules(context.rules, context, 2, rules01_02(context, rule01, overlay_index ? &*overlay_index : nullptr, rule02, points_index),
+      bind_step_rules(context.rules, context, 2, rules01_02(context, rule01, overlay_index.get(), rule02, points_index),
                       context.rules.edge_rules());
 
   const bool neighbour_reference = context.readings.is("step2_length_reference", "neighbour_edges");
@@ -141,7 +139,7 @@ Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
       d.rule = "step2_leaf_extension";
       d.note = "closest cone point; length, Rule 1 and Rule 2 hold";
       graph.add_edge(leaf, *add, 2);
-      if (overlay_index) overlay_index->insert(candidate, rule01_reach_box(points, candidate, rule01));
+      overlay_index.edge_added(candidate);
     }
     trace.record(std::move(d));
   }

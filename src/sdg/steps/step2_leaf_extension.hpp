@@ -23,7 +23,7 @@
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/graph/trace.hpp"
-#include "sdg/spatial/angle_filter.hpp"
+#include "sdg/exact/angle_filter.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 #include "sdg/steps/context.hpp"
 

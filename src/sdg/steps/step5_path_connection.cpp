@@ -119,15 +119,11 @@ Sdg step5_path_connection(const Context& context, Sdg graph, const Features& fea
   const Rule01 rule01(context.params);
   const Rule02 rule02(context.params, context.readings);
   std::optional<PointKdTree> kd_tree;
-  std::optional<EdgeBoxTree> overlay_index;
-  if (!context.brute) {
-    kd_tree.emplace(points);
-    overlay_index = rule01_index(points, graph, rule01);
-  }
+  if (!context.brute) kd_tree.emplace(points);
+  Rule01Index overlay_index(context, graph, rule01);
   const StepRules<EdgeCandidate> rules =
       bind_step_rules(context.rules, context, 5,
-                      rules01_02(context, rule01, overlay_index ? &*overlay_index : nullptr, rule02,
-                                 kd_tree ? &*kd_tree : nullptr),
+                      rules01_02(context, rule01, overlay_index.get(), rule02, kd_tree ? &*kd_tree : nullptr),
                       context.rules.edge_rules());
   const std::vector<PathEnd> ends = path_ends(features, graph);
   std::set<std::size_t> joined;  // end points that are no longer path ends
@@ -158,7 +154,7 @@ Sdg step5_path_connection(const Context& context, Sdg graph, const Features& fea
       d.rule = "step5_path_connection";
       d.note = "path ends joined: Rules 5, 1 and 2 hold";
       graph.add_edge(p.point, c.point, 5);
-      if (overlay_index) overlay_index->insert(candidate, rule01_reach_box(points, candidate, rule01));
+      overlay_index.edge_added(candidate);
       joined.insert(p.point);
       joined.insert(c.point);
     }

@@ -4,10 +4,9 @@
 #include "sdg/rules/new_edge_rules.hpp"
 #include "sdg/rules/rule06_quadrilateral.hpp"
 #include "sdg/rules/rule08_object.hpp"
-#include "sdg/spatial/edge_length_order.hpp"
+#include "sdg/exact/edge_length_order.hpp"
 #include "sdg/steps/parallel.hpp"
 
-#include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
 
 #include <algorithm>
@@ -41,36 +40,26 @@ std::vector<Box> boxes_of(const std::vector<Point3>& points) {
   return out;
 }
 
-IntervalVector3 operator+(const IntervalVector3& a, const IntervalVector3& b) {
-  return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-
-// Enclosures of b − a and a + b for an edge ab.
-struct EdgeEnclosure {
-  IntervalVector3 direction, sum;
-};
-
-EdgeEnclosure enclosure_of(const std::vector<Point3>& points, const EdgeKey& e) {
-  const IntervalVector3 a = interval_of(points[e.first]), b = interval_of(points[e.second]);
-  return {b - a, a + b};
+SegmentEnclosure enclosure_of(const std::vector<Point3>& points, const EdgeKey& e) {
+  return SegmentEnclosure(points[e.first], points[e.second]);
 }
 
 // is_associated, with Definition 4 and Rule 7 first decided on the enclosures
 // of the two edges; the exact predicates run only when a filter is undecided.
-bool associated(const std::vector<Point3>& points, const EdgeKey& e, const EdgeEnclosure& ie, const EdgeKey& e1,
-                const EdgeEnclosure& ie1, const AssociatedEdgeSearch& search) {
+bool associated(const std::vector<Point3>& points, const EdgeKey& e, const SegmentEnclosure& ie, const EdgeKey& e1,
+                const SegmentEnclosure& ie1, const AssociatedEdgeSearch& search) {
   if (e1.first == e.first || e1.first == e.second || e1.second == e.first || e1.second == e.second) return false;
   if (search.parallel_after_nearest) {
     if (!search.search_space) return true;
-    const std::optional<bool> beside = in_search_space_filtered(ie1.sum - ie.sum, ie.direction, search.rule07);
+    const std::optional<bool> beside = in_search_space_filtered(ie, ie1, search.rule07);
     return beside ? *beside : in_search_space(points, e, e1, search.rule07);
   }
-  const std::optional<bool> parallel = almost_parallel_filtered(ie.direction, ie1.direction, search.def4);
+  const std::optional<bool> parallel = almost_parallel_filtered(ie, ie1, search.def4);
   if (parallel ? !*parallel
                : !almost_parallel(points[e.second] - points[e.first], points[e1.second] - points[e1.first], search.def4))
     return false;
   if (!search.search_space) return true;
-  const std::optional<bool> beside = in_search_space_filtered(ie1.sum - ie.sum, ie.direction, search.rule07);
+  const std::optional<bool> beside = in_search_space_filtered(ie, ie1, search.rule07);
   return beside ? *beside : in_search_space(points, e, e1, search.rule07);
 }
 
@@ -86,13 +75,8 @@ MidpointIndex::MidpointIndex(const std::vector<Point3>& points, std::vector<Edge
       midpoints(midpoints_of(points, edges)),
       boxes(boxes_of(midpoints)),
       tree(midpoints) {
-  directions.reserve(edges.size());
-  sums.reserve(edges.size());
-  for (const EdgeKey& e : edges) {
-    const EdgeEnclosure ie = enclosure_of(points, e);
-    directions.push_back(ie.direction);
-    sums.push_back(ie.sum);
-  }
+  enclosures.reserve(edges.size());
+  for (const EdgeKey& e : edges) enclosures.push_back(enclosure_of(points, e));
 }
 
 bool is_associated(const std::vector<Point3>& points, const EdgeKey& e, const EdgeKey& e1,
@@ -105,7 +89,7 @@ std::optional<EdgeKey> nearest_associated_edge(const std::vector<Point3>& points
                                                std::size_t* visited) {
   const Point3 m = midpoint(points[e.first], points[e.second]);
   const Box m_box = point_box(m);
-  const EdgeEnclosure ie = enclosure_of(points, e);
+  const SegmentEnclosure ie = enclosure_of(points, e);
   // The best qualifying candidate so far: its index, an enclosure of its
   // squared midpoint distance and, once needed, the exact value.
   std::optional<std::size_t> best;
@@ -116,7 +100,7 @@ std::optional<EdgeKey> nearest_associated_edge(const std::vector<Point3>& points
     if (visited) ++*visited;
     const DistanceEnclosure enclosure = squared_distance_enclosure(index.boxes[j], m_box);
     if (best && enclosure.lo > best_enclosure.hi) return;  // certainly farther
-    if (!associated(points, e, ie, index.edges[j], {index.directions[j], index.sums[j]}, search)) return;
+    if (!associated(points, e, ie, index.edges[j], index.enclosures[j], search)) return;
     std::optional<Rational> d;
     if (best && !(enclosure.hi < best_enclosure.lo)) {  // not certainly nearer: decide exactly
       d = exact_distance(j);
@@ -144,9 +128,7 @@ std::pair<EdgeKey, EdgeKey> quadrilateral_sides(const std::vector<Point3>& point
                                                 const EdgeKey& e1) {
   const auto [a, b] = e;
   const auto [c, d] = e1;
-  const Interval filtered = dot(interval_of(points[b]) - interval_of(points[a]), interval_of(points[d]) - interval_of(points[c]));
-  const int sign = filtered.inf() > 0 ? 1 : filtered.sup() < 0 ? -1 : sgn(dot(points[b] - points[a], points[d] - points[c]));
-  if (sign > 0) return {edge_key(a, c), edge_key(b, d)};
+  if (sign_dot(points[a], points[b], points[c], points[d]) > 0) return {edge_key(a, c), edge_key(b, d)};
   return {edge_key(a, d), edge_key(b, c)};
 }
 
@@ -161,11 +143,8 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
   const FeatureIndex feature_index(features, graph.vertex_count());
   const Rule08 rule08{component_labels(graph), clustering.separated_rings, &feature_index};
   std::optional<PointKdTree> kd_tree;
-  std::optional<EdgeBoxTree> overlay_index;
-  if (!context.brute) {
-    kd_tree.emplace(points);
-    overlay_index = rule01_index(points, graph, rule01);
-  }
+  if (!context.brute) kd_tree.emplace(points);
+  Rule01Index overlay_index(context, graph, rule01);
   const MidpointIndex partners(points, graph.edges());
   // The nearest associated edge of every e reads only the fixed SDG(5) index:
   // computed for all edges first (in parallel, one slot per edge), then used in order.
@@ -178,7 +157,7 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
       {"rule06",
        {"rule06_quadrilateral", [&](const EdgeCandidate& c) { return rule06_quadrilateral(points, graph, c.edge, rule06); }}},
   };
-  for (auto& r : rules01_02(context, rule01, overlay_index ? &*overlay_index : nullptr, rule02,
+  for (auto& r : rules01_02(context, rule01, overlay_index.get(), rule02,
                             kd_tree ? &*kd_tree : nullptr))
     builtins.push_back(std::move(r));
   const StepRules<EdgeCandidate> rules = bind_step_rules(context.rules, context, 6, std::move(builtins), context.rules.edge_rules());
@@ -239,7 +218,7 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
     if (!valid) continue;
     for (const EdgeKey& side : fresh) {
       graph.add_edge(side.first, side.second, 6);
-      if (overlay_index) overlay_index->insert(side, rule01_reach_box(points, side, rule01));
+      overlay_index.edge_added(side);
       Decision ins;
       ins.step = 6;
       ins.rule = "step6_associated_edges";

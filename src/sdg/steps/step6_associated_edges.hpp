@@ -38,6 +38,7 @@
 #pragma once
 
 #include "sdg/defs/def4_almost_parallel.hpp"
+#include "sdg/exact/segment_enclosure.hpp"
 #include "sdg/graph/clustering.hpp"
 #include "sdg/graph/features.hpp"
 #include "sdg/graph/sdg.hpp"
@@ -59,8 +60,7 @@ struct MidpointIndex {
   std::vector<EdgeKey> edges;     // sorted
   std::vector<Point3> midpoints;  // exact
   std::vector<Box> boxes;         // point_box of each midpoint (interval filter of the distances)
-  std::vector<IntervalVector3> directions;  // enclosures of b − a (the filters of Definition 4, Rule 7)
-  std::vector<IntervalVector3> sums;        // enclosures of a + b (twice the midpoint, Rule 7's v)
+  std::vector<SegmentEnclosure> enclosures;  // of each edge (the filters of Definition 4, Rule 7)
   PointKdTree tree;
 };
 

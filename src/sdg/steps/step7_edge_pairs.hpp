@@ -4,27 +4,29 @@
 //
 // An edge pair (p; a, b), a < b, is ordered by its key sign(d)·d²/N (d the dot
 // product of pa and pb, N = |pa|²|pb|²; a larger key is a smaller angle),
-// ties by (p, a, b). The queue compares certified interval enclosures of the
-// keys and computes the exact rational key (once per pair, kept in ExactKeys)
-// only when they overlap: the order is the exact one (docs/spec/step7.md).
+// ties by (p, a, b) (exact/angle_key.hpp). The queue compares certified
+// enclosures of the keys and computes the exact rational key (once per pair,
+// kept in ExactKeys) only when they overlap: the order is the exact one
+// (docs/spec/step7.md).
 // Internal to Step 7.
 #pragma once
 
 #include "sdg/core/edge_key.hpp"
-#include "sdg/exact/interval.hpp"
+#include "sdg/exact/angle_key.hpp"
 #include "sdg/exact/rational.hpp"
 
 #include <cstddef>
 #include <deque>
 #include <tuple>
 #include <memory>
+#include <optional>
 #include <queue>
 #include <vector>
 
 namespace sdg::step7 {
 
 struct EdgePair {
-  Interval key;
+  AngleKeyBounds key;
   std::size_t id;  // index into ExactKeys
   std::size_t p, a, b;
 };
@@ -48,10 +50,8 @@ class ExactKeys {
 struct LaterPair {
   const ExactKeys* keys;
   bool operator()(const EdgePair& x, const EdgePair& y) const {
-    int c;
-    if (x.key.sup() < y.key.inf()) c = -1;
-    else if (x.key.inf() > y.key.sup()) c = 1;
-    else c = cmp(keys->key(x), keys->key(y));
+    const std::optional<int> apart = compare_angle_key_bounds(x.key, y.key);
+    const int c = apart ? *apart : cmp(keys->key(x), keys->key(y));
     if (c != 0) return c < 0;
     return std::tie(x.p, x.a, x.b) > std::tie(y.p, y.a, y.b);
   }

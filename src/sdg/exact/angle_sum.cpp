@@ -1,4 +1,4 @@
-#include "sdg/defs/def5_angle_sum.hpp"
+#include "sdg/exact/angle_sum.hpp"
 
 #include "sdg/exact/interval.hpp"
 
@@ -124,9 +124,7 @@ Comparison from_sign(int s) { return s < 0 ? CGAL::SMALLER : (s > 0 ? CGAL::LARG
 
 ExactAngle::ExactAngle(const Vector3& u, const Vector3& v) {
   const Rational d = sdg::dot(u, v), n = squared_length(u) * squared_length(v);
-  Rational key = d * d / n;
-  if (sgn(d) < 0) key = -key;
-  exact_.reset(new Exact{d, n, key});
+  exact_.reset(new Exact{d, n, angle_key(d, n)});
   enclose_from_exact();
 }
 
@@ -156,9 +154,7 @@ const ExactAngle::Exact& ExactAngle::exact() const {
     const Point3 &p = *corners_[0], &x = *corners_[1];
     const Vector3 px = x - p, na = cross(px, *corners_[2] - p), nb = cross(px, *corners_[3] - p);
     const Rational d = sdg::dot(na, nb), n = squared_length(na) * squared_length(nb);
-    Rational key = d * d / n;
-    if (sgn(d) < 0) key = -key;
-    exact_.reset(new Exact{d, n, key});
+    exact_.reset(new Exact{d, n, angle_key(d, n)});
   }
   return *exact_;
 }
@@ -174,11 +170,18 @@ void ExactAngle::enclose_from_exact() {
   mpfr_clears(l, h, static_cast<mpfr_ptr>(nullptr));
 }
 
+void AngleSumBounds::add(double lo, double hi) {
+  Interval s(lo_, hi_);
+  s += Interval(lo, hi);
+  lo_ = s.inf();
+  hi_ = s.sup();
+}
+
 void enclose_angle_sum(const std::vector<const ExactAngle*>& a, double& lo, double& hi) {
-  CGAL::Interval_nt<true> s(0);
-  for (const ExactAngle* x : a) s += CGAL::Interval_nt<true>(x->lo, x->hi);
-  lo = s.inf();
-  hi = s.sup();
+  AngleSumBounds s;
+  for (const ExactAngle* x : a) s.add(*x);
+  lo = s.lo();
+  hi = s.hi();
 }
 
 Comparison compare_angle_sums(std::vector<const ExactAngle*> a, std::vector<const ExactAngle*> b,

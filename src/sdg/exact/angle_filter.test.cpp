@@ -1,4 +1,4 @@
-#include "sdg/spatial/angle_filter.hpp"
+#include "sdg/exact/angle_filter.hpp"
 
 #include "sdg/testing/random_points.hpp"
 

@@ -1,4 +1,4 @@
-#include "sdg/spatial/edge_length_order.hpp"
+#include "sdg/exact/edge_length_order.hpp"
 
 #include "sdg/exact/interval.hpp"
 
@@ -7,6 +7,8 @@
 
 namespace sdg {
 namespace {
+
+using EdgeKey = std::pair<std::size_t, std::size_t>;
 
 Interval squared(Interval v) { return CGAL::square(v); }
 

@@ -1,5 +1,6 @@
 // The exact angle predicate of exact/angle_predicates.hpp behind an interval
-// filter, for the hot loops of Steps 2 and 3 (DESIGN §5, like edge_length_order).
+// filter on boxes of the points computed once, for the hot loops of Steps 2
+// and 3 (docs/spec/exact.md, "Filters").
 //
 // compare(a, o, b) returns exactly compare_angle(p[a] − p[o], p[b] − p[o], θ):
 // the signs and the comparison d² ⋚ cos²θ·|u|²|v|² are first evaluated in
@@ -8,7 +9,7 @@
 #pragma once
 
 #include "sdg/exact/angle_predicates.hpp"
-#include "sdg/spatial/box.hpp"
+#include "sdg/exact/box.hpp"
 
 #include <vector>
 

@@ -1,11 +1,12 @@
 // Exact sums of angles, for Definition 5's "sum of all angles between the
-// incident triangles" (DESIGN §3), exact on demand (docs/spec/def5.md).
+// incident triangles": every decision exact, computed exact only on demand
+// (docs/spec/def5.md, docs/spec/exact.md).
 //
 // An angle between two rational vectors u, v carries a certified double
 // enclosure [lo, hi] of its value in radians, and, computed only when a
 // comparison needs it, its exact form d = u·v, N = |u|²|v|² and
-// key = sign(d)·d²/N, a strictly decreasing function of the angle (two angles
-// are equal iff their keys are). A dihedral angle is built from its four
+// key = sign(d)·d²/N (exact/angle_key.hpp), a strictly decreasing function of
+// the angle (two angles are equal iff their keys are). A dihedral angle is built from its four
 // points: the enclosure comes from interval arithmetic on their coordinates
 // (no GMP), the exact form from the points when first asked for.
 //
@@ -25,6 +26,7 @@
 #pragma once
 
 #include "sdg/exact/angle_predicates.hpp"
+#include "sdg/exact/angle_key.hpp"
 
 #include <memory>
 #include <vector>
@@ -65,6 +67,22 @@ inline ExactAngle make_exact_angle(const Vector3& u, const Vector3& v) { return 
 // Counters of how comparisons were decided (docs and tests).
 struct AngleSumStats {
   std::size_t cancelled = 0, doubles = 0, mpfr = 0, exact = 0;
+};
+
+// A certified enclosure [lo, hi] of a sum of angles in radians: each add
+// rounds the bounds outward (Definition 5's branch and bound keeps the value
+// of a partial triangulation and its upper bounds in it).
+class AngleSumBounds {
+ public:
+  AngleSumBounds() = default;  // the empty sum: [0, 0]
+  AngleSumBounds(double lo, double hi) : lo_(lo), hi_(hi) {}
+  void add(double lo, double hi);
+  void add(const ExactAngle& a) { add(a.lo, a.hi); }
+  double lo() const { return lo_; }
+  double hi() const { return hi_; }
+
+ private:
+  double lo_ = 0, hi_ = 0;
 };
 
 // Σ a ⋚ Σ b, exactly (as multisets of angles). The vectors are taken by value

@@ -1,0 +1,41 @@
+// Exact predicates on distances and sums of lengths (Rule 3's neighbourhood
+// and average length, docs/spec/rule03.md, docs/spec/exact.md "Filters").
+// Each decides first on certified enclosures computed from the points (no
+// exact subtraction) and exactly only when they do not separate.
+#pragma once
+
+#include "sdg/exact/angle_predicates.hpp"
+#include "sdg/exact/rational.hpp"
+
+#include <cstddef>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace sdg {
+
+// The closed ball around `centre` of radius |ab|. The points must outlive it.
+class ClosedBall {
+ public:
+  ClosedBall(const Point3& centre, const Point3& a, const Point3& b);
+  // dist(q, centre)² <= |ab|², exactly (the exact |ab|² is computed once, when
+  // first needed).
+  bool contains(const Point3& q) const;
+
+ private:
+  const Point3& centre_;
+  const Point3& a_;
+  const Point3& b_;
+  double radius_squared_lo_, radius_squared_hi_;  // a certified enclosure of |ab|²
+  mutable std::optional<Rational> radius_squared_;
+};
+
+// k·|ab| compared with factor·Σ|cd| over the segments (c, d), the segments
+// and ab given as pairs of indices into points. Sums of square roots,
+// decided exactly (equality included). Preconditions: k >= 0, factor >= 0.
+Comparison compare_scaled_length_sum(const std::vector<Point3>& points, const std::pair<std::size_t, std::size_t>& ab,
+                                     const Rational& k,
+                                     const std::vector<std::pair<std::size_t, std::size_t>>& segments,
+                                     const Rational& factor);
+
+}  // namespace sdg

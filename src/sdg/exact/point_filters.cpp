@@ -1,0 +1,45 @@
+#include "sdg/exact/point_filters.hpp"
+
+#include "sdg/exact/interval.hpp"
+
+namespace sdg {
+bool closest_points_may_be_interior(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
+                            ic = unprotected_interval_of(c), id = unprotected_interval_of(d);
+  const FastInterval::Protector upward;
+  const FastIntervalVector3 u = ib - ia, v = id - ic, w = ia - ic;
+  const FastInterval uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);
+  const FastInterval denom = uu * vv - CGAL::square(uv);
+  if (denom.inf() <= 0) return true;  // possibly parallel: let the exact test decide
+  const FastInterval s_num = uv * vw - vv * uw, t_num = uu * vw - uv * uw;
+  return !(s_num.sup() <= 0 || (s_num - denom).inf() >= 0 || t_num.sup() <= 0 || (t_num - denom).inf() >= 0);
+}
+
+bool may_be_beside_segment(const Point3& a, const Point3& b, const Point3& p) {
+  const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
+                            ip = unprotected_interval_of(p);
+  const FastInterval::Protector upward;
+  return dot(ib - ia, ip - ia).sup() > 0 && dot(ia - ib, ip - ib).sup() > 0;
+}
+
+TriangleProjectionFilter::TriangleProjectionFilter(const Point3& a, const Point3& b, const Point3& c) {
+  const FastIntervalVector3 corner[3] = {unprotected_interval_of(a), unprotected_interval_of(b),
+                                         unprotected_interval_of(c)};
+  const FastInterval::Protector upward;
+  n_ = box_of(cross(corner[1] - corner[0], corner[2] - corner[0]));
+  for (int k = 0; k < 3; ++k) {
+    corner_[k] = box_of(corner[k]);
+    edge_[k] = box_of(corner[(k + 1) % 3] - corner[k]);
+  }
+}
+
+bool TriangleProjectionFilter::certainly_outside(const Point3& p) const {
+  const FastIntervalVector3 q = unprotected_interval_of(p);
+  const FastInterval::Protector upward;
+  const FastIntervalVector3 n = unprotected(n_);
+  for (int k = 0; k < 3; ++k)
+    if (dot(cross(unprotected(edge_[k]), q - unprotected(corner_[k])), n).sup() < 0) return true;
+  return false;
+}
+
+}  // namespace sdg

@@ -1,0 +1,34 @@
+// Certified one-sided filters on exact points, in front of the exact tests of
+// Rules 1, 2 and 11: each answers "certainly not" from interval arithmetic on
+// enclosures of the coordinates (no exact subtraction), and "maybe" otherwise,
+// so that the caller runs its exact test only then (docs/spec/exact.md,
+// "Filters").
+#pragma once
+
+#include "sdg/exact/box.hpp"
+#include "sdg/exact/rational.hpp"
+
+namespace sdg {
+
+// False only when the closest points a + s(b − a), c + t(d − c) of the lines ab
+// and cd certainly do not both lie strictly inside their segments (0 < s < 1,
+// 0 < t < 1), the lines being certainly not parallel; true otherwise (Rule 1).
+bool closest_points_may_be_interior(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+
+// False only when p is certainly not beside the segment ab, i.e. an angle at a
+// or b of the triangle abp is certainly >= 90°; true otherwise (Rule 2).
+bool may_be_beside_segment(const Point3& a, const Point3& b, const Point3& p);
+
+// Prepared once per triangle abc (Rule 11): certainly_outside(p) is true only
+// when the projection of p onto the plane of abc certainly falls outside the
+// triangle (p strictly on the outer side of an edge).
+class TriangleProjectionFilter {
+ public:
+  TriangleProjectionFilter(const Point3& a, const Point3& b, const Point3& c);
+  bool certainly_outside(const Point3& p) const;
+
+ private:
+  Box corner_[3], edge_[3], n_;  // enclosures of the corners, the edge vectors and the normal
+};
+
+}  // namespace sdg
