@@ -1,4 +1,4 @@
-// RapidCheck generators of exact point sets (issue 7): uniform random samples
+// RapidCheck generators of exact point sets (proptests/README.md): uniform random samples
 // of spheres, tori, plane patches and cylinders, integer grids with many ties,
 // clustered blobs, near-degenerate sets (collinear, exactly cospherical), and
 // Poisson-disk samples (a minimum spacing, the gallery's `pd-*` kinds:

@@ -1,4 +1,4 @@
-// Properties of Steps 2-7 (issue 7): each step only adds or only deletes
+// Properties of Steps 2-7 (proptests/README.md): each step only adds or only deletes
 // edges as the paper says, the brute-force form equals the indexed form at
 // every stage, and every stage is invariant under relabelling, exact
 // translation, positive scaling and (without ties) exact rotation.

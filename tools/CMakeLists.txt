@@ -33,12 +33,12 @@ add_test(NAME "counts: reconstruct and verify agree on the five scans"
 set_tests_properties("counts: reconstruct and verify agree on the five scans"
                      PROPERTIES LABELS "long;scans" SKIP_RETURN_CODE 77 TIMEOUT 900)
 
-# The output is the same on 1 and 2 threads and between runs (issue 10).
+# The output is the same on 1 and 2 threads and between runs (docs/performance.md).
 add_test(NAME "threads: identical output on 1 and 2 threads and between runs"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample>)
 set_tests_properties("threads: identical output on 1 and 2 threads and between runs" PROPERTIES LABELS cli TIMEOUT 120)
 
-# The paper's examples (issue 9): the certificate checker of tools/examples/run_example.sh.
+# The paper's examples (docs/gallery.md): the certificate checker of tools/examples/run_example.sh.
 add_executable(sdg_check_example examples/check_example.cpp)
 target_link_libraries(sdg_check_example PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(sdg_check_example PROPERTIES OUTPUT_NAME sdg-check-example RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

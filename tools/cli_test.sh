@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end checks of `sdg` on bad and good input (issue 2, items 5, 6, 10):
+# End-to-end checks of `sdg` on bad and good input (docs/spec/input.md, README "Using it"):
 # every bad input exits with status 2, prints one error line naming the file,
 # and leaves no output file; permuting the input lines gives the same EMST and
 # the same mesh (sdg sorts its input into the canonical order first, so this
@@ -62,7 +62,7 @@ expect_rejected "out-of-range parameter" "$work/good.xyz" --upto 1 --param edge_
 expect_rejected "stage out of range" "$work/good.xyz" --upto 9
 printf '{"edge_overlay_anglemin": [1]}' >"$work/bad.json"
 expect_rejected "bad parameter file" "$work/good.xyz" --upto 1 --params "$work/bad.json"
-# Stage 7 (issue 5): the full reconstruction of a triangle writes that one face.
+# Stage 7: the full reconstruction of a triangle writes that one face.
 if "$sdg" reconstruct "$work/good.xyz" -o "$work/mesh.off" >/dev/null 2>&1 &&
    [ "$(sed -n 2p "$work/mesh.off")" = "3 1 0" ]; then
   echo "ok: full reconstruction writes the mesh"; passed=$((passed + 1))

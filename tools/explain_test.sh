@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end checks of sdg explain, diff and render (issue 8, item 5):
+# End-to-end checks of sdg explain, diff and render (docs/spec/explain.md):
 #  - explain on a hand-made set of two unit squares 9 apart: the EMST edge
 #    joining them is deleted in Step 4 by Rule 3 with |ab| = 9, and its
 #    numbers are those of the trace; a face and a point are told;

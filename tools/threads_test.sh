@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Determinism across thread counts and runs (issue 10): `sdg reconstruct` with
+# Determinism across thread counts and runs (docs/performance.md): `sdg reconstruct` with
 # --threads 1, --threads 2 and --threads 2 again must write byte-identical
 # stages, mesh and trace, on a random and an evenly spaced sample (both reach
 # Steps 6 and 7, where candidates are evaluated in parallel).

@@ -1,4 +1,4 @@
-// Certified fixture bundles (issue 7, docs/spec/fixtures.md): the exact input,
+// Certified fixture bundles (docs/spec/fixtures.md): the exact input,
 // every stage SDG(1) .. SDG(7), the mesh, the trace, the `sdg verify`
 // certificate and a manifest with the SHA-256 of every file, the parameter set,
 // the rule set and the sdg version. A bundle made from a real scan under

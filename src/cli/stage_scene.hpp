@@ -1,4 +1,4 @@
-// What the pictures and the viewer show (issue 8): the input points, the edges
+// What the pictures and the viewer show (docs/spec/explain.md): the input points, the edges
 // of every stage SDG(1) .. SDG(6) with the step that added each and its Step 3
 // features, and Step 7's faces in insertion order — all by input-file point
 // indices, coordinates as doubles (for drawing only; nothing is decided here).

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""sdg reconstruct against CGAL's Advancing Front Surface Reconstruction (issue 10).
+"""sdg reconstruct against CGAL's Advancing Front Surface Reconstruction (docs/performance.md).
 
 In one run, on the same inputs, times `sdg reconstruct` (the full exact
 pipeline, Steps 1-7) and `sdg-afsr` (CGAL's advancing_front_surface_reconstruction

@@ -1,4 +1,4 @@
-# A program that embeds sdg through the installed package (issue 5, item 6).
+# A program that embeds sdg through the installed package (find_package(sdg CONFIG), cmake/install.cmake).
 cmake_minimum_required(VERSION 3.25)
 project(sdg_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)

@@ -1,4 +1,4 @@
-// The kinds of point sets of the paper's examples (issue 9, docs/gallery.md):
+// The kinds of point sets of the paper's examples (docs/gallery.md):
 // each shape in an evenly spaced form (no seed; the count is approximate) and a
 // random form (n points, seeded). Truth of each shape: tools/examples/examples.tsv.
 #pragma once

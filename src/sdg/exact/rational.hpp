@@ -1,7 +1,8 @@
 // Exact numbers and 3-vectors: GMP rationals (mpq_class), no floating point.
 //
-// DESIGN §3: every coordinate is an exact rational parsed from its decimal
-// text; every decision of the algorithm is a sign of a rational expression.
+// Every coordinate is an exact rational parsed from its decimal text; every
+// decision of the algorithm is a sign of a rational expression
+// (docs/spec/exact.md, docs/spec/input.md).
 // This header is deliberately light (gmpxx only) so that it can be included
 // everywhere; CGAL types appear only inside the few .cpp files that need them.
 #pragma once
@@ -66,7 +67,8 @@ inline bool operator==(const Point3& a, const Point3& b) {
 }
 inline bool operator!=(const Point3& a, const Point3& b) { return !(a == b); }
 
-// Lexicographic order on (x, y, z): the canonical order of DESIGN §3.
+// Lexicographic order on (x, y, z): the canonical order of the points
+// (docs/spec/input.md).
 inline bool lexicographically_less(const Point3& a, const Point3& b) {
   if (a.x != b.x) return a.x < b.x;
   if (a.y != b.y) return a.y < b.y;

@@ -1,6 +1,6 @@
 // Writes a file so that it either appears whole or not at all: the content is
 // written to a temporary file beside the target and renamed over it only when
-// complete. No partial output survives an error (issue 2, item 5).
+// complete. No partial output survives an error (docs/spec/input.md).
 #pragma once
 
 #include <functional>

@@ -1,4 +1,5 @@
-// Exact conversion between decimal text and rationals (DESIGN §3).
+// Exact conversion between decimal text and rationals (docs/spec/input.md,
+// docs/spec/exact.md "Numbers").
 //
 // parse_decimal accepts [+-]digits[.digits][(e|E)[+-]digits], also ".5" and
 // "5.", and returns the exact rational: "0.1" is 1/10, never the double near

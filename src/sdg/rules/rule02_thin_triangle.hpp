@@ -3,7 +3,7 @@
 // arc(a, b, p) and arc(b, a, p) with ab is smaller than thin_triangle_anglemin"
 // (10°), arc(a, b, p) being the angle at a in the triangle abp.
 //
-// Reading (docs/spec/rule02.md, DESIGN §4): word for word every point beyond b
+// Reading (docs/spec/rule02.md): word for word every point beyond b
 // on (or near) the line ab gives a tiny angle at a, and any dense sample would
 // reject almost every edge. Figure 3(b) shows a point close beside the edge. So
 // only points p that lie BESIDE the segment count — both angles at a and at b

@@ -1,4 +1,4 @@
-// DESIGN §5: the literal (--brute) and indexed forms of Steps 1–3 must give
+// The literal (--brute) and indexed forms of Steps 1–3 must give
 // identical graphs, edge classes and features on random inputs.
 #include "sdg/io/point_set.hpp"
 #include "sdg/pipeline.hpp"
