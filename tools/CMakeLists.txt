@@ -118,6 +118,12 @@ add_test(NAME "cli: explain, diff, render" COMMAND bash ${CMAKE_CURRENT_SOURCE_D
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample> $<TARGET_FILE:sdg_afsr>)
 set_tests_properties("cli: explain, diff, render" PROPERTIES LABELS explain)
 
+# The deciding numbers explain recomputes from the replayed run (Rules 3, 5, 7, 14, Definition 1).
+add_test(NAME "cli: explain recomputes the deciding numbers of Rules 3, 5, 7, 14 and Definition 1"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/explain/deciding_numbers_test.sh
+                 $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: explain recomputes the deciding numbers of Rules 3, 5, 7, 14 and Definition 1" PROPERTIES LABELS explain)
+
 # The teaching options of sdg render: hidden lines, layout, captions, decisions, zoom, slides.
 add_test(NAME "cli: render for teaching" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample> ${PROJECT_SOURCE_DIR}/fixtures/scenarios)

@@ -5,10 +5,12 @@
 // kept in memory (--param/--params/--brute as for reconstruct). With the
 // points (the input, or --points with a trace) every refusal with a deciding
 // number (cli/explain_deciding.hpp) states it against its threshold, the
-// parameters being those given here. Indices are those of the input file.
+// parameters being those given here; an edge of SDG(3) gets Rule 3's numbers
+// at both end points recomputed (cli/explain_rule03.hpp), kept or deleted. Indices are those of the input file.
 // Exit status 0, or 2 for bad usage or input.
 #include "cli/commands.hpp"
 #include "cli/explain_deciding.hpp"
+#include "cli/explain_rule03.hpp"
 #include "cli/explain_story.hpp"
 #include "cli/pipeline_run.hpp"
 
@@ -62,11 +64,16 @@ int run_explain(const ExplainOptions& o, const CLI::App& sub) {
     check(o.point);
     story = point_story(index, o.point, coordinates.empty() ? nullptr : &coordinates);
   }
-  if (!points.empty()) DecidingNumbers(index.events(), points, o.algorithm.params.resolve()).add_to(story);
+  const Params params = o.algorithm.params.resolve();
+  if (!points.empty()) DecidingNumbers(index, points, params).add_to(story);
+  if (!points.empty() && sub.count("--edge")) {
+    const nlohmann::json rule03 = rule03_story(index, points, params, make_edge(o.edge[0], o.edge[1]));
+    if (!rule03.is_null()) story["rule03"] = rule03;
+  }
   if (o.json)
     std::cout << story.dump(2) << '\n';
   else
-    std::cout << story_text(story);
+    std::cout << story_text(story) << (story.contains("rule03") ? rule03_text(story["rule03"]) : "");
   return 0;
 }
 

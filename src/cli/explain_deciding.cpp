@@ -1,5 +1,8 @@
 #include "cli/explain_deciding.hpp"
 
+#include "cli/explain_deciding_replay.hpp"
+
+#include "sdg/defs/def1_ring.hpp"
 #include "sdg/defs/def2_path.hpp"
 #include "sdg/defs/def4_almost_parallel.hpp"
 #include "sdg/exact/angle_predicates.hpp"
@@ -7,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <utility>
 
 namespace sdg::cli {
@@ -120,6 +124,58 @@ std::optional<nlohmann::json> def4(const TraceEvent& e, const std::vector<Point3
                 params.almost_parallel_classifier_anglemax, decides);
 }
 
+// Definition 1 in Step 3: the cycle and the condition the note names; the
+// first vertex (condition 1) or the first three consecutive edges (condition
+// 4) where it fails, or the mean deviation of the triangle normals
+// (condition 2). Condition 3 (projected edges meet) has no number.
+std::optional<nlohmann::json> def1(const TraceEvent& e, const std::vector<Point3>& p, const Params& params) {
+  const auto& c = e.candidate;
+  const std::size_t m = c.size();
+  if (m < 3 || e.note.rfind("condition ", 0) != 0) return std::nullopt;
+  const int condition = std::atoi(e.note.c_str() + 10);
+  auto at = [&](std::size_t i) -> const Point3& { return p[c[i % m]]; };
+  const Def1 def(params);
+  const bool decides = check_ring(p, c, def).failed_condition == condition;
+  if (condition == 1) {
+    for (std::size_t i = 0; i < m; ++i)
+      if (!ring_angle_holds(at(i + m - 1), at(i), at(i + 1), def)) {
+        if (at(i + m - 1) == at(i) || at(i + 1) == at(i)) return std::nullopt;
+        return number("ring_angle", degrees_between(at(i + m - 1) - at(i), at(i + 1) - at(i)), {c[i]}, "<",
+                      "ring_classifier_anglemin", params.ring_classifier_anglemin, decides);
+      }
+  } else if (condition == 2) {
+    Point3 g{0, 0, 0};
+    for (std::size_t i = 0; i < m; ++i) g = {g.x + at(i).x, g.y + at(i).y, g.z + at(i).z};
+    g = {g.x / Rational(long(m)), g.y / Rational(long(m)), g.z / Rational(long(m))};
+    std::vector<Vector3> normals;
+    Vector3 n{0, 0, 0};
+    for (std::size_t i = 0; i < m; ++i) normals.push_back(cross(at(i) - g, at(i + 1) - g)), n = n + normals.back();
+    if (is_zero(n)) return std::nullopt;  // no tangent plane: nothing to compare
+    double sum = 0;
+    for (const Vector3& t : normals) {
+      if (is_zero(t)) { sum += 1; continue; }
+      const double cosine = std::cos(degrees_between(t, n) * kPi / 180);
+      sum += 1 - (cosine < 0 ? -1 : 1) * cosine * cosine;
+    }
+    nlohmann::json d = number("normal_deviation_mean", 100 * sum / double(m), c, ">",
+                              "ring_classifier_percentagemax", params.ring_classifier_percentagemax, decides);
+    d["unit"] = "percent";
+    return d;
+  } else if (condition == 4) {
+    for (std::size_t i = 0; i < m; ++i)
+      if (!ring_turn_holds(at(i), at(i + 1), at(i + 2), at(i + 3))) {
+        const Vector3 e1 = at(i + 1) - at(i), e2 = at(i + 2) - at(i + 1), e3 = at(i + 3) - at(i + 2);
+        const Vector3 n12 = cross(e1, e2), n13 = cross(e1, e3);
+        // A zero cross product has no orientation: 90°, the condition fails.
+        const double angle = is_zero(n12) || is_zero(n13) ? 90 : degrees_between(n12, n13);
+        nlohmann::json d = number("turn_normal_angle", angle, {c[i], c[(i + 1) % m], c[(i + 2) % m], c[(i + 3) % m]},
+                                  ">=", "right_angle", Rational(90), decides);
+        return d;
+      }
+  }
+  return std::nullopt;
+}
+
 // Rule 11: the triangle abc and the witness point q over it; the smallest
 // interior dihedral angle at an edge xy between xyz and xyq decides (q on an
 // edge: 0°).
@@ -191,25 +247,6 @@ std::string threshold_text(double v) {
   return buffer;
 }
 
-void add_to_events(nlohmann::json& j, const std::map<std::size_t, const TraceEvent*>& by_line,
-                   const std::vector<Point3>& points, const Params& params) {
-  if (j.is_array()) {
-    for (auto& x : j) add_to_events(x, by_line, points, params);
-    return;
-  }
-  if (!j.is_object()) return;
-  if (j.contains("line") && j["line"].is_number() && j.contains("sentence") && j["sentence"].is_string()) {
-    const auto it = by_line.find(j["line"].get<std::size_t>());
-    if (it != by_line.end())
-      if (auto d = deciding_number(*it->second, points, params)) {
-        j["sentence"] = j["sentence"].get<std::string>() + "; " + deciding_text(*d);
-        j["deciding"] = *d;
-      }
-    return;
-  }
-  for (auto& [key, value] : j.items()) add_to_events(value, by_line, points, params);
-}
-
 }  // namespace
 
 std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::vector<Point3>& points,
@@ -224,32 +261,100 @@ std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::ve
   if (has_prefix(e.rule, "rule05")) return rule05(e, points, params);
   if (has_prefix(e.rule, "rule06")) return rule06(e, points, params);
   if (e.rule == "def4") return def4(e, points, params);
+  if (e.rule == "def1_ring") return def1(e, points, params);
   if (has_prefix(e.rule, "rule11")) return rule11(e, points, params);
   if (has_prefix(e.rule, "rule12")) return rule12(e, points, params);
   if (has_prefix(e.rule, "rule13")) return rule13(e, points, params);
   return std::nullopt;
 }
 
-std::string deciding_text(const nlohmann::json& d) {
+namespace {
+
+std::string length_text(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
+  return buffer;
+}
+
+// "QUANTITY = X° at I–J REL Y° (PARAMETER)", or for a length against a factor
+// times a reference length "QUANTITY = X at I–J REL F × R = L (PARAMETER × REFERENCE)".
+std::string comparison_text(const nlohmann::json& d) {
   const double value = d["value"].get<double>(), threshold = d["threshold_value"].get<double>();
+  const std::string unit = d.value("unit", "degrees");
   std::string at;
   for (std::size_t i : d["at"].get<std::vector<std::size_t>>()) at += (at.empty() ? "" : "–") + std::to_string(i);
-  const std::string relation = d["relation"].get<std::string>();
-  std::string s = d["quantity"].get<std::string>() + " = " + degrees_text(value, threshold) + "° at " + at + " ";
-  if (d["decides"].get<bool>())
-    s += relation + " " + threshold_text(threshold) + "° (" + d["threshold"].get<std::string>() + ")";
-  else
-    s += "not " + relation + " " + threshold_text(threshold) + "° (" + d["threshold"].get<std::string>() +
-         " as given to explain: was the trace made with other parameters?)";
+  const std::string relation = d["relation"].get<std::string>(), name = d["threshold"].get<std::string>();
+  const bool decides = d["decides"].get<bool>();
+  std::string s = d["quantity"].get<std::string>() + " = ";
+  std::string bound;
+  if (unit == "length") {
+    s += length_text(value);
+    bound = threshold_text(threshold) + " × " + length_text(d["reference_value"].get<double>()) + " = " +
+            length_text(d["limit"].get<double>()) + " (" + name + " × " + d["reference"].get<std::string>() + ")";
+  } else if (unit == "percent") {
+    s += length_text(value) + "%";
+    bound = threshold_text(threshold) + "% (" + name + ")";
+  } else {
+    s += degrees_text(value, threshold) + "°";
+    bound = (d.value("threshold_is_parameter", true) ? threshold_text(threshold) : degrees_text(threshold, value)) +
+            "° (" + name + ")";
+  }
+  if (!decides) {
+    bound.pop_back();
+    bound += d.value("threshold_is_parameter", true)
+                 ? " as given to explain: was the trace made with other parameters?)"
+                 : ", recomputed from the trace: it disagrees with the refusal)";
+  }
+  s += " at " + at + " " + (decides ? "" : "not ") + relation + " " + bound;
   return s;
 }
 
-DecidingNumbers::DecidingNumbers(const std::vector<TraceEvent>& events, const std::vector<Point3>& points,
-                                 Params params)
-    : points_(points), params_(std::move(params)) {
-  for (const TraceEvent& e : events) by_line_[e.line] = &e;
+}  // namespace
+
+std::string deciding_text(const nlohmann::json& d) {
+  if (d.contains("reason"))  // no value: the candidate could not be in any completion
+    return d["quantity"].get<std::string>() + ": none, no completion at " + std::to_string(d["at"][0].get<std::size_t>()) +
+           " contains the candidate (" + d["reason"].get<std::string>() + "); " + d["threshold"].get<std::string>() +
+           " = " + degrees_text(d["threshold_value"].get<double>(), 0) + "°";
+  std::string s = comparison_text(d);
+  if (d.contains("midpoint_distance"))
+    s += " (" + d["nearest_edge_kind"].get<std::string>() + " without a common point, midpoint distance " +
+         length_text(d["midpoint_distance"].get<double>()) + ")";
+  if (d.contains("other_condition")) {
+    const nlohmann::json& o = d["other_condition"];
+    s += "; " + o["label"].get<std::string>() + ": " + comparison_text(o);
+  }
+  return s;
 }
 
-void DecidingNumbers::add_to(nlohmann::json& story) const { add_to_events(story, by_line_, points_, params_); }
+std::optional<nlohmann::json> DecidingNumbers::of(const TraceEvent& e) const {
+  if (auto d = deciding_number_in_run(e, index_, points_, params_)) return d;
+  return deciding_number(e, points_, params_);
+}
+
+void DecidingNumbers::add_to_events(nlohmann::json& j) const {
+  if (j.is_array()) {
+    for (auto& x : j) add_to_events(x);
+    return;
+  }
+  if (!j.is_object()) return;
+  if (j.contains("line") && j["line"].is_number() && j.contains("sentence") && j["sentence"].is_string()) {
+    const auto it = by_line_.find(j["line"].get<std::size_t>());
+    if (it != by_line_.end())
+      if (auto d = of(*it->second)) {
+        j["sentence"] = j["sentence"].get<std::string>() + "; " + deciding_text(*d);
+        j["deciding"] = *d;
+      }
+    return;
+  }
+  for (auto& [key, value] : j.items()) add_to_events(value);
+}
+
+DecidingNumbers::DecidingNumbers(const TraceIndex& index, const std::vector<Point3>& points, Params params)
+    : index_(index), points_(points), params_(std::move(params)) {
+  for (const TraceEvent& e : index.events()) by_line_[e.line] = &e;
+}
+
+void DecidingNumbers::add_to(nlohmann::json& story) const { add_to_events(story); }
 
 }  // namespace sdg::cli

@@ -25,6 +25,7 @@
 // defaults otherwise): a trace made with other parameters shows "not beyond".
 #pragma once
 
+#include "cli/explain_story.hpp"
 #include "cli/trace_events.hpp"
 
 #include "sdg/core/params.hpp"
@@ -50,14 +51,18 @@ std::optional<nlohmann::json> deciding_number(const TraceEvent& e, const std::ve
 std::string deciding_text(const nlohmann::json& deciding);
 
 // Every event object of a story (an object with "line" and "sentence") whose
-// event has a deciding number gains "deciding" and the text after its sentence.
-// Prepared once for many stories (the events by trace line).
+// event has a deciding number (here, or cli/explain_deciding_replay.hpp when it
+// needs the run's state) gains "deciding" and the text after its sentence.
+// Prepared once for many stories; `index` and `points` must outlive it.
 class DecidingNumbers {
  public:
-  DecidingNumbers(const std::vector<TraceEvent>& events, const std::vector<Point3>& points, Params params);
+  DecidingNumbers(const TraceIndex& index, const std::vector<Point3>& points, Params params);
   void add_to(nlohmann::json& story) const;
+  std::optional<nlohmann::json> of(const TraceEvent& e) const;
 
  private:
+  void add_to_events(nlohmann::json& j) const;
+  const TraceIndex& index_;
   std::map<std::size_t, const TraceEvent*> by_line_;
   const std::vector<Point3>& points_;
   Params params_;

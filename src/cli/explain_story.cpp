@@ -97,6 +97,7 @@ TraceIndex::TraceIndex(std::vector<TraceEvent> events) : events_(std::move(event
       for (std::size_t v : e.candidate) by_point_[v].push_back(i);
     if (e.accepted && e.rule == "def1_ring") rings_.push_back(i);
     if (e.accepted && e.rule == "def2_path") paths_.push_back(i);
+    if (!e.accepted && e.rule == "def1_ring") refused_rings_.push_back(i);
   }
 }
 
@@ -206,6 +207,10 @@ nlohmann::json edge_story(const TraceIndex& index, const Edge& e) {
       if (has_consecutive(f.candidate, e, ring || f.note == "a closed path"))
         story["features"].push_back({{"kind", ring ? "ring" : "path"}, {"vertices", f.candidate}, {"line", f.line}});
     }
+  story["refused_rings"] = nlohmann::json::array();
+  for (std::size_t i : index.refused_rings())
+    if (has_consecutive(events[i].candidate, e, true) && story["refused_rings"].size() < 20)
+      story["refused_rings"].push_back(with_sentence(events[i]));
   story["step7"] = nlohmann::json::array();
   std::size_t faces = 0, refused = 0;
   std::map<std::string, std::size_t> refusals;
@@ -366,6 +371,7 @@ std::string story_text(const nlohmann::json& s) {
       std::vector<std::size_t> v = f["vertices"];
       out << "  " << f["kind"].get<std::string>() << " (Step 3, trace line " << f["line"] << "): " << join(v, " ", 40) << '\n';
     }
+    if (s.contains("refused_rings")) sentences("cycles through this edge that Definition 1 refused", s["refused_rings"]);
     sentences("Step 7 edge pairs with this edge", s["step7"]);
     sentences("decisions where this edge was the witness", s["witness_for"]);
   } else if (kind == "face") {

@@ -46,6 +46,7 @@ class TraceIndex {
   std::vector<std::size_t> step7_events_at_edge(const Edge& e) const; // Step 7 pairs whose triangle has e
   const std::vector<std::size_t>& rings() const { return rings_; }    // accepted def1_ring events
   const std::vector<std::size_t>& paths() const { return paths_; }    // accepted def2_path events
+  const std::vector<std::size_t>& refused_rings() const { return refused_rings_; }  // rejected def1_ring events
   std::size_t point_count_hint() const { return max_index_ + 1; }
 
  private:
@@ -58,7 +59,7 @@ class TraceIndex {
   std::map<Triangle, std::vector<std::size_t>> by_triangle_;
   std::map<Edge, std::vector<std::size_t>> by_triangle_edge_;
   std::map<std::size_t, std::vector<std::size_t>> by_point_;
-  std::vector<std::size_t> rings_, paths_;
+  std::vector<std::size_t> rings_, paths_, refused_rings_;
   std::size_t max_index_ = 0;
 };
 

@@ -172,7 +172,7 @@ int run_view(const ViewOptions& o) {
     index = std::make_unique<TraceIndex>(std::move(events));
   std::unique_ptr<DecidingNumbers> deciding;
   if (index && !exact.empty())
-    deciding = std::make_unique<DecidingNumbers>(index->events(), exact, o.algorithm.params.resolve());
+    deciding = std::make_unique<DecidingNumbers>(*index, exact, o.algorithm.params.resolve());
   if (index) data["explain_gz"] = gzip_base64(explanations(scene, *index, deciding.get()).dump());  // unpacked by the page
   std::string json = data.dump();
   for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3) json.replace(at, 2, "<\\/");
