@@ -124,6 +124,11 @@ add_test(NAME "cli: explain recomputes the deciding numbers of Rules 3, 5, 7, 14
                  $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample> ${PROJECT_SOURCE_DIR})
 set_tests_properties("cli: explain recomputes the deciding numbers of Rules 3, 5, 7, 14 and Definition 1" PROPERTIES LABELS explain)
 
+# "Never considered" with its causal chain upstream (explain and diff).
+add_test(NAME "cli: explain tells why a face was never considered, upstream"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/explain/chain_test.sh $<TARGET_FILE:sdg> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: explain tells why a face was never considered, upstream" PROPERTIES LABELS explain)
+
 # The teaching options of sdg render: hidden lines, layout, captions, decisions, zoom, slides.
 add_test(NAME "cli: render for teaching" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample> ${PROJECT_SOURCE_DIR}/fixtures/scenarios)

@@ -1,5 +1,7 @@
 #include "cli/explain_story.hpp"
 
+#include "cli/explain_chain.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -265,6 +267,8 @@ nlohmann::json refusal(const TraceIndex& index, const Triangle& t) {
       reason += "; not in SDG(6):";
       for (const auto& m : missing) reason += " " + m;
     }
+    r["chain"] = never_considered_chain(index, t);
+    for (const auto& c : r["chain"]) reason += "; upstream, " + c["summary"].get<std::string>();
   }
   r["reason"] = reason;
   return r;
@@ -280,7 +284,9 @@ nlohmann::json face_story(const TraceIndex& index, const Triangle& t) {
                               {"in_final_graph", index.stage_edges(7).count(e) > 0}});
   story["pairs"] = nlohmann::json::array();
   for (std::size_t i : index.events_of_triangle(t)) story["pairs"].push_back(with_sentence(index.events()[i]));
-  story["summary"] = refusal(index, t)["reason"];
+  const nlohmann::json why = refusal(index, t);
+  story["summary"] = why["reason"];
+  if (why.contains("chain")) story["chain"] = why["chain"];
   return story;
 }
 
@@ -355,10 +361,10 @@ nlohmann::json point_story(const TraceIndex& index, std::size_t p, const std::ve
 
 std::string story_text(const nlohmann::json& s) {
   std::ostringstream out;
-  auto sentences = [&](const char* title, const nlohmann::json& list) {
+  auto sentences = [&](const std::string& title, const nlohmann::json& list, const char* indent = "  ") {
     if (list.empty()) return;
     out << title << ":\n";
-    for (const auto& e : list) out << "  [trace line " << e["line"].get<std::size_t>() << "] " << e["sentence"].get<std::string>() << '\n';
+    for (const auto& e : list) out << indent << "[trace line " << e["line"].get<std::size_t>() << "] " << e["sentence"].get<std::string>() << '\n';
   };
   const std::string kind = s["kind"];
   if (kind == "edge") {
@@ -380,6 +386,14 @@ std::string story_text(const nlohmann::json& s) {
       out << "  edge " << e["edge"][0] << "–" << e["edge"][1] << ": " << (e["in_sdg6"].get<bool>() ? "in" : "not in")
           << " SDG(6)" << (e["in_final_graph"].get<bool>() ? ", in the final graph" : "") << '\n';
     sentences("its edge pairs in Step 7 (queue order)", s["pairs"]);
+    if (s.contains("chain"))
+      for (const auto& c : s["chain"]) {
+        out << "why edge " << c["edge"][0] << "–" << c["edge"][1] << " never appeared:\n";
+        out << "  " << c["summary"].get<std::string>() << '\n';
+        sentences("  its decisions in Steps 1–6", c["steps1_6"], "    ");
+        sentences("  Step 6 quadrilaterals it was a side of, refused at their other side", c["step6_quadrilaterals"], "    ");
+        sentences("  Step 7 edge pairs that would have closed it", c["step7_closing"], "    ");
+      }
   } else {
     out << "point " << s["point"] << ": " << s["summary"].get<std::string>() << '\n';
     out << "degree:";
