@@ -145,6 +145,12 @@ add_test(NAME "docs: the gallery's captions match their examples"
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/examples/gallery_test.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties("docs: the gallery's captions match their examples" PROPERTIES LABELS docs TIMEOUT 300)
 
+# docs/figures/: the paper's figures redone; their explain excerpts and the
+# rule -> example -> trace line index of docs/spec/rules.md against sdg's output.
+add_test(NAME "docs: the figure set's explain excerpts match sdg"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/figures/make_figures.py $<TARGET_FILE:sdg> ${PROJECT_SOURCE_DIR} --check)
+set_tests_properties("docs: the figure set's explain excerpts match sdg" PROPERTIES LABELS docs TIMEOUT 300)
+
 # docs/course.md: every command of the worksheet run, its output as shown.
 add_test(NAME "docs: the course worksheet's commands give the observations shown"
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/course/course_test.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

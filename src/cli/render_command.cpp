@@ -10,17 +10,20 @@
 // DIR/slides.pdf, one page each. IN_OR_STAGES is a point file (reconstructed
 // here; --param/--params/--brute/--disable/--enable), the folder of `sdg
 // reconstruct --stages-dir` (with --trace for the rule set and decisions), or
-// a scenario fixture (fixtures/scenarios/*.json: DIR/NAME.png). The up axis
+// a scenario fixture (fixtures/scenarios/*.json: DIR/NAME.png). From a point
+// file, --decision also states the refusal's deciding number (cli/explain_deciding.hpp). The up axis
 // comes from the data (svg_picture.hpp: choose_up_axis) unless --up names it. The SVG is
 // rasterised by rsvg-convert (Debian package librsvg2-bin), headless, no network.
 #include "cli/commands.hpp"
 #include "cli/decision_picture.hpp"
+#include "cli/explain_deciding.hpp"
 #include "cli/picture_caption.hpp"
 #include "cli/pipeline_run.hpp"
 #include "cli/scenario_scene.hpp"
 #include "cli/svg_picture.hpp"
 
 #include "sdg/io/atomic_file.hpp"
+#include "sdg/io/raw_mesh.hpp"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -227,6 +230,13 @@ int run_render(const RenderOptions& o) {
     const TraceEvent& d = find_decision(events, o.decision);
     check_index(scene, d.candidate, "--decision");
     show_decision(events, d, request);
+    if (!std::filesystem::is_directory(o.source) && !is_scenario_file(o.source)) {
+      // From a point file: the number that decided, as `sdg explain` states it.
+      const std::vector<Point3> exact = read_mesh_file(o.source).vertices;
+      const TraceIndex index(events);
+      if (auto number = DecidingNumbers(index, exact, o.algorithm.params.resolve()).of(d))
+        request.story.insert(request.story.begin() + 1, deciding_text(*number));
+    }
     one_stage = true;
   }
   if (!o.around.empty()) {
