@@ -55,6 +55,13 @@ def ladder():
     return [(0.4 * i, 0, 0) for i in range(5)] + [(0.4 * i, 0.7, 0) for i in range(5)]
 
 
+def roof_fan(left, right, ridge):
+    """Figure 12's ridge with more flank points: a on the ridge (-r, 0, 0) a (r, 0, 0), flank points at
+    (x, 1, -1.5) for x in `left` and (x, -1, -1.5) for x in `right`."""
+    return ([(0, 0, 0), (-ridge, 0, 0), (ridge, 0, 0)] + [(x, 1, -1.5) for x in left] +
+            [(x, -1, -1.5) for x in right])
+
+
 def two_squares():
     return [(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0), (10, 0, 0), (11, 0, 0), (10, 1, 0), (11, 1, 0)]
 
@@ -87,45 +94,52 @@ PLANE_14 = [(2.6, 1.71, 0.03), (1.36, 1.71, -0.03), (2.41, 0.95, 0.01), (0.56, 0
 # render options and labels.
 FIGURES = [
     dict(name="fig02_step2_search_cone", paper="Figure 2", shows="Step 2",
-         points=staggered_rows(), decision={"element": "2,3"}, render=["--new-only"],
+         points=staggered_rows(), decision={"element": "2,3"}, render=["--new-only", "--view", "-90,90"],
          labels={}, explain=["--edge", "2", "3"]),
     dict(name="fig03a_rule01_overlaying_edges", paper="Figure 3(a)", shows="Rule 1",
-         points=PLANE_7, decision={"rule": "rule01", "step": 6}, render=[], labels={}),
+         points=PLANE_7, decision={"rule": "rule01", "step": 6}, render=["--view", "-90,90"], labels={}),
     dict(name="fig03b_rule02_thin_triangle", paper="Figure 3(b)", shows="Rule 2",
-         points=PLANE_7B, decision={"rule": "rule02", "step": 6}, render=[], labels={}),
+         points=PLANE_7B, decision={"rule": "rule02", "step": 6}, render=["--view", "-90,90"], labels={}),
     dict(name="fig06l_rule03_graph_clustering", paper="Figure 6 (left)", shows="Rule 3",
-         points=two_squares(), decision={"rule": "rule03", "step": 4}, render=[], labels={}),
+         points=two_squares(), decision={"rule": "rule03", "step": 4}, render=["--view", "-90,90"], labels={}),
     dict(name="fig06r_rule04_ring_clustering", paper="Figure 6 (right)", shows="Rule 4",
-         points=two_rings(), decision={"rule": "rule04", "step": 4}, render=[], labels={}),
+         points=two_rings(), decision={"rule": "rule04", "step": 4}, render=["--view", "-90,90"], labels={}),
     dict(name="fig07_rule05_path_connection", paper="Figure 7", shows="Rule 5",
-         points=two_paths_and_a_bridge(), input="fig07_two_paths", decision={"rule": "rule05", "step": 5}, render=[],
+         points=two_paths_and_a_bridge(), input="fig07_two_paths", decision={"rule": "rule05", "step": 5}, render=["--view", "-90,90"],
          labels={}),
     dict(name="fig07_step5_joined", paper="Figure 7", shows="Step 5",
-         points=two_paths_and_a_bridge(), input="fig07_two_paths", decision={"element": "4,5"}, render=[], labels={}),
+         points=two_paths_and_a_bridge(), input="fig07_two_paths", decision={"element": "4,5"}, render=["--view", "-90,90"], labels={}),
     dict(name="fig08_step6_quadrilateral", paper="Figure 8", shows="Step 6",
-         points=ladder(), decision={"element": "1,6"}, render=[], labels={}),
+         points=ladder(), decision={"element": "1,6"}, render=["--view", "-90,90"], labels={}),
     dict(name="fig08_rule07_search_space", paper="Figure 8", shows="Rule 7",
-         points=two_paths_and_a_bridge(), input="fig07_two_paths", decision={"rule": "rule07", "step": 6}, render=[],
+         points=two_paths_and_a_bridge(), input="fig07_two_paths", decision={"rule": "rule07", "step": 6}, render=["--view", "-90,90"],
          labels={}),
     dict(name="fig08_rule06_quadrilateral", paper="Figure 8", shows="Rule 6",
-         points=PLANE_9, decision={"rule": "rule06", "step": 6}, render=[], labels={}),
+         points=PLANE_9, decision={"rule": "rule06", "step": 6}, render=["--view", "-90,90"], labels={}),
     dict(name="fig10_rule11_overlaying_faces", paper="Figure 10", shows="Rule 11",
-         points=BUMP_7, decision={"rule": "rule11", "step": 7}, render=[], labels={}),
+         points=BUMP_7, decision={"rule": "rule11", "step": 7}, render=["--view", "-60,35", "--up", "z"], labels={}),
     dict(name="fig11_rule13_border", paper="Figure 11", shows="Rule 13",
-         points="fixtures/ablation/fig11_plane_with_hole.xyz", decision={"element": "0,1,2"}, render=[],
+         points="fixtures/ablation/fig11_plane_with_hole.xyz", decision={"element": "0,1,2"}, render=["--view", "-90,60", "--up", "z"],
          labels={}),
     dict(name="fig12_rule14_smoothness", paper="Figure 12", shows="Rule 14",
-         points="fixtures/ablation/fig12_ridge.xyz", decision={"element": "0,3,4"}, render=["--view", "20,25"],
+         points="fixtures/ablation/fig12_ridge.xyz", decision={"element": "0,3,4"}, mesh_too=True,
+         render=["--view", "20,25", "--up", "z"],
          labels={"0": "a", "1": "b", "2": "c", "3": "d", "4": "e"}),
     dict(name="fig12_rule12_face_pair", paper="Figure 12", shows="Rule 12",
          points="fixtures/ablation/fig12_ridge.xyz", decision={"rule": "rule12", "step": 7},
-         render=["--view", "20,25"], labels={"0": "a", "1": "b", "2": "c", "3": "d", "4": "e"}),
-    dict(name="fig13_def5_optimal_triangulation", paper="Figure 13", shows="Definition 5",
-         points=PLANE_14, decision={"rule": "rule14", "step": 7}, render=[], labels={}),
+         render=["--view", "20,25", "--up", "z"], labels={"0": "a", "1": "b", "2": "c", "3": "d", "4": "e"}),
+    dict(name="fig13a_def5_five_edges", paper="Figure 13", shows="Definition 5",
+         points=roof_fan([0], [-1.2, 1.2], 2.4), decision={"point": 0}, render=["--view", "30,55", "--up", "z"],
+         labels={"0": "a"}),
+    dict(name="fig13b_def5_six_edges", paper="Figure 13", shows="Definition 5",
+         points=roof_fan([-1.1, 1.1], [-1.1, 1.1], 2.6), decision={"point": 0}, render=["--view", "30,55", "--up", "z"],
+         labels={"0": "a"}),
+    dict(name="fig13c_rule14_rough_plane", paper="Figure 13", shows="Rule 14",
+         points=PLANE_14, decision={"rule": "rule14", "step": 7}, render=["--view", "-90,90"], labels={}),
     dict(name="rule08_object", paper="", shows="Rule 8",
-         points=BUMP_12, decision={"rule": "rule08", "step": 6}, render=[], labels={}),
+         points=BUMP_12, decision={"rule": "rule08", "step": 6}, render=["--view", "-90,90"], labels={}),
     dict(name="def1_ring_turns", paper="", shows="Definition 1",
-         points=dented_24gon(), decision={"rule": "def1_ring", "step": 3}, render=[], labels={},
+         points=dented_24gon(), decision={"rule": "def1_ring", "step": 3}, render=["--view", "-90,90", "--around", "0", "--radius", "0.6"], labels={},
          explain=["--edge", "0", "1"]),
 ]
 
@@ -136,6 +150,7 @@ INDEX_EXTRA = [
     ("Definition 2", "fig07_step5_joined", {"rule": "def2_path", "step": 3, "verdict": "accepted"}),
     ("Definition 3", "fig06r_rule04_ring_clustering", {"rule": "rule04", "step": 4}),
     ("Definition 4", "fig08_step6_quadrilateral", {"rule": "def4", "step": 6}),
+    ("Definition 5", "fig12_rule14_smoothness", {"rule": "rule14", "step": 7}),
 ]
 ORDER = ["Step 2"] + [f"Rule {k}" for k in range(1, 15)] + ["Step 5", "Step 6"] + [f"Definition {k}" for k in range(1, 6)]
 
@@ -155,6 +170,8 @@ def write_points(path, points):
 
 def decision_of(events, decision):
     """(trace line, event) of the figure's decision."""
+    if "point" in decision:
+        return None, None
     if "element" in decision:
         want = sorted(int(i) for i in decision["element"].split(","))
         chosen = None
@@ -177,6 +194,8 @@ def decision_of(events, decision):
 def explain_args(fig, event):
     if "explain" in fig:
         return fig["explain"]
+    if event is None:
+        return ["--point", str(fig["decision"]["point"])]
     c = event["candidate"]
     if len(c) == 2:
         return ["--edge", str(c[0]), str(c[1])]
@@ -200,7 +219,7 @@ def excerpt(sdg, fig, work, src):
     line, event = decision_of(events, fig["decision"])
     args = explain_args(fig, event)
     out = run([sdg, "explain", trace, *args, "--points", xyz]).splitlines()
-    wanted = [out[0]] + [l for l in out if l.strip().startswith(f"[trace line {line}]")][:1]
+    wanted = [out[0]] + ([l for l in out if l.strip().startswith(f"[trace line {line}]")][:1] if line else out[1:2])
     if "rule03" in fig["decision"].get("rule", "") or fig["name"].startswith("fig06l"):
         wanted += [l for l in out if l.startswith("Rule 3 ") or l.startswith("  at ")]
     command = f"$ build/sdg explain trace.jsonl {' '.join(args)} --points {shown}"
@@ -209,12 +228,17 @@ def excerpt(sdg, fig, work, src):
 
 def render(sdg, fig, xyz, line, out_dir, work):
     pictures = os.path.join(work, fig["name"] + "-pictures")
-    cmd = [sdg, "render", xyz, "-o", pictures, "--decision", str(line), "--size", "720x540", "--index-labels"]
+    cmd = [sdg, "render", xyz, "-o", pictures, "--size", "720x540", "--index-labels"]
+    cmd += ["--decision", str(line)] if line else ["--stage", "mesh"]
     for index, label in fig["labels"].items():
         cmd += ["--label", f"{index}={label}"]
     cmd += fig["render"]
     png = run(cmd).split()[-1]
     shutil.copy(png, os.path.join(out_dir, fig["name"] + ".png"))
+    if fig.get("mesh_too") and line:  # and the final mesh, as the decision left it
+        cmd[cmd.index("--decision"):cmd.index("--decision") + 2] = ["--stage", "mesh"]
+        png = run(cmd).split()[-1]
+        shutil.copy(png, os.path.join(out_dir, fig["name"] + "_mesh.png"))
 
 
 def main():
@@ -242,7 +266,8 @@ def main():
             xyz, line, text, events = excerpt(sdg, fig, work, src)
             shown = (fig["points"] if isinstance(fig["points"], str)
                      else "docs/figures/inputs/" + fig.get("input", fig["name"]) + ".xyz")
-            rows.append((fig["shows"], fig["name"], shown, line, events[line - 1]))
+            if line:
+                rows.append((fig["shows"], fig["name"], shown, line, events[line - 1]))
             for what, name, decision in INDEX_EXTRA:
                 if name == fig["name"]:
                     extra_line, extra = decision_of(events, decision)
