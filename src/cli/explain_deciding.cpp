@@ -1,6 +1,5 @@
 #include "cli/explain_deciding.hpp"
 
-#include "cli/explain_deciding_replay.hpp"
 
 #include "sdg/defs/def1_ring.hpp"
 #include "sdg/defs/def2_path.hpp"
@@ -328,7 +327,7 @@ std::string deciding_text(const nlohmann::json& d) {
 }
 
 std::optional<nlohmann::json> DecidingNumbers::of(const TraceEvent& e) const {
-  if (auto d = deciding_number_in_run(e, index_, points_, params_)) return d;
+  if (auto d = replay_.deciding_number(e)) return d;
   return deciding_number(e, points_, params_);
 }
 
@@ -351,7 +350,7 @@ void DecidingNumbers::add_to_events(nlohmann::json& j) const {
 }
 
 DecidingNumbers::DecidingNumbers(const TraceIndex& index, const std::vector<Point3>& points, Params params)
-    : index_(index), points_(points), params_(std::move(params)) {
+    : replay_(index, points, params), points_(points), params_(std::move(params)) {
   for (const TraceEvent& e : index.events()) by_line_[e.line] = &e;
 }
 

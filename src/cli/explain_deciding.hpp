@@ -25,6 +25,7 @@
 // defaults otherwise): a trace made with other parameters shows "not beyond".
 #pragma once
 
+#include "cli/explain_deciding_replay.hpp"
 #include "cli/explain_story.hpp"
 #include "cli/trace_events.hpp"
 
@@ -62,7 +63,7 @@ class DecidingNumbers {
 
  private:
   void add_to_events(nlohmann::json& j) const;
-  const TraceIndex& index_;
+  RunReplay replay_;
   std::map<std::size_t, const TraceEvent*> by_line_;
   const std::vector<Point3>& points_;
   Params params_;

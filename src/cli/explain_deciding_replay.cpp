@@ -50,7 +50,7 @@ bool disabled(const TraceIndex& index, const char* rule) {
 
 // The path ends of Step 5: the ends of every run of >= 2 consecutive edges of a
 // path of Step 3 that survive in SDG(4) (step5_path_connection.cpp).
-std::vector<PathEnd> path_ends(const TraceIndex& index) {
+std::vector<PathEnd> path_ends_of(const TraceIndex& index) {
   const std::set<Edge>& sdg4 = index.stage_edges(4);
   std::vector<PathEnd> ends;
   for (std::size_t i : index.paths()) {
@@ -105,6 +105,7 @@ nlohmann::json length_number(const char* quantity, double value, std::vector<std
 // at the candidate's two points that pass the length bound in (pair) order,
 // one event each, so the k-th Step 5 event on the edge is the k-th such pair.
 std::optional<std::pair<PathEnd, PathEnd>> judged_path_ends(const TraceEvent& e, const TraceIndex& index,
+                                                            const std::vector<PathEnd>& ends,
                                                             const std::vector<Point3>& points, const Rule05& rule) {
   const Edge xz = make_edge(e.candidate[0], e.candidate[1]);
   std::size_t k = 0;
@@ -120,21 +121,28 @@ std::optional<std::pair<PathEnd, PathEnd>> judged_path_ends(const TraceEvent& e,
   }
   if (!found) return std::nullopt;
   std::vector<std::pair<PathEnd, PathEnd>> pairs;
-  const std::vector<PathEnd> ends = path_ends(index);
-  for (const PathEnd& p : ends)
-    for (const PathEnd& c : ends)
-      if (p.point == xz.first && c.point == xz.second && rule05_length_holds(points, p, c, rule))
-        pairs.push_back(c < p ? std::make_pair(c, p) : std::make_pair(p, c));
+  // The ends at x and at z (ends is sorted by point).
+  auto at = [&](std::size_t v) {
+    return std::equal_range(ends.begin(), ends.end(), PathEnd{v, 0},
+                            [](const PathEnd& a, const PathEnd& b) { return a.point < b.point; });
+  };
+  const auto [x_begin, x_end] = at(xz.first);
+  const auto [z_begin, z_end] = at(xz.second);
+  for (auto p = x_begin; p != x_end; ++p)
+    for (auto c = z_begin; c != z_end; ++c)
+      if (rule05_length_holds(points, *p, *c, rule))
+        pairs.push_back(*c < *p ? std::make_pair(*c, *p) : std::make_pair(*p, *c));
   std::sort(pairs.begin(), pairs.end());
   if (k >= pairs.size()) return std::nullopt;
   return pairs[k];
 }
 
-std::optional<nlohmann::json> rule05(const TraceEvent& e, const TraceIndex& index, const std::vector<Point3>& p,
+std::optional<nlohmann::json> rule05(const TraceEvent& e, const TraceIndex& index,
+                                     const std::vector<PathEnd>& path_ends, const std::vector<Point3>& p,
                                      const Params& params) {
   if (e.candidate.size() != 2) return std::nullopt;
   const Rule05 rule(params);
-  const auto ends = judged_path_ends(e, index, p, rule);
+  const auto ends = judged_path_ends(e, index, path_ends, p, rule);
   if (!ends) return std::nullopt;
   const auto& [x, z] = *ends;
   const double ex = length(p[x.point], p[x.inner]), ez = length(p[z.point], p[z.inner]);
@@ -184,6 +192,7 @@ std::optional<nlohmann::json> rule07(const TraceEvent& e, const TraceIndex& inde
   const Rule07 rule(params);
   const Def4 def4(params);
   const Vector3 ab = p[b] - p[a];
+  const double max_line_angle = params.almost_parallel_classifier_anglemax.get_d();
   const Vector3 ab_sum{p[a].x + p[b].x, p[a].y + p[b].y, p[a].z + p[b].z};
   // The nearest edge of SDG(5) that the search would have taken but for the
   // condition that failed: without a common point, and, when Definition 4 is
@@ -192,7 +201,12 @@ std::optional<nlohmann::json> rule07(const TraceEvent& e, const TraceIndex& inde
   double nearest_distance = std::numeric_limits<double>::infinity();
   for (const Edge& f : index.stage_edges(5)) {
     if (f.first == a || f.first == b || f.second == a || f.second == b) continue;
-    if (parallel_first && !almost_parallel(ab, p[f.second] - p[f.first], def4)) continue;
+    if (parallel_first) {
+      // Definition 4 in doubles first; exactly only near its bound.
+      const double line = arc(p[f.second] - p[f.first], ab);
+      if (line > max_line_angle + 1e-6) continue;
+      if (line > max_line_angle - 1e-6 && !almost_parallel(ab, p[f.second] - p[f.first], def4)) continue;
+    }
     const Vector3 v{p[f.first].x + p[f.second].x - ab_sum.x, p[f.first].y + p[f.second].y - ab_sum.y,
                     p[f.first].z + p[f.second].z - ab_sum.z};
     const double distance = std::sqrt(squared_length(v).get_d()) / 2;
@@ -297,16 +311,23 @@ std::optional<nlohmann::json> rule14(const TraceEvent& e, const TraceIndex& inde
 
 }  // namespace
 
-std::optional<nlohmann::json> deciding_number_in_run(const TraceEvent& e, const TraceIndex& index,
-                                                     const std::vector<Point3>& points, const Params& params) {
+RunReplay::RunReplay(const TraceIndex& index, const std::vector<Point3>& points, Params params)
+    : index_(index), points_(points), params_(std::move(params)) {}
+
+const std::vector<PathEnd>& RunReplay::path_ends() const {
+  if (!path_ends_) path_ends_ = path_ends_of(index_);
+  return *path_ends_;
+}
+
+std::optional<nlohmann::json> RunReplay::deciding_number(const TraceEvent& e) const {
   if (e.accepted) return std::nullopt;
   for (std::size_t i : e.candidate)
-    if (i >= points.size()) return std::nullopt;
+    if (i >= points_.size()) return std::nullopt;
   for (std::size_t i : e.witness)
-    if (i >= points.size()) return std::nullopt;
-  if (e.step == 5 && has_prefix(e.rule, "rule05")) return rule05(e, index, points, params);
-  if (e.step == 6 && has_prefix(e.rule, "rule07")) return rule07(e, index, points, params);
-  if (e.step == 7 && has_prefix(e.rule, "rule14")) return rule14(e, index, points);
+    if (i >= points_.size()) return std::nullopt;
+  if (e.step == 5 && has_prefix(e.rule, "rule05")) return rule05(e, index_, path_ends(), points_, params_);
+  if (e.step == 6 && has_prefix(e.rule, "rule07")) return rule07(e, index_, points_, params_);
+  if (e.step == 7 && has_prefix(e.rule, "rule14")) return rule14(e, index_, points_);
   return std::nullopt;
 }
 

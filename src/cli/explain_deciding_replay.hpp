@@ -23,6 +23,7 @@
 #include "cli/explain_story.hpp"
 
 #include "sdg/core/params.hpp"
+#include "sdg/rules/rule05_path_connection.hpp"
 #include "sdg/exact/rational.hpp"
 
 #include <nlohmann/json.hpp>
@@ -32,9 +33,22 @@
 
 namespace sdg::cli {
 
-// nullopt for an event without such a number (another rule, an acceptance,
-// or a state the replay cannot rebuild).
-std::optional<nlohmann::json> deciding_number_in_run(const TraceEvent& e, const TraceIndex& index,
-                                                     const std::vector<Point3>& points, const Params& params);
+// The replay for one trace and its points: what several refusals need (the
+// path ends of Step 5) is computed once, on first use. `index` and `points`
+// must outlive it.
+class RunReplay {
+ public:
+  RunReplay(const TraceIndex& index, const std::vector<Point3>& points, Params params);
+  // nullopt for an event without such a number (another rule, an acceptance,
+  // or a state the replay cannot rebuild).
+  std::optional<nlohmann::json> deciding_number(const TraceEvent& e) const;
+
+ private:
+  const std::vector<PathEnd>& path_ends() const;
+  const TraceIndex& index_;
+  const std::vector<Point3>& points_;
+  Params params_;
+  mutable std::optional<std::vector<PathEnd>> path_ends_;
+};
 
 }  // namespace sdg::cli
