@@ -4,6 +4,9 @@
 # queue because its edges 0–2 and 2–15 never appeared; 0–2 would have been
 # the closing edge of the pair at 1 (1–2, 1–0), which Rule 13 refused at
 # trace line 726 (157.49° > 120°), and 2–15 needs 0–2 first. Text, JSON and diff.
+# And on two unit squares 9 apart (docs/figures' Figure 6, left): the face
+# 0 2 6 lacks 2–6, the side of Step 6's quadrilateral of 0–2 and 4–6 that was
+# never tested because Rule 8 refused the other side, 0–4.
 set -u
 sdg=$1 src=$2
 work=$(mktemp -d)
@@ -40,4 +43,11 @@ expect "diff tells the chain too" "$work/diff.txt" '^  0 2 15: never considered:
 "$sdg" explain "$work/default.jsonl" --face 0 1 16 --json >"$work/inserted.json"
 python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert 'chain' not in s or s['chain'] == [], s" "$work/inserted.json" &&
   ok "no chain for a face that has edge pairs" || fail "no chain for a face that has edge pairs"
+squares=$src/docs/figures/inputs/fig06l_rule03_graph_clustering.xyz
+"$sdg" reconstruct "$squares" -o "$work/squares.off" --trace "$work/squares.jsonl" --quiet >/dev/null
+"$sdg" explain "$work/squares.jsonl" --face 0 2 6 --points "$squares" >"$work/squares.txt"
+expect "a quadrilateral refused at its other side" "$work/squares.txt" \
+  'upstream, 2–6: a side of the Step 6 quadrilateral of 0–2 and 4–6, whose other side 0–4 Rule 8 \(Object\) refused \[trace line 19\]'
+expect "the refusal listed under the edge" "$work/squares.txt" \
+  '^    \[trace line 19\] Step 6, Rule 8 \(Object\): rejected edge 0–4; witness objects 0–4'
 [ "$failures" -eq 0 ] && echo "all passed" || { echo "$failures failure(s)"; exit 1; }
