@@ -134,7 +134,10 @@ FIGURES = [
     dict(name="fig13b_def5_six_edges", paper="Figure 13", shows="Definition 5",
          points=roof_fan([-1.1, 1.1], [-1.1, 1.1], 2.6), decision={"point": 0}, render=["--view", "30,55", "--up", "z"],
          labels={"0": "a"}),
-    dict(name="fig13c_rule14_rough_plane", paper="Figure 13", shows="Rule 14",
+    dict(name="fig13c_def5_eight_edges", paper="Figure 13", shows="Definition 5",
+         points=roof_fan([-2.2, 0, 2.2], [-2.2, 0, 2.2], 3.2), decision={"point": 0},
+         render=["--view", "30,55", "--up", "z"], labels={"0": "a"}),
+    dict(name="fig13d_rule14_rough_plane", paper="Figure 13", shows="Rule 14",
          points=PLANE_14, decision={"rule": "rule14", "step": 7}, render=["--view", "-90,90"], labels={}),
     dict(name="rule08_object", paper="", shows="Rule 8",
          points=BUMP_12, decision={"rule": "rule08", "step": 6}, render=["--view", "-90,90"], labels={}),
@@ -151,6 +154,7 @@ INDEX_EXTRA = [
     ("Definition 3", "fig06r_rule04_ring_clustering", {"rule": "rule04", "step": 4}),
     ("Definition 4", "fig08_step6_quadrilateral", {"rule": "def4", "step": 6}),
     ("Definition 5", "fig12_rule14_smoothness", {"rule": "rule14", "step": 7}),
+    ("Definition 5", "fig13d_rule14_rough_plane", {"rule": "rule14", "step": 7}),
 ]
 ORDER = ["Step 2"] + [f"Rule {k}" for k in range(1, 15)] + ["Step 5", "Step 6"] + [f"Definition {k}" for k in range(1, 6)]
 
