@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <set>
 #include <string>
 
@@ -238,7 +239,8 @@ double sum_degrees(const std::vector<const ExactAngle*>& angles) {
   return (lo + hi) / 2 * 180 / kPi;
 }
 
-std::optional<nlohmann::json> rule14(const TraceEvent& e, const TraceIndex& index, const std::vector<Point3>& p) {
+std::optional<nlohmann::json> rule14(const TraceEvent& e, const TraceIndex& index, const std::vector<Point3>& p,
+                                     const std::vector<std::vector<std::size_t>>& sdg6, const TriangleIntersection& test) {
   if (e.candidate.size() != 3 || e.witness_kind != "point" || e.witness.size() != 1) return std::nullopt;
   const std::size_t w = e.witness[0];
   std::vector<std::size_t> others;
@@ -246,25 +248,22 @@ std::optional<nlohmann::json> rule14(const TraceEvent& e, const TraceIndex& inde
     if (v != w) others.push_back(v);
   if (others.size() != 2) return std::nullopt;
   // N(w) and the faces at w when the pair was taken: SDG(6), the closing
-  // edges and faces of the insertions before it, and the candidate's corners.
+  // edges and faces of the insertions before it (each has w as a corner),
+  // and the candidate's corners.
   std::set<std::size_t> neighbours(others.begin(), others.end());
-  for (const Edge& f : index.stage_edges(6))
-    if (f.first == w || f.second == w) neighbours.insert(f.first == w ? f.second : f.first);
+  neighbours.insert(sdg6[w].begin(), sdg6[w].end());
   std::vector<EdgeKey> kept;
-  for (const auto& [t, i] : index.inserted_faces()) {
-    const TraceEvent& x = index.events()[i];
+  for (const Triangle& t : index.inserted_faces_at(w)) {
+    const TraceEvent& x = index.events()[index.inserted_faces().at(t)];
     if (x.line >= e.line) continue;
     const std::size_t c1 = x.candidate[1], c2 = x.candidate[2];
     if (c1 == w || c2 == w) neighbours.insert(c1 == w ? c2 : c1);
-    if (std::count(t.begin(), t.end(), w)) {
-      std::vector<std::size_t> o;
-      for (std::size_t v : t)
-        if (v != w) o.push_back(v);
-      kept.push_back(edge_key(o[0], o[1]));
-    }
+    std::vector<std::size_t> o;
+    for (std::size_t v : t)
+      if (v != w) o.push_back(v);
+    kept.push_back(edge_key(o[0], o[1]));
   }
   const std::vector<std::size_t> n(neighbours.begin(), neighbours.end());
-  const TriangleIntersection test(p);
   TriangulationAroundPoint fan(p, w, n, test);
   fan.set_kept(kept);
   const std::vector<const ExactAngle*> optimum = fan.optimum();
@@ -327,7 +326,15 @@ std::optional<nlohmann::json> RunReplay::deciding_number(const TraceEvent& e) co
     if (i >= points_.size()) return std::nullopt;
   if (e.step == 5 && has_prefix(e.rule, "rule05")) return rule05(e, index_, path_ends(), points_, params_);
   if (e.step == 6 && has_prefix(e.rule, "rule07")) return rule07(e, index_, points_, params_);
-  if (e.step == 7 && has_prefix(e.rule, "rule14")) return rule14(e, index_, points_);
+  if (e.step == 7 && has_prefix(e.rule, "rule14")) {
+    if (!sdg6_) {
+      sdg6_.emplace(points_.size());
+      for (const Edge& f : index_.stage_edges(6))
+        if (f.second < points_.size()) (*sdg6_)[f.first].push_back(f.second), (*sdg6_)[f.second].push_back(f.first);
+      intersection_ = std::make_unique<TriangleIntersection>(points_);
+    }
+    return rule14(e, index_, points_, *sdg6_, *intersection_);
+  }
   return std::nullopt;
 }
 

@@ -23,18 +23,21 @@
 #include "cli/explain_story.hpp"
 
 #include "sdg/core/params.hpp"
-#include "sdg/rules/rule05_path_connection.hpp"
 #include "sdg/exact/rational.hpp"
+#include "sdg/exact/triangle_intersection.hpp"
+#include "sdg/rules/rule05_path_connection.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 namespace sdg::cli {
 
 // The replay for one trace and its points: what several refusals need (the
-// path ends of Step 5) is computed once, on first use. `index` and `points`
+// path ends of Step 5, SDG(6)'s adjacency and the intersection test of Rule
+// 14) is computed once, on first use. `index` and `points`
 // must outlive it.
 class RunReplay {
  public:
@@ -49,6 +52,8 @@ class RunReplay {
   const std::vector<Point3>& points_;
   Params params_;
   mutable std::optional<std::vector<PathEnd>> path_ends_;
+  mutable std::optional<std::vector<std::vector<std::size_t>>> sdg6_;  // SDG(6)'s neighbours, for Rule 14
+  mutable std::unique_ptr<TriangleIntersection> intersection_;           // Definition 5's test, for Rule 14
 };
 
 }  // namespace sdg::cli
