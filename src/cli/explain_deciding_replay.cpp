@@ -1,8 +1,8 @@
 #include "cli/explain_deciding_replay.hpp"
 
 #include "sdg/defs/def4_almost_parallel.hpp"
-#include "sdg/defs/def5_angle_sum.hpp"
 #include "sdg/defs/def5_optimal_triangulation.hpp"
+#include "sdg/exact/angle_sum.hpp"
 #include "sdg/exact/triangle_intersection.hpp"
 #include "sdg/rules/rule05_path_connection.hpp"
 #include "sdg/rules/rule07_search_space.hpp"

@@ -16,7 +16,7 @@
 //           completions around the witness point w that contain the
 //           candidate, the faces at w inserted before the refusal kept,
 //           against def5_optimal_sum, the largest value of all completions
-//           (compared exactly, def5_angle_sum.hpp); a candidate that no
+//           (compared exactly, exact/angle_sum.hpp); a candidate that no
 //           completion can contain gets the reason instead
 #pragma once
 
