@@ -62,7 +62,7 @@ TEST_CASE("angle_key is sign(d)·d²/N, its bounds enclose it and decide as the 
   CHECK(undecided > 100);  // the equal keys
 }
 
-TEST_CASE("angle_key orders angles: larger key, smaller angle; 90° is key 0", "[exact][angle_key]") {
+TEST_CASE("angle_key orders angles: a larger key is a smaller angle, 90° is key 0", "[exact][angle_key]") {
   const Point3 o{0, 0, 0};
   CHECK(angle_key_at(o, {1, 0, 0}, {1, 0, 0}) == 1);     // 0°
   CHECK(angle_key_at(o, {1, 0, 0}, {1, 1, 0}) == Rational(1, 2));  // 45°
