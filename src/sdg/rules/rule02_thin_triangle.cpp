@@ -4,26 +4,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace sdg {
 namespace {
 
-// False when p is certainly not beside the segment ab, i.e. an angle at a or b
-// is certainly >= 90° (intervals); the exact test decides everything else.
-bool may_be_beside(const Point3& a, const Point3& b, const Point3& p) {
-  const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
-                            ip = unprotected_interval_of(p);
-  const FastInterval::Protector upward;
-  return dot(ib - ia, ip - ia).sup() > 0 && dot(ia - ib, ip - ib).sup() > 0;
-}
-
-// makes_thin_triangle for p distinct from a and b.
+// makes_thin_triangle for p distinct from a and b. Every sign and angle is
+// filtered on the points (intervals) before any exact subtraction.
 bool thin_with_distinct_point(const Point3& a, const Point3& b, const Point3& p, const Rule02& rule) {
-  if (!may_be_beside(a, b, p)) return false;  // filter
-  const Vector3 ab = b - a, ap = p - a, ba = a - b, bp = p - b;
+  bool certain_at_a, certain_at_b;  // the angle at a (at b) is certainly below 90°
+  {
+    const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
+                              ip = unprotected_interval_of(p);
+    const FastInterval::Protector upward;
+    const FastInterval at_a = dot(ib - ia, ip - ia), at_b = dot(ia - ib, ip - ib);
+    if (at_a.sup() <= 0 || at_b.sup() <= 0) return false;  // certainly not beside the segment
+    certain_at_a = at_a.inf() > 0;
+    certain_at_b = at_b.inf() > 0;
+  }
   // Beside the segment: both angles at a and b below 90°.
-  if (sgn(dot(ab, ap)) <= 0 || sgn(dot(ba, bp)) <= 0) return false;
-  return compare_angle(ab, ap, rule.thin) == CGAL::SMALLER || compare_angle(ba, bp, rule.thin) == CGAL::SMALLER;
+  if (!certain_at_a && sgn(dot(b - a, p - a)) <= 0) return false;
+  if (!certain_at_b && sgn(dot(a - b, p - b)) <= 0) return false;
+  return compare_angle_at(a, b, p, rule.thin) == CGAL::SMALLER || compare_angle_at(b, a, p, rule.thin) == CGAL::SMALLER;
 }
 
 // makes_thin_triangle for the point with index p (the points are distinct, so
@@ -101,25 +103,47 @@ Verdict rule02_thin_triangle_indexed(const std::vector<Point3>& points, const Ed
 
 bool every_triangle_on_is_thin(const std::vector<Point3>& points, std::size_t a, std::size_t p, std::size_t b,
                                const Rule02& rule, const PointKdTree* index) {
-  // w: the direction from the line ap towards b, perpendicular to ap (exact).
-  const Vector3 u = points[p] - points[a], ab = points[b] - points[a];
-  const Rational t = dot(ab, u) / squared_length(u);
-  const Vector3 w{ab.x - t * u.x, ab.y - t * u.y, ab.z - t * u.z};
+  const Point3 &pa = points[a], &pp = points[p];
+  // x on b's side of the line ap: (x − a)·w > 0 for w = ab − t·u, u = p − a,
+  // t = ab·u / |u|², the direction from the line towards b. Times |u|² > 0 the
+  // sign is that of (x − a)·ab |u|² − (ab·u)((x − a)·u): filtered on the
+  // points; w itself (exact) only when the filter fails.
+  const FastIntervalVector3 ia = unprotected_interval_of(pa), ip = unprotected_interval_of(pp),
+                            ib = unprotected_interval_of(points[b]);
+  std::optional<Vector3> w;
+  auto on_b_side = [&](std::size_t x) {
+    {
+      const FastIntervalVector3 ix = unprotected_interval_of(points[x]);
+      const FastInterval::Protector upward;
+      const FastIntervalVector3 u = ip - ia, ab = ib - ia, xa = ix - ia;
+      const FastInterval s = dot(xa, ab) * dot(u, u) - dot(ab, u) * dot(xa, u);
+      if (s.inf() > 0) return true;
+      if (s.sup() <= 0) return false;
+    }
+    if (!w) {
+      const Vector3 u = pp - pa, ab = points[b] - pa;
+      const Rational t = dot(ab, u) / squared_length(u);
+      w = Vector3{ab.x - t * u.x, ab.y - t * u.y, ab.z - t * u.z};
+    }
+    return sgn(dot(points[x] - pa, *w)) > 0;
+  };
   auto sees_wide = [&](std::size_t x) {
-    if (x == a || x == p || sgn(dot(points[x] - points[a], w)) <= 0) return false;
-    const Point3 &pa = points[a], &pp = points[p], &px = points[x];
-    return compare_angle(pa - px, pp - px, rule.thin) != CGAL::SMALLER &&
-           compare_angle(pp - pa, px - pa, rule.thin) != CGAL::SMALLER &&
-           compare_angle(pa - pp, px - pp, rule.thin) != CGAL::SMALLER;
+    if (x == a || x == p || !on_b_side(x)) return false;
+    const Point3& px = points[x];
+    return compare_angle_at(px, pa, pp, rule.thin) != CGAL::SMALLER &&
+           compare_angle_at(pa, pp, px, rule.thin) != CGAL::SMALLER &&
+           compare_angle_at(pp, pa, px, rule.thin) != CGAL::SMALLER;
   };
   if (index == nullptr || !rule.bounded) {
     for (std::size_t x = 0; x < points.size(); ++x)
       if (sees_wide(x)) return false;
     return true;
   }
-  const Point3 m{(points[a].x + points[p].x) / 2, (points[a].y + points[p].y) / 2, (points[a].z + points[p].z) / 2};
+  // Every x that sees ap under an angle >= θ lies in the ball of the spindle
+  // reach around the midpoint of ap, so a box containing it holds every x
+  // that can answer (the answer does not depend on the box's exact extent).
   std::vector<std::size_t> near;
-  index->points_in_box(ball_box(m, points[a], points[p], rule.spindle), near);
+  index->points_in_box(midpoint_ball_box(pa, pp, rule.spindle), near);
   for (std::size_t x : near)
     if (sees_wide(x)) return false;
   return true;
@@ -129,8 +153,8 @@ bool forced_by_short_edge(const std::vector<Point3>& points, const Sdg& graph, c
                           std::size_t p, const Rule02& rule, const PointKdTree* index) {
   const auto [a, b] = candidate;
   const Point3 &pa = points[a], &pb = points[b], &pp = points[p];
-  const bool thin_at_a = compare_angle(pb - pa, pp - pa, rule.thin) == CGAL::SMALLER;
-  const bool thin_at_b = compare_angle(pa - pb, pp - pb, rule.thin) == CGAL::SMALLER;
+  const bool thin_at_a = compare_angle_at(pa, pb, pp, rule.thin) == CGAL::SMALLER;
+  const bool thin_at_b = compare_angle_at(pb, pa, pp, rule.thin) == CGAL::SMALLER;
   if (thin_at_a == thin_at_b) return false;
   const std::size_t near_end = thin_at_b ? a : b;  // the end p is close to: the short side is near_end p
   const std::size_t far_end = thin_at_b ? b : a;
@@ -172,8 +196,8 @@ Verdict rule02_thin_triangle_neighbours(const std::vector<Point3>& points, const
 Verdict rule02_induced_triangle(const std::vector<Point3>& points, std::size_t p, std::size_t a, std::size_t b,
                                 const Rule02& rule) {
   const Point3 &pa = points[a], &pb = points[b], &pp = points[p];
-  if (compare_angle(pb - pa, pp - pa, rule.thin) == CGAL::SMALLER ||
-      compare_angle(pa - pb, pp - pb, rule.thin) == CGAL::SMALLER)
+  if (compare_angle_at(pa, pb, pp, rule.thin) == CGAL::SMALLER ||
+      compare_angle_at(pb, pa, pp, rule.thin) == CGAL::SMALLER)
     return Verdict::rejected_by_point(p);
   return Verdict::accept();
 }

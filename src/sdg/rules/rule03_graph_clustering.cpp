@@ -49,7 +49,10 @@ std::vector<EdgeKey> clustering_neighbourhood(const std::vector<Point3>& points,
   const Interval radius_enclosure = squared_distance_enclosure(points[ab.first], points[ab.second]);
   std::optional<Rational> radius_squared;  // exact, once a filter is undecided
   // dist(q, p)² <= |ab|²: decided on the enclosures when they are apart, else exactly.
+  // When p is an end of ab, the other end lies exactly on the sphere.
+  const bool p_is_end = p == ab.first || p == ab.second;
   auto inside = [&](std::size_t q) {
+    if (p_is_end && (q == ab.first || q == ab.second)) return true;
     const Interval d = squared_distance_enclosure(points[q], centre);
     if (d.sup() <= radius_enclosure.inf()) return true;
     if (d.inf() > radius_enclosure.sup()) return false;

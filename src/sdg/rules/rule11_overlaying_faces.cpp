@@ -70,6 +70,21 @@ Verdict first_violator(const std::vector<Point3>& points, const Face& f, const R
   return Verdict::accept();
 }
 
+// |uv| > |xy|, exactly: the squared lengths' enclosures decide when they are
+// apart, the exact squared lengths otherwise.
+bool longer(const Point3& u, const Point3& v, const Point3& x, const Point3& y) {
+  {
+    const FastIntervalVector3 iu = unprotected_interval_of(u), iv = unprotected_interval_of(v),
+                              ix = unprotected_interval_of(x), iy = unprotected_interval_of(y);
+    const FastInterval::Protector upward;
+    const FastIntervalVector3 uv = iv - iu, xy = iy - ix;
+    const FastInterval l_uv = dot(uv, uv), l_xy = dot(xy, xy);
+    if (l_uv.inf() > l_xy.sup()) return true;
+    if (l_uv.sup() <= l_xy.inf()) return false;
+  }
+  return squared_distance(u, v) > squared_distance(x, y);
+}
+
 }  // namespace
 
 bool overlays_face(const Point3& a, const Point3& b, const Point3& c, const Point3& p, const Rule11& rule) {
@@ -86,10 +101,10 @@ Verdict rule11_overlaying_faces_brute(const std::vector<Point3>& points, const F
 Verdict rule11_overlaying_faces_indexed(const std::vector<Point3>& points, const Face& candidate,
                                         const Rule11& rule, const PointKdTree& index) {
   if (!rule.bounded) return rule11_overlaying_faces_brute(points, candidate, rule);
-  // The longest edge xy of the candidate (exact squared lengths).
+  // The longest edge xy of the candidate (the first of equally long ones).
   std::size_t x = candidate[0], y = candidate[1];
   for (const auto& [u, v] : {EdgeKey{candidate[0], candidate[2]}, EdgeKey{candidate[1], candidate[2]}})
-    if (squared_distance(points[u], points[v]) > squared_distance(points[x], points[y])) x = u, y = v;
+    if (longer(points[u], points[v], points[x], points[y])) x = u, y = v;
   // box(abc) grown by reach·L = box(xy grown by reach·L) ∪ box(z grown by reach·L).
   const std::size_t z = candidate[0] + candidate[1] + candidate[2] - x - y;
   Box box = segment_reach_box(points[x], points[y], rule.reach);

@@ -48,6 +48,15 @@ Box ball_box(const Point3& c, const Point3& a, const Point3& b, const Rational& 
   return inflate(ic, ic, f * length(ia, ib));
 }
 
+Box midpoint_ball_box(const Point3& a, const Point3& b, const Rational& factor) {
+  const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b);
+  const FastInterval f = unprotected_interval_of(factor);
+  const FastInterval::Protector upward;
+  const FastInterval half(0.5);
+  const FastIntervalVector3 m{(ia.x + ib.x) * half, (ia.y + ib.y) * half, (ia.z + ib.z) * half};
+  return inflate(m, m, f * length(ia, ib));
+}
+
 }  // namespace sdg
 
 #include "sdg/exact/angle_predicates.hpp"

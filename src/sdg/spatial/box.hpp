@@ -32,6 +32,10 @@ Box segment_reach_box(const Point3& a, const Point3& b, const Rational& factor);
 // A box containing the closed ball of radius factor·|ab| around c.
 Box ball_box(const Point3& c, const Point3& a, const Point3& b, const Rational& factor);
 
+// A box containing the closed ball of radius factor·|ab| around the midpoint
+// of ab (the midpoint enclosed from the points, never computed exactly).
+Box midpoint_ball_box(const Point3& a, const Point3& b, const Rational& factor);
+
 }  // namespace sdg
 
 namespace sdg {
