@@ -19,7 +19,7 @@ void Sdg::remove_edge(std::size_t a, std::size_t b) { boost::remove_edge(a, b, g
 std::vector<std::size_t> Sdg::neighbours(std::size_t v) const {
   std::vector<std::size_t> out;
   for (auto [it, end] = boost::adjacent_vertices(v, graph_); it != end; ++it) out.push_back(*it);
-  return out;  // setS keeps them sorted
+  return out;  // the out-edge lists are sorted
 }
 
 std::vector<EdgeKey> Sdg::edges() const {

@@ -1,11 +1,16 @@
 // The surface description graph SDG(k): a Boost.Graph adjacency_list over the
 // canonical point indices. Each edge remembers the step that added it, its
 // feature classes (Step 3: ring, path) and a stable id in order of insertion.
-// Out-edges are kept in a std::set, so iteration is in vertex order (the
-// result never depends on insertion history) and parallel edges are impossible.
+// The out-edges of a vertex are a sorted vector without duplicates
+// (sorted_vecS below: the adjacency_list's documented container_gen
+// customisation), so iteration is in vertex order, exactly as with setS (the
+// result never depends on insertion history), parallel edges are impossible,
+// and no vertex allocates a tree node per incident edge.
 #pragma once
 
 #include "sdg/core/edge_key.hpp"
+
+#include "sdg/graph/sorted_vec_selector.hpp"  // before any Boost.Graph header
 
 #include <boost/graph/adjacency_list.hpp>
 
@@ -22,7 +27,7 @@ struct EdgeInfo {
   std::size_t id = 0;        // stable insertion id
 };
 
-using SdgGraph = boost::adjacency_list<boost::setS, boost::vecS, boost::undirectedS, boost::no_property, EdgeInfo>;
+using SdgGraph = boost::adjacency_list<sorted_vecS, boost::vecS, boost::undirectedS, boost::no_property, EdgeInfo>;
 using Vertex = SdgGraph::vertex_descriptor;
 class Sdg {
  public:
