@@ -2,7 +2,7 @@
 // canonical point indices. Each edge remembers the step that added it, its
 // feature classes (Step 3: ring, path) and a stable id in order of insertion.
 // The out-edges of a vertex are a sorted vector without duplicates
-// (sorted_vecS below: the adjacency_list's documented container_gen
+// (sorted_vecS, graph/sorted_vec_selector.hpp: the documented container_gen
 // customisation), so iteration is in vertex order, exactly as with setS (the
 // result never depends on insertion history), parallel edges are impossible,
 // and no vertex allocates a tree node per incident edge.
