@@ -50,16 +50,18 @@ PipelineResult run_pipeline(const Context& given, int upto, Trace& trace, const 
     result.timings.push_back({step, elapsed.count(), result.stages.back().edge_count()});
     if (progress) progress(step, 1, &result.timings.back());
   };
+  // The previous stage as the next step's input: moved when it is not kept.
+  auto previous = [&]() -> Sdg {
+    if (keep == KeepStages::kLast) return std::move(result.stages.back());
+    return result.stages.back();
+  };
   timed(1, [&] { return step1_emst(context, trace); });
-  if (upto >= 2) timed(2, [&] { return step2_leaf_extension(context, result.stages.back(), trace); });
-  if (upto >= 3) timed(3, [&] { return step3_features(context, result.stages.back(), result.features, trace); });
-  if (upto >= 4)
-    timed(4, [&] { return step4_clustering(context, result.stages.back(), result.features, result.clustering, trace); });
-  if (upto >= 5) timed(5, [&] { return step5_path_connection(context, result.stages.back(), result.features, trace); });
+  if (upto >= 2) timed(2, [&] { return step2_leaf_extension(context, previous(), trace); });
+  if (upto >= 3) timed(3, [&] { return step3_features(context, previous(), result.features, trace); });
+  if (upto >= 4) timed(4, [&] { return step4_clustering(context, previous(), result.features, result.clustering, trace); });
+  if (upto >= 5) timed(5, [&] { return step5_path_connection(context, previous(), result.features, trace); });
   if (upto >= 6)
-    timed(6, [&] {
-      return step6_associated_edges(context, result.stages.back(), result.features, result.clustering, trace);
-    });
+    timed(6, [&] { return step6_associated_edges(context, previous(), result.features, result.clustering, trace); });
   if (upto >= 7)
     timed(7, [&] {
       Step7Result filled = step7_fill_triangles(context, result.stages.back(), trace, [&](double fraction) {
