@@ -13,11 +13,18 @@ given sizes, a varying-density sphere sample (density 1:10 from pole to pole,
 deterministic formula below), and the real scans in SDG_DATA_DIR/xyz (skipped
 with a message when the folder is absent).
 
-Prints the table and writes it into docs/performance.md between the markers
+A second table, on one sphere (--scaling-size, default the largest size up to
+10^5): sdg with --threads 1 and with --threads N (N = the machine's cores,
+at least 2), the speed-up, and sdg with --threads N --trace, the trace
+overhead against the run without it, the trace's size; each with its peak
+memory. The same --runs, the three variants alternating.
+
+Prints the tables and writes them into docs/performance.md between the markers
 <!-- bench:begin --> and <!-- bench:end --> (--doc '' to skip).
 
 Usage: tools/bench/afsr_compare.py [--build build] [--sizes 1000 10000 100000 1000000]
        [--runs 3] [--large-runs N] [--threads T] [--timeout S] [--data ../shared/data] [--doc docs/performance.md]
+       [--scaling-size N (0: no second table)]
 """
 import argparse
 import datetime
@@ -96,6 +103,48 @@ def measure(name, points, path, args, work):
     return row
 
 
+def measure_scaling(points, path, args, work):
+    """sdg alone on one input: --threads 1, --threads N, and --threads N --trace; alternating runs."""
+    many = max(2, os.cpu_count() or 1)
+    variants = [("1 thread", ["--threads", "1"]), ("%d threads" % many, ["--threads", str(many)]),
+                ("trace", ["--threads", str(many), "--trace", os.path.join(work, "trace.jsonl")])]
+    row = {"points": points, "threads": many, "runs": {name: [] for name, _ in variants}, "trace_bytes": None}
+    for r in range(args.runs):
+        for name, extra in variants:
+            res = time_v([os.path.join(args.build, "sdg"), "reconstruct", path, "-o", os.path.join(work, "sdg.ply")]
+                         + extra, args.timeout)
+            if res is None:
+                row["timeout"] = name
+                return row
+            row["runs"][name].append(res[:2])
+            if name == "trace":
+                row["trace_bytes"] = os.path.getsize(os.path.join(work, "trace.jsonl"))
+                os.remove(os.path.join(work, "trace.jsonl"))
+            print("  scaling run %d, %s: sdg %.2f s %.0f MiB" % (r + 1, name, res[0], res[1] / 1024), flush=True)
+    return row
+
+
+def scaling_table(row, args):
+    names = list(row["runs"])
+    wall = {n: med([w for w, _ in row["runs"][n]]) for n in names}
+    peak = {n: med([m / 1024 for _, m in row["runs"][n]]) for n in names}
+    one, many, trace = names
+    speedup = wall[one] / wall[many] if wall[one] and wall[many] else None
+    overhead = wall[trace] / wall[many] if wall[trace] and wall[many] else None
+    lines = ["| sphere points | runs | %s (s) | %s (s) | speed-up 1 → %d | peak MiB 1 / %d threads "
+             "| with `--trace` (s) | trace overhead | trace (MiB) | peak MiB with `--trace` |" % (
+                 one, many, row["threads"], row["threads"]),
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    lines.append("| %d | %d | %s | %s | %s | %s / %s | %s | %s | %s | %s |" % (
+        row["points"], len(row["runs"][one]), fmt(wall[one]), fmt(wall[many]),
+        fmt(speedup) + " ×" if speedup else "—", fmt(peak[one], 0), fmt(peak[many], 0), fmt(wall[trace]),
+        fmt(overhead) + " ×" if overhead else "—",
+        fmt(row["trace_bytes"] / 2 ** 20, 0) if row["trace_bytes"] is not None else "—", fmt(peak[trace], 0)))
+    if row.get("timeout"):
+        lines.append("\n(%s: timeout after %d s)" % (row["timeout"], args.timeout))
+    return "\n".join(lines)
+
+
 def med(values):
     return statistics.median(values) if values else None
 
@@ -149,7 +198,12 @@ def main():
     ap.add_argument("--data", default=os.path.join(ROOT, "..", "shared", "data"))
     ap.add_argument("--max-scan-points", type=int, default=0, help="skip real scans larger than this (0: none skipped)")
     ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "performance.md"))
+    ap.add_argument("--scaling-size", type=int, default=None,
+                    help="sphere size of the threads and --trace table (default: the largest size <= 100000; 0: none)")
     args = ap.parse_args()
+    if args.scaling_size is None:
+        small = [n for n in args.sizes if n <= 100000]
+        args.scaling_size = max(small) if small else 0
 
     with tempfile.TemporaryDirectory() as work:
         inputs = []
@@ -177,6 +231,14 @@ def main():
         for name, n, path in inputs:
             print("%s (%d points)" % (name, n), flush=True)
             rows.append(measure(name, n, path, args, work))
+        scaling = None
+        if args.scaling_size:
+            path = os.path.join(work, "sphere%d.xyz" % args.scaling_size)
+            if not os.path.exists(path):
+                subprocess.run([os.path.join(args.build, "sdg-sample"), "sphere", str(args.scaling_size), "--seed", "1",
+                                "-o", path], check=True, stdout=subprocess.DEVNULL)
+            print("threads and --trace (sphere, %d points)" % args.scaling_size, flush=True)
+            scaling = measure_scaling(args.scaling_size, path, args, work)
 
     load = os.getloadavg()
     header = ("Measured %s UTC on %d cores, load average at the end %.1f / %.1f / %.1f (1/5/15 min); "
@@ -186,6 +248,10 @@ def main():
                   datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), os.cpu_count(), load[0], load[1], load[2],
                   " ".join(["tools/bench/afsr_compare.py"] + sys.argv[1:])))
     text = header + "\n\n" + table(rows, args)
+    if scaling:
+        text += ("\n\nThreads and `--trace` on the %d-point sphere (median of the runs; the three variants "
+                 "alternate; the trace overhead is the `--trace` run against the run with as many threads "
+                 "without it):\n\n" % args.scaling_size) + scaling_table(scaling, args)
     print()
     print(text)
     if args.doc:
