@@ -1,5 +1,6 @@
 #include "sdg/io/decimal.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 namespace sdg {
@@ -94,20 +95,60 @@ std::string decimal_error(std::string_view text) {
   return "not a decimal number";
 }
 
+namespace {
+
+// |digits| · 10^-places with the sign, in the form to_decimal promises.
+std::string place_point(std::string digits, bool negative, unsigned long places) {
+  if (const std::string e = scientific(digits, places); !e.empty()) return (negative ? "-" : "") + e;
+  if (places > 0) {
+    if (digits.size() <= places) digits.insert(0, places - digits.size() + 1, '0');
+    digits.insert(digits.size() - places, ".");
+  }
+  return (negative ? "-" : "") + digits;
+}
+
+// to_decimal when numerator and denominator fit in one limb each and the
+// scaled numerator in 128 bits (every coordinate read from ordinary decimal
+// text): the same digits from machine integers; nullopt otherwise.
+std::optional<std::string> to_decimal_in_machine_integers(const Rational& value) {
+  const mpz_srcptr n = value.get_num_mpz_t(), d = value.get_den_mpz_t();
+  if (mpz_size(n) > 1 || mpz_size(d) != 1) return std::nullopt;
+  const mp_limb_t den = mpz_getlimbn(d, 0);
+  const unsigned long twos = static_cast<unsigned long>(__builtin_ctzll(den));
+  mp_limb_t rest = den >> twos;
+  unsigned long fives = 0;
+  while (rest % 5 == 0) rest /= 5, ++fives;
+  if (rest != 1) return value.get_str();  // not of the form 2^a 5^b
+  const unsigned long places = std::max(twos, fives);
+  // n · 10^places / den = n · 2^(places − twos) · 5^(places − fives), exactly.
+  using u128 = unsigned __int128;
+  constexpr u128 kLimit = u128(1) << 64;
+  u128 multiplier = 1;
+  for (unsigned long k = twos; k < places; ++k)
+    if ((multiplier *= 2) >= kLimit) return std::nullopt;
+  for (unsigned long k = fives; k < places; ++k)
+    if ((multiplier *= 5) >= kLimit) return std::nullopt;
+  u128 scaled = u128(mpz_getlimbn(n, 0)) * multiplier;  // < 2^128
+  std::string digits;
+  do {
+    digits.push_back(char('0' + int(scaled % 10)));
+    scaled /= 10;
+  } while (scaled != 0);
+  std::reverse(digits.begin(), digits.end());
+  return place_point(std::move(digits), mpz_sgn(n) < 0, places);
+}
+
+}  // namespace
+
 std::string to_decimal(const Rational& value) {
+  if (std::optional<std::string> fast = to_decimal_in_machine_integers(value)) return *std::move(fast);
   mpz_class den = value.get_den();
   unsigned long twos = mpz_remove(den.get_mpz_t(), den.get_mpz_t(), mpz_class(2).get_mpz_t());
   unsigned long fives = mpz_remove(den.get_mpz_t(), den.get_mpz_t(), mpz_class(5).get_mpz_t());
   if (den != 1) return value.get_str();
   const unsigned long places = std::max(twos, fives);
   const mpz_class scaled = value.get_num() * power_of_ten(places) / value.get_den();  // exact
-  std::string digits = mpz_class(abs(scaled)).get_str();
-  if (const std::string e = scientific(digits, places); !e.empty()) return (sgn(scaled) < 0 ? "-" : "") + e;
-  if (places > 0) {
-    if (digits.size() <= places) digits.insert(0, places - digits.size() + 1, '0');
-    digits.insert(digits.size() - places, ".");
-  }
-  return (sgn(scaled) < 0 ? "-" : "") + digits;
+  return place_point(mpz_class(abs(scaled)).get_str(), sgn(scaled) < 0, places);
 }
 
 }  // namespace sdg

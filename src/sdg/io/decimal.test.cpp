@@ -2,6 +2,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <random>
+#include <string>
+
 using namespace sdg;
 
 TEST_CASE("decimal text is parsed exactly", "[io]") {
@@ -34,6 +37,25 @@ TEST_CASE("rationals with denominators 2^a 5^b print as exact decimals", "[io]")
   CHECK(to_decimal(Rational(0.1)) == "0.1000000000000000055511151231257827021181583404541015625");
   for (const char* text : {"3.14159", "-2.5e-7", "6.0e5", "0.000123"})
     CHECK(*parse_decimal(to_decimal(*parse_decimal(text))) == *parse_decimal(text));
+}
+
+TEST_CASE("a canonical decimal prints as itself, short or long", "[io]") {
+  // Up to 20 + 20 digits: numerators of one limb and of several, denominators
+  // 10^k of one limb and of two (the machine-integer route and GMP's).
+  std::mt19937_64 random(7);
+  for (int i = 0; i < 3000; ++i) {
+    std::string text = random() % 2 ? "-" : "";
+    const int int_digits = int(random() % 21), frac_digits = int(random() % 21);
+    std::string int_part, frac_part;
+    for (int k = 0; k < int_digits; ++k) int_part += char('0' + random() % 10);
+    while (int_part.size() > 1 && int_part[0] == '0') int_part.erase(0, 1);
+    if (int_part.empty()) int_part = "0";
+    for (int k = 0; k < frac_digits; ++k) frac_part += char('0' + random() % 10);
+    while (!frac_part.empty() && frac_part.back() == '0') frac_part.pop_back();
+    if (int_part == "0" && frac_part.empty()) continue;  // zero prints without its sign
+    text += int_part + (frac_part.empty() ? "" : "." + frac_part);
+    CHECK(to_decimal(*parse_decimal(text)) == text);
+  }
 }
 
 TEST_CASE("huge and tiny numbers print exactly in exponent form, and read back", "[io]") {

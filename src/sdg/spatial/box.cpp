@@ -3,6 +3,7 @@
 #include "sdg/exact/interval.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sdg {
 namespace {
@@ -14,6 +15,18 @@ namespace {
 FastInterval length(const FastIntervalVector3& a, const FastIntervalVector3& b) {
   const FastIntervalVector3 d = a - b;
   return CGAL::sqrt(dot(d, d));
+}
+
+// The enclosure of a box's factor. The factors are thresholds made from
+// doubles (tan_upper_bound, the spindle reach: a 53-bit numerator over a power
+// of two up to 2^63 or beyond), which interval_of's 53-bit fast path does not
+// take; such a one-limb dyadic rational is exactly the double n·2^-k.
+FastInterval factor_enclosure(const Rational& factor) {
+  const mpz_srcptr n = factor.get_num_mpz_t(), d = factor.get_den_mpz_t();
+  const mp_limb_t n_limb = mpz_getlimbn(n, 0), d_limb = mpz_getlimbn(d, 0);
+  if (mpz_size(n) <= 1 && mpz_size(d) == 1 && n_limb < (mp_limb_t(1) << 53) && (d_limb & (d_limb - 1)) == 0)
+    return FastInterval(std::ldexp(mpz_sgn(n) < 0 ? -double(n_limb) : double(n_limb), -__builtin_ctzll(d_limb)));
+  return unprotected_interval_of(factor);
 }
 
 Box inflate(const FastIntervalVector3& a, const FastIntervalVector3& b, const FastInterval& margin) {
@@ -35,7 +48,7 @@ Box point_box(const Point3& p) {
 
 Box segment_reach_box(const Point3& a, const Point3& b, const Rational& factor) {
   const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b);
-  const FastInterval f = unprotected_interval_of(factor);
+  const FastInterval f = factor_enclosure(factor);
   const FastInterval::Protector upward;
   return inflate(ia, ib, f * length(ia, ib));
 }
@@ -43,14 +56,14 @@ Box segment_reach_box(const Point3& a, const Point3& b, const Rational& factor) 
 Box ball_box(const Point3& c, const Point3& a, const Point3& b, const Rational& factor) {
   const FastIntervalVector3 ic = unprotected_interval_of(c), ia = unprotected_interval_of(a),
                             ib = unprotected_interval_of(b);
-  const FastInterval f = unprotected_interval_of(factor);
+  const FastInterval f = factor_enclosure(factor);
   const FastInterval::Protector upward;
   return inflate(ic, ic, f * length(ia, ib));
 }
 
 Box midpoint_ball_box(const Point3& a, const Point3& b, const Rational& factor) {
   const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b);
-  const FastInterval f = unprotected_interval_of(factor);
+  const FastInterval f = factor_enclosure(factor);
   const FastInterval::Protector upward;
   const FastInterval half(0.5);
   const FastIntervalVector3 m{(ia.x + ib.x) * half, (ia.y + ib.y) * half, (ia.z + ib.z) * half};
