@@ -118,6 +118,17 @@ add_test(NAME "cli: explain, diff, render" COMMAND bash ${CMAKE_CURRENT_SOURCE_D
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample> $<TARGET_FILE:sdg_afsr>)
 set_tests_properties("cli: explain, diff, render" PROPERTIES LABELS explain)
 
+# The deciding numbers explain recomputes from the replayed run (Rules 3, 5, 7, 14, Definition 1).
+add_test(NAME "cli: explain recomputes the deciding numbers of Rules 3, 5, 7, 14 and Definition 1"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/explain/deciding_numbers_test.sh
+                 $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: explain recomputes the deciding numbers of Rules 3, 5, 7, 14 and Definition 1" PROPERTIES LABELS explain)
+
+# "Never considered" with its causal chain upstream (explain and diff).
+add_test(NAME "cli: explain tells why a face was never considered, upstream"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/explain/chain_test.sh $<TARGET_FILE:sdg> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: explain tells why a face was never considered, upstream" PROPERTIES LABELS explain)
+
 # The teaching options of sdg render: hidden lines, layout, captions, decisions, zoom, slides.
 add_test(NAME "cli: render for teaching" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh
          $<TARGET_FILE:sdg> $<TARGET_FILE:sdg_sample> ${PROJECT_SOURCE_DIR}/fixtures/scenarios)
@@ -133,6 +144,12 @@ set_tests_properties("docs: the tutorial's numbers and quotes match its example"
 add_test(NAME "docs: the gallery's captions match their examples"
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/examples/gallery_test.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties("docs: the gallery's captions match their examples" PROPERTIES LABELS docs TIMEOUT 300)
+
+# docs/figures/: the paper's figures redone; their explain excerpts and the
+# rule -> example -> trace line index of docs/spec/rules.md against sdg's output.
+add_test(NAME "docs: the figure set's explain excerpts match sdg"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/figures/make_figures.py $<TARGET_FILE:sdg> ${PROJECT_SOURCE_DIR} --check)
+set_tests_properties("docs: the figure set's explain excerpts match sdg" PROPERTIES LABELS docs TIMEOUT 300)
 
 # docs/course.md: every command of the worksheet run, its output as shown.
 add_test(NAME "docs: the course worksheet's commands give the observations shown"
