@@ -37,6 +37,8 @@ bool adds_edge(const TraceEvent& e) {
 }
 bool deletes_edge(const TraceEvent& e) { return e.step == 4 && !e.accepted && e.candidate.size() == 2; }
 bool inserts_face(const TraceEvent& e) { return e.step == 7 && e.accepted && e.candidate.size() == 3; }
+// The closing pass's take-outs (reading close_holes = on): a face or a chord.
+bool takes_out(const TraceEvent& e) { return e.step == 7 && e.rule == "close_holes_take_out"; }
 
 // Is ab an edge of the cycle or path `v` (consecutive, or closing when `closed`)?
 bool has_consecutive(const std::vector<std::size_t>& v, const Edge& e, bool closed) {
@@ -74,6 +76,8 @@ TraceIndex::TraceIndex(std::vector<TraceEvent> events) : events_(std::move(event
         current.insert(make_edge(e.candidate[1], e.candidate[2]));
         inserted_[make_triangle(e.candidate[0], e.candidate[1], e.candidate[2])] = i;
       }
+      if (takes_out(e) && e.candidate.size() == 3) inserted_.erase(make_triangle(e.candidate[0], e.candidate[1], e.candidate[2]));
+      if (takes_out(e) && e.candidate.size() == 2) current.erase(make_edge(e.candidate[0], e.candidate[1]));
     }
     stages_.push_back(current);
     std::map<std::size_t, std::size_t> degree;

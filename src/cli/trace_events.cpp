@@ -112,6 +112,9 @@ std::string rule_name(const std::string& rule) {
       {"step6_associated_edges", "associated edges"},
       {"operation4", "Operation 4 (face inserted)"},
       {"face_exists", "Operation 4 (face already inserted)"},
+      {"close_holes", "closing pass (beyond the paper)"},
+      {"close_holes_take_out", "closing pass: taken out"},
+      {"close_holes_put_back", "closing pass: put back"},
       {"degenerate", "degenerate triangle (collinear points)"}};
   const auto it = others.find(rule);
   return it == others.end() ? rule : it->second;

@@ -6,14 +6,18 @@
 // (a point of the opposite wall of a thin part above the gap), with Rule 3 on every
 // new edge; a fill is kept when it closes the loop (no edge of it or of the
 // fill with one triangle left, no point with more fans than before), and
-// undone otherwise.
+// undone otherwise. A loop that does not close is tried again without its
+// chords (graph edges between two of its points that no triangle took), then
+// widened by one ring (the faces at its points taken out and filled again).
 //
 // Before filling, the pass takes out what keeps a loop from closing: at a
 // point with several fans, every fan but one (the largest closed fan, else
 // the largest fan; ties: the fan with the earliest face), and every piece of
 // at most two faces. At a loop that does not close, the faces taken out at
 // its points are put back where a corner would otherwise be left with no
-// face; the other ones (extra fans, flaps) stay out.
+// face; the other ones (extra fans, flaps) stay out. Last, fragments and
+// unused points are joined to their object's surface
+// (step7_join_fragments.cpp). Every face taken out or put back is traced.
 #include "sdg/steps/step7_filler.hpp"
 
 #include <algorithm>
@@ -44,11 +48,13 @@ void Filler::close_holes() {
     for (const Face& f : faces_.faces())
       if (!out.count(f)) kept.push_back(f);
     rebuild_faces(kept);
-    for (const Face& f : removed)
+    for (const Face& f : removed) {
+      record_taken_out(f, "an extra fan at one of its corners, or a piece of at most two faces");
       for (std::size_t v : f) fans_.reset(v);
+    }
   }
   for (const BoundaryLoop& loop : boundary_loops()) {
-    if (close_loop(loop)) continue;
+    if (close_loop(loop) || close_widened(loop)) continue;
     // put back the faces taken out at its points that a point needs (one of
     // its corners has no face left); the others (extra fans, flaps) stay out
     const std::set<std::size_t> members(loop.points.begin(), loop.points.end());
@@ -58,9 +64,32 @@ void Filler::close_holes() {
         if (std::all_of(f.begin(), f.end(), [&](std::size_t v) { return !faces_.at_vertex(v).empty(); })) continue;
         faces_.add(f);
         face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
+        record_taken_out(f, "its loop did not close and a corner has no other face", true);
         for (std::size_t v : f) fans_.reset(v);
       }
   }
+  join_fragments();
+}
+
+void Filler::record_taken_out_chord(const EdgeKey& e) {
+  if (!trace_.enabled()) return;
+  Decision d;
+  d.step = 7;
+  d.rule = "close_holes_take_out";
+  d.candidate = {e.first, e.second};
+  d.note = "closing pass: edge taken out (no triangle of the closed loop takes it)";
+  trace_.record(std::move(d));
+}
+
+void Filler::record_taken_out(const Face& f, const char* why, bool put_back) {
+  if (!trace_.enabled()) return;
+  Decision d;
+  d.step = 7;
+  d.rule = put_back ? "close_holes_put_back" : "close_holes_take_out";
+  d.candidate = {f[0], f[1], f[2]};
+  d.accepted = put_back;
+  d.note = std::string(put_back ? "closing pass: face put back (" : "closing pass: face taken out (") + why + ")";
+  trace_.record(std::move(d));
 }
 
 void Filler::rebuild_faces(const std::vector<Face>& faces) {
@@ -122,34 +151,11 @@ std::vector<Face> Filler::faces_to_take_out() const {
     for (std::size_t k = 0; k < fans.size(); ++k)
       if (k != keep) out.insert(fans[k].begin(), fans[k].end());
   }
-  for (const std::vector<std::size_t>& piece : small_pieces(2)) out.insert(piece.begin(), piece.end());
+  for (const std::vector<std::size_t>& piece : pieces())
+    if (piece.size() <= 2) out.insert(piece.begin(), piece.end());
   std::vector<Face> faces;
   for (std::size_t id : out) faces.push_back(faces_.faces()[id]);
   return faces;
-}
-
-// The pieces (faces joined through edges) of at most `limit` faces.
-std::vector<std::vector<std::size_t>> Filler::small_pieces(std::size_t limit) const {
-  std::vector<std::vector<std::size_t>> out;
-  std::vector<bool> seen(faces_.size(), false);
-  for (std::size_t start = 0; start < faces_.size(); ++start) {
-    if (seen[start]) continue;
-    std::vector<std::size_t> piece{start}, stack{start};
-    seen[start] = true;
-    while (!stack.empty()) {
-      const Face f = faces_.faces()[stack.back()];
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k)
-        for (std::size_t id : faces_.at_edge(f[k], f[(k + 1) % 3]))
-          if (!seen[id]) {
-            seen[id] = true;
-            piece.push_back(id);
-            stack.push_back(id);
-          }
-    }
-    if (piece.size() <= limit) out.push_back(piece);
-  }
-  return out;
 }
 
 // The boundary loops, traced through fans: from an edge xy with one triangle,
@@ -208,14 +214,13 @@ std::size_t Filler::fan_count(std::size_t x) const { return fans_at(x).size(); }
 
 // Fills the loop; kept when none of its edges and of the new edges has one
 // triangle left, no point of it has more fans than before, and each point
-// of it that had no face has one closed fan.
+// of it that had no face has one closed fan. When no attempt closes it, the
+// attempts again without the loop's chords: graph edges between two of its
+// points that no triangle took, which Rule 1 keeps every fill from crossing.
 bool Filler::close_loop(const BoundaryLoop& loop) {
   std::map<std::size_t, std::size_t> fans_before;
   for (std::size_t x : loop.points) fans_before[x] = fan_count(x);
-  for (std::size_t k = 0; k < closing_attempts_.size(); ++k) {
-    closing_rules_ = &closing_attempts_[k];
-    lifted_text_ = closing_lifted_[k];
-    if (close_component(loop.points, [&](const std::vector<EdgeKey>& new_edges) {
+  auto closed_test = [&](const std::vector<EdgeKey>& new_edges) {
     for (const auto& list : {loop.edges, new_edges})
       for (const EdgeKey& e : list)
         if (faces_.at_edge(e.first, e.second).size() == 1) return false;
@@ -225,9 +230,100 @@ bool Filler::close_loop(const BoundaryLoop& loop) {
       if (before == 0 && now != 1) return false;
     }
     return true;
-  }))
-      return true;
+  };
+  auto attempts = [&] {
+    for (std::size_t k = 0; k < closing_attempts_.size(); ++k) {
+      closing_rules_ = &closing_attempts_[k];
+      lifted_text_ = closing_lifted_[k];
+      if (close_component(loop.points, closed_test)) return true;
+    }
+    return false;
+  };
+  if (attempts()) return true;
+  const std::set<std::size_t> members(loop.points.begin(), loop.points.end());
+  std::vector<std::pair<EdgeKey, EdgeInfo>> chords;
+  for (std::size_t x : loop.points)
+    for (std::size_t y : graph_.neighbours(x))
+      if (x < y && members.count(y) && faces_.at_edge(x, y).empty()) chords.push_back({edge_key(x, y), graph_.info(x, y)});
+  if (chords.empty()) return false;
+  for (const auto& chord : chords) graph_.remove_edge(chord.first.first, chord.first.second);
+  for (std::size_t x : loop.points) fans_.reset(x);
+  if (attempts()) {
+    for (const auto& chord : chords) record_taken_out_chord(chord.first);
+    return true;
   }
+  for (const auto& [e, info] : chords) {
+    graph_.add_edge(e.first, e.second, info.step);
+    graph_.info(e.first, e.second) = info;
+  }
+  for (std::size_t x : loop.points) fans_.reset(x);
+  return false;
+}
+
+// A loop that did not close, widened by one ring: the faces at its points
+// are taken out and the wider hole filled by the same attempts, from pairs
+// within it; kept when no edge of the taken-out faces, of the loop or of the
+// fill has one triangle left, no point has more fans than before and no
+// point that had a face is left without one; otherwise the faces are put back.
+bool Filler::close_widened(const BoundaryLoop& loop) {
+  std::set<std::size_t> rim;
+  for (const EdgeKey& e : loop.edges) rim.insert({e.first, e.second});
+  const std::vector<Face> all = faces_.faces();
+  std::vector<Face> kept, band;
+  for (const Face& f : all) (rim.count(f[0]) || rim.count(f[1]) || rim.count(f[2]) ? band : kept).push_back(f);
+  std::set<EdgeKey> watched(loop.edges.begin(), loop.edges.end());
+  std::set<std::size_t> region(loop.points.begin(), loop.points.end());
+  for (const Face& f : band)
+    for (int k = 0; k < 3; ++k) {
+      watched.insert(edge_key(f[k], f[(k + 1) % 3]));
+      region.insert(f[k]);
+    }
+  std::map<std::size_t, std::size_t> fans_before;
+  for (std::size_t x : region) fans_before[x] = fan_count(x);
+  rebuild_faces(kept);
+  // Step 7's edges of the band go with its faces: the wider hole is filled
+  // from the edges of SDG(6) (and Definition 5's search stays as small as in
+  // the main fill).
+  std::vector<std::pair<EdgeKey, EdgeInfo>> freed;
+  for (const EdgeKey& e : watched)
+    if (faces_.at_edge(e.first, e.second).empty() && graph_.has_edge(e.first, e.second) &&
+        graph_.info(e.first, e.second).step == 7)
+      freed.push_back({e, graph_.info(e.first, e.second)});
+  for (const auto& edge : freed) graph_.remove_edge(edge.first.first, edge.first.second);
+  for (std::size_t x : std::vector<std::size_t>(region.begin(), region.end())) {
+    fans_.reset(x);
+    for (std::size_t w : graph_.neighbours(x))
+      if (faces_.at_vertex(w).empty()) region.insert(w);
+  }
+  auto closed_test = [&](const std::vector<EdgeKey>& new_edges) {
+    for (const auto& list : {std::vector<EdgeKey>(watched.begin(), watched.end()), new_edges})
+      for (const EdgeKey& e : list)
+        if (faces_.at_edge(e.first, e.second).size() == 1) return false;
+    for (const auto& [x, before] : fans_before) {
+      const std::size_t now = fan_count(x);
+      if (now > std::max<std::size_t>(before, 1)) return false;
+      if (now == 0 && before > 0) return false;
+      if (before == 0 && now != 1) return false;
+    }
+    return true;
+  };
+  for (std::size_t k = 0; k < closing_attempts_.size(); ++k) {
+    closing_rules_ = &closing_attempts_[k];
+    lifted_text_ = closing_lifted_[k];
+    if (close_component(std::vector<std::size_t>(region.begin(), region.end()), closed_test, &region)) {
+      for (const Face& f : band)
+        if (!faces_.contains(f)) record_taken_out(f, "its loop was widened by one ring");
+      for (const auto& edge : freed)
+        if (!graph_.has_edge(edge.first.first, edge.first.second)) record_taken_out_chord(edge.first);
+      return true;
+    }
+  }
+  for (const auto& [e, info] : freed) {
+    graph_.add_edge(e.first, e.second, info.step);
+    graph_.info(e.first, e.second) = info;
+  }
+  rebuild_faces(all);
+  for (std::size_t x : region) fans_.reset(x);
   return false;
 }
 
@@ -251,7 +347,8 @@ Verdict Filler::closing_edge_rule03(std::size_t a, std::size_t b) {
 }
 
 bool Filler::close_component(std::vector<std::size_t> points,
-                             const std::function<bool(const std::vector<EdgeKey>&)>& closed_test) {
+                             const std::function<bool(const std::vector<EdgeKey>&)>& closed_test,
+                             const std::set<std::size_t>* within) {
   const std::size_t faces_before = faces_.size();
   std::vector<EdgeKey> new_edges;
   std::vector<Decision> decisions, refusals;
@@ -259,6 +356,7 @@ bool Filler::close_component(std::vector<std::size_t> points,
   std::set<std::array<std::size_t, 3>> pushed;
   auto push = [&](std::size_t p, std::size_t a, std::size_t b) {
     if (a > b) std::swap(a, b);
+    if (within && (!within->count(p) || !within->count(a) || !within->count(b))) return;
     if (pushed.insert({p, a, b}).second) queue.push(make_pair_at(points_, keys_, p, a, b));
   };
   for (std::size_t x : points) {

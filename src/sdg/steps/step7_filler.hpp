@@ -6,7 +6,8 @@
 // - step7_rule_binding.cpp: Step 7's rules from the registry, bound to the
 //   step's graph, faces and indices, and the trace line of each decision;
 // - step7_close_holes.cpp: the closing pass (reading close_holes = on,
-//   beyond the paper).
+//   beyond the paper);
+// - step7_join_fragments.cpp: its joins of fragments and unused points.
 // Internal to Step 7.
 #pragma once
 
@@ -28,6 +29,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -70,14 +72,27 @@ class Filler {
   std::vector<std::vector<std::size_t>> fans_at(std::size_t x) const;
   bool fan_is_closed(std::size_t x, const std::vector<std::size_t>& fan) const;
   std::vector<Face> faces_to_take_out() const;
-  std::vector<std::vector<std::size_t>> small_pieces(std::size_t limit) const;
   std::vector<BoundaryLoop> boundary_loops() const;
   std::vector<std::size_t> open_neighbours(std::size_t x) const;
   std::size_t fan_count(std::size_t x) const;
   bool close_loop(const BoundaryLoop& loop);
+  bool close_widened(const BoundaryLoop& loop);
   Verdict closing_edge_rule03(std::size_t a, std::size_t b);
+  // Fills from the edge pairs at `points` (only pairs within `within` when
+  // given) by the current attempt's rules; kept when closed_test holds.
   bool close_component(std::vector<std::size_t> points,
-                       const std::function<bool(const std::vector<EdgeKey>&)>& closed_test);
+                       const std::function<bool(const std::vector<EdgeKey>&)>& closed_test,
+                       const std::set<std::size_t>* within = nullptr);
+  // The trace line of a face the pass takes out (or puts back).
+  void record_taken_out(const Face& f, const char* why, bool put_back = false);
+  void record_taken_out_chord(const EdgeKey& e);
+
+  // --- the closing pass's joins (step7_join_fragments.cpp)
+  std::vector<std::vector<std::size_t>> pieces() const;
+  std::vector<std::size_t> objects() const;
+  std::optional<std::vector<Face>> next_fragment(const std::set<std::vector<Face>>& tried) const;
+  void join_fragments();
+  bool join(const std::vector<Face>& fragment, const std::set<std::size_t>& own, bool one_piece_less);
 
   const Context& context_;
   const std::vector<Point3>& points_;

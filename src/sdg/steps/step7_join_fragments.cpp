@@ -1,0 +1,141 @@
+// Extension beyond the paper, the last part of the closing pass (reading
+// close_holes = on, docs/spec/readings.md#close_holes): joining what the fill
+// left apart to its object's surface.
+// - A fragment is a piece (faces joined through edges) of an object (a
+//   component of the graph) that is not the object's largest piece. Its
+//   faces are taken out and its points, with their graph neighbours, filled
+//   again by the pass's attempts; the join is kept when every point of the
+//   fragment ends with one fan, no other point has more fans than before,
+//   and there is one piece less. Otherwise the fragment is put back.
+// - Then each point in no face that has a graph edge, the same way: kept when
+//   it ends with one fan and no piece is added.
+#include "sdg/steps/step7_filler.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace sdg::step7 {
+
+// The pieces: sorted lists of face ids joined through edges, in order of their first face.
+std::vector<std::vector<std::size_t>> Filler::pieces() const {
+  std::vector<std::vector<std::size_t>> out;
+  std::vector<bool> seen(faces_.size(), false);
+  for (std::size_t start = 0; start < faces_.size(); ++start) {
+    if (seen[start]) continue;
+    std::vector<std::size_t> piece{start}, stack{start};
+    seen[start] = true;
+    while (!stack.empty()) {
+      const Face f = faces_.faces()[stack.back()];
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k)
+        for (std::size_t id : faces_.at_edge(f[k], f[(k + 1) % 3]))
+          if (!seen[id]) {
+            seen[id] = true;
+            piece.push_back(id);
+            stack.push_back(id);
+          }
+    }
+    std::sort(piece.begin(), piece.end());
+    out.push_back(std::move(piece));
+  }
+  return out;
+}
+
+// The object of each point: the smallest point of its component in the graph.
+std::vector<std::size_t> Filler::objects() const {
+  std::vector<std::size_t> root(points_.size());
+  for (std::size_t k = 0; k < root.size(); ++k) root[k] = k;
+  auto find = [&](std::size_t k) {
+    while (root[k] != k) k = root[k] = root[root[k]];
+    return k;
+  };
+  for (const EdgeKey& e : graph_.edges()) {
+    const std::size_t a = find(e.first), b = find(e.second);
+    root[std::max(a, b)] = std::min(a, b);
+  }
+  for (std::size_t k = 0; k < root.size(); ++k) root[k] = find(k);
+  return root;
+}
+
+// The smallest fragment not yet tried (ties: the earliest face); none when
+// every object is one piece.
+std::optional<std::vector<Face>> Filler::next_fragment(const std::set<std::vector<Face>>& tried) const {
+  const std::vector<std::size_t> object = objects();
+  const auto all = pieces();
+  auto object_of = [&](const std::vector<std::size_t>& piece) { return object[faces_.faces()[piece.front()][0]]; };
+  std::map<std::size_t, std::size_t> largest;  // object -> its largest piece
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const auto it = largest.find(object_of(all[k]));
+    if (it == largest.end() || all[k].size() > all[it->second].size()) largest[object_of(all[k])] = k;
+  }
+  std::optional<std::vector<Face>> smallest;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    if (largest[object_of(all[k])] == k) continue;
+    std::vector<Face> faces;
+    for (std::size_t id : all[k]) faces.push_back(faces_.faces()[id]);
+    if (tried.count(faces)) continue;
+    if (!smallest || faces.size() < smallest->size()) smallest = std::move(faces);
+  }
+  return smallest;
+}
+
+void Filler::join_fragments() {
+  std::set<std::vector<Face>> tried;
+  while (auto fragment = next_fragment(tried)) {
+    tried.insert(*fragment);
+    std::set<std::size_t> own;
+    for (const Face& f : *fragment) own.insert(f.begin(), f.end());
+    join(*fragment, own, true);
+  }
+  for (std::size_t x = 0; x < points_.size(); ++x)
+    if (faces_.at_vertex(x).empty() && graph_.degree(x) > 0) join({}, {x}, false);
+}
+
+// Takes out `fragment`, fills from the pairs at `own` and their graph
+// neighbours; kept when every point of `own` has one fan, no other of those
+// points has more fans than before, and the pieces are fewer (one_piece_less)
+// or not more. Otherwise everything is put back as it was.
+bool Filler::join(const std::vector<Face>& fragment, const std::set<std::size_t>& own, bool one_piece_less) {
+  const std::size_t pieces_before = pieces().size();
+  if (!fragment.empty()) {
+    const std::set<Face> out(fragment.begin(), fragment.end());
+    std::vector<Face> kept;
+    for (const Face& f : faces_.faces())
+      if (!out.count(f)) kept.push_back(f);
+    rebuild_faces(kept);
+  }
+  std::set<std::size_t> around;
+  for (std::size_t v : own) {
+    fans_.reset(v);
+    around.insert(v);
+    for (std::size_t w : graph_.neighbours(v)) around.insert(w);
+  }
+  std::map<std::size_t, std::size_t> fans_before;
+  for (std::size_t x : around) fans_before[x] = fan_count(x);
+  auto joined = [&](const std::vector<EdgeKey>&) {
+    for (const auto& [x, before] : fans_before) {
+      const std::size_t now = fan_count(x);
+      if (own.count(x) ? now != 1 : now > std::max<std::size_t>(before, 1)) return false;
+    }
+    const std::size_t now = pieces().size();
+    return one_piece_less ? now < pieces_before : now <= pieces_before;
+  };
+  for (std::size_t k = 0; k < closing_attempts_.size(); ++k) {
+    closing_rules_ = &closing_attempts_[k];
+    lifted_text_ = closing_lifted_[k];
+    if (close_component(std::vector<std::size_t>(around.begin(), around.end()), joined)) {
+      for (const Face& f : fragment)
+        if (!faces_.contains(f)) record_taken_out(f, "a fragment of its object, joined to the object's surface");
+      return true;
+    }
+  }
+  for (const Face& f : fragment) {
+    faces_.add(f);
+    face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
+  }
+  for (std::size_t v : own) fans_.reset(v);
+  return false;
+}
+
+}  // namespace sdg::step7
