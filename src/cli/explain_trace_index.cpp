@@ -9,6 +9,7 @@ bool adds_edge(const TraceEvent& e) {
 }
 bool deletes_edge(const TraceEvent& e) { return e.step == 4 && !e.accepted && e.candidate.size() == 2; }
 bool inserts_face(const TraceEvent& e) { return e.step == 7 && e.accepted && e.candidate.size() == 3; }
+bool takes_out(const TraceEvent& e) { return e.step == 7 && e.rule == "close_holes_take_out"; }
 
 
 Edge make_edge(std::size_t a, std::size_t b) { return a < b ? Edge{a, b} : Edge{b, a}; }
@@ -30,6 +31,8 @@ TraceIndex::TraceIndex(std::vector<TraceEvent> events) : events_(std::move(event
         current.insert(make_edge(e.candidate[1], e.candidate[2]));
         inserted_[make_triangle(e.candidate[0], e.candidate[1], e.candidate[2])] = i;
       }
+      if (takes_out(e) && e.candidate.size() == 3) inserted_.erase(make_triangle(e.candidate[0], e.candidate[1], e.candidate[2]));
+      if (takes_out(e) && e.candidate.size() == 2) current.erase(make_edge(e.candidate[0], e.candidate[1]));
     }
     stages_.push_back(current);
     std::map<std::size_t, std::size_t> degree;
