@@ -62,5 +62,6 @@ class TraceIndex {
 bool adds_edge(const TraceEvent& e);     // Steps 1, 2, 5, 6: an accepted edge
 bool deletes_edge(const TraceEvent& e);  // Step 4: a rejected edge
 bool inserts_face(const TraceEvent& e);  // Step 7: an inserted face
+bool takes_out(const TraceEvent& e);     // Step 7's closing pass: a face or an edge taken out
 
 }  // namespace sdg::cli

@@ -15,11 +15,12 @@ bool closest_points_may_be_interior(const Point3& a, const Point3& b, const Poin
   return !(s_num.sup() <= 0 || (s_num - denom).inf() >= 0 || t_num.sup() <= 0 || (t_num - denom).inf() >= 0);
 }
 
-bool may_be_beside_segment(const Point3& a, const Point3& b, const Point3& p) {
+BesideSegmentFilter beside_segment_filter(const Point3& a, const Point3& b, const Point3& p) {
   const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
                             ip = unprotected_interval_of(p);
   const FastInterval::Protector upward;
-  return dot(ib - ia, ip - ia).sup() > 0 && dot(ia - ib, ip - ib).sup() > 0;
+  const FastInterval at_a = dot(ib - ia, ip - ia), at_b = dot(ia - ib, ip - ib);
+  return {at_a.sup() > 0 && at_b.sup() > 0, at_a.inf() > 0, at_b.inf() > 0};
 }
 
 TriangleProjectionFilter::TriangleProjectionFilter(const Point3& a, const Point3& b, const Point3& c) {

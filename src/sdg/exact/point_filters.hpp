@@ -15,9 +15,13 @@ namespace sdg {
 // 0 < t < 1), the lines being certainly not parallel; true otherwise (Rule 1).
 bool closest_points_may_be_interior(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
 
-// False only when p is certainly not beside the segment ab, i.e. an angle at a
-// or b of the triangle abp is certainly >= 90°; true otherwise (Rule 2).
-bool may_be_beside_segment(const Point3& a, const Point3& b, const Point3& p);
+// Whether p may be beside the segment ab (Rule 2): possible is false only when
+// an angle at a or b of the triangle abp is certainly >= 90°; certain_at_a
+// (certain_at_b) when the angle at a (at b) is certainly below 90°.
+struct BesideSegmentFilter {
+  bool possible, certain_at_a, certain_at_b;
+};
+BesideSegmentFilter beside_segment_filter(const Point3& a, const Point3& b, const Point3& p);
 
 // Prepared once per triangle abc (Rule 11): certainly_outside(p) is true only
 // when the projection of p onto the plane of abc certainly falls outside the

@@ -40,8 +40,11 @@ TEST_CASE("the point filters say 'certainly not' only when the plain rational te
     // Rule 2: p = c beside the segment ab (both angles at a and b below 90°).
     {
       const bool beside = dot(b - a, c - a) > 0 && dot(a - b, c - b) > 0;
-      const bool may = may_be_beside_segment(a, b, c);
+      const BesideSegmentFilter filter = beside_segment_filter(a, b, c);
+      const bool may = filter.possible;
       if (!may) CHECK_FALSE(beside);
+      if (filter.certain_at_a) CHECK(dot(b - a, c - a) > 0);
+      if (filter.certain_at_b) CHECK(dot(a - b, c - b) > 0);
       (may ? kept : ruled_out)[1]++;
     }
     // Rule 11: the projection of d strictly outside the triangle abc (beyond an edge).

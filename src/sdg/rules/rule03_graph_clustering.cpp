@@ -21,7 +21,12 @@ std::vector<EdgeKey> clustering_neighbourhood(const std::vector<Point3>& points,
                                               const Adjacency* adjacency) {
   const Point3& centre = points[p];
   const ClosedBall ball(centre, points[ab.first], points[ab.second]);
-  auto inside = [&](std::size_t q) { return ball.contains(points[q]); };
+  // When p is an end of ab, the other end lies exactly on the sphere.
+  const bool p_is_end = p == ab.first || p == ab.second;
+  auto inside = [&](std::size_t q) {
+    if (p_is_end && (q == ab.first || q == ab.second)) return true;
+    return ball.contains(points[q]);
+  };
   std::vector<EdgeKey> out;
   if (index == nullptr) {
     for (const EdgeKey& e : graph.edges())
