@@ -1,4 +1,4 @@
-// The story of an element through the stages (issue 8, `sdg explain`): for an
+// The story of an element through the stages (`sdg explain`, docs/spec/explain.md): for an
 // edge, which step added or deleted it and which rule (with which witness and
 // numbers) rejected it as a candidate; for a face, its edge pairs (angle, rank
 // in Step 7's queue) and their verdicts; for a point, its EMST degree, whether

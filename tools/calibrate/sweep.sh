@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Calibration sweep (issue 9, docs/spec/parameters.md): one parameter at a time
+# Calibration sweep (docs/spec/parameters.md): one parameter at a time
 # around the defaults, each set scored by the number of generated examples
 # (tools/examples/examples.tsv: size small or fails, i.e. the small evenly
 # spaced and Poisson-disk random ones; uniform random samples cannot be
