@@ -62,8 +62,7 @@ void Filler::close_holes() {
       if (members.count(f[0]) || members.count(f[1]) || members.count(f[2])) {
         if (faces_.contains(f)) continue;
         if (std::all_of(f.begin(), f.end(), [&](std::size_t v) { return !faces_.at_vertex(v).empty(); })) continue;
-        faces_.add(f);
-        face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
+        add_face(f);
         record_taken_out(f, "its loop did not close and a corner has no other face", true);
         for (std::size_t v : f) fans_.reset(v);
       }
@@ -95,10 +94,7 @@ void Filler::record_taken_out(const Face& f, const char* why, bool put_back) {
 void Filler::rebuild_faces(const std::vector<Face>& faces) {
   faces_ = FaceSet(points_.size());
   face_boxes_ = FaceBoxTree();
-  for (const Face& f : faces) {
-    faces_.add(f);
-    face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
-  }
+  for (const Face& f : faces) add_face(f);
 }
 
 // The fans at x: groups of face ids joined through the edges at x, each
@@ -221,25 +217,9 @@ bool Filler::close_loop(const BoundaryLoop& loop) {
   std::map<std::size_t, std::size_t> fans_before;
   for (std::size_t x : loop.points) fans_before[x] = fan_count(x);
   auto closed_test = [&](const std::vector<EdgeKey>& new_edges) {
-    for (const auto& list : {loop.edges, new_edges})
-      for (const EdgeKey& e : list)
-        if (faces_.at_edge(e.first, e.second).size() == 1) return false;
-    for (const auto& [x, before] : fans_before) {
-      const std::size_t now = fan_count(x);
-      if (now > std::max<std::size_t>(before, 1)) return false;
-      if (before == 0 && now != 1) return false;
-    }
-    return true;
+    return !has_open_edge(loop.edges) && !has_open_edge(new_edges) && fans_hold(fans_before, false);
   };
-  auto attempts = [&] {
-    for (std::size_t k = 0; k < closing_attempts_.size(); ++k) {
-      closing_rules_ = &closing_attempts_[k];
-      lifted_text_ = closing_lifted_[k];
-      if (close_component(loop.points, closed_test)) return true;
-    }
-    return false;
-  };
-  if (attempts()) return true;
+  if (fill_by_attempts(loop.points, closed_test)) return true;
   const std::set<std::size_t> members(loop.points.begin(), loop.points.end());
   std::vector<std::pair<EdgeKey, EdgeInfo>> chords;
   for (std::size_t x : loop.points)
@@ -248,14 +228,11 @@ bool Filler::close_loop(const BoundaryLoop& loop) {
   if (chords.empty()) return false;
   for (const auto& chord : chords) graph_.remove_edge(chord.first.first, chord.first.second);
   for (std::size_t x : loop.points) fans_.reset(x);
-  if (attempts()) {
+  if (fill_by_attempts(loop.points, closed_test)) {
     for (const auto& chord : chords) record_taken_out_chord(chord.first);
     return true;
   }
-  for (const auto& [e, info] : chords) {
-    graph_.add_edge(e.first, e.second, info.step);
-    graph_.info(e.first, e.second) = info;
-  }
+  restore_edges(chords);
   for (std::size_t x : loop.points) fans_.reset(x);
   return false;
 }
@@ -295,36 +272,65 @@ bool Filler::close_widened(const BoundaryLoop& loop) {
     for (std::size_t w : graph_.neighbours(x))
       if (faces_.at_vertex(w).empty()) region.insert(w);
   }
+  const std::vector<EdgeKey> watched_edges(watched.begin(), watched.end());
   auto closed_test = [&](const std::vector<EdgeKey>& new_edges) {
-    for (const auto& list : {std::vector<EdgeKey>(watched.begin(), watched.end()), new_edges})
-      for (const EdgeKey& e : list)
-        if (faces_.at_edge(e.first, e.second).size() == 1) return false;
-    for (const auto& [x, before] : fans_before) {
-      const std::size_t now = fan_count(x);
-      if (now > std::max<std::size_t>(before, 1)) return false;
-      if (now == 0 && before > 0) return false;
-      if (before == 0 && now != 1) return false;
-    }
-    return true;
+    return !has_open_edge(watched_edges) && !has_open_edge(new_edges) && fans_hold(fans_before, true);
   };
-  for (std::size_t k = 0; k < closing_attempts_.size(); ++k) {
-    closing_rules_ = &closing_attempts_[k];
-    lifted_text_ = closing_lifted_[k];
-    if (close_component(std::vector<std::size_t>(region.begin(), region.end()), closed_test, &region)) {
-      for (const Face& f : band)
-        if (!faces_.contains(f)) record_taken_out(f, "its loop was widened by one ring");
-      for (const auto& edge : freed)
-        if (!graph_.has_edge(edge.first.first, edge.first.second)) record_taken_out_chord(edge.first);
-      return true;
-    }
+  if (fill_by_attempts(std::vector<std::size_t>(region.begin(), region.end()), closed_test, &region)) {
+    for (const Face& f : band)
+      if (!faces_.contains(f)) record_taken_out(f, "its loop was widened by one ring");
+    for (const auto& edge : freed)
+      if (!graph_.has_edge(edge.first.first, edge.first.second)) record_taken_out_chord(edge.first);
+    return true;
   }
-  for (const auto& [e, info] : freed) {
-    graph_.add_edge(e.first, e.second, info.step);
-    graph_.info(e.first, e.second) = info;
-  }
+  restore_edges(freed);
   rebuild_faces(all);
   for (std::size_t x : region) fans_.reset(x);
   return false;
+}
+
+// The pass's attempts in turn (Rule 13 lifted, then Rules 13 and 2, ...),
+// until one fill from the pairs at `points` passes `test`.
+bool Filler::fill_by_attempts(const std::vector<std::size_t>& points,
+                              const std::function<bool(const std::vector<EdgeKey>&)>& test,
+                              const std::set<std::size_t>* within) {
+  for (std::size_t k = 0; k < closing_attempts_.size(); ++k) {
+    closing_rules_ = &closing_attempts_[k];
+    lifted_text_ = closing_lifted_[k];
+    if (close_component(points, test, within)) return true;
+  }
+  return false;
+}
+
+// Is any of `edges` left with exactly one triangle?
+bool Filler::has_open_edge(const std::vector<EdgeKey>& edges) const {
+  return std::any_of(edges.begin(), edges.end(), [&](const EdgeKey& e) { return faces_.at_edge(e.first, e.second).size() == 1; });
+}
+
+// No point has more fans than before (at most one where it had none), a
+// point that had no face has exactly one fan, and with keep_every_face no
+// point that had a face is left without one.
+bool Filler::fans_hold(const std::map<std::size_t, std::size_t>& fans_before, bool keep_every_face) const {
+  for (const auto& [x, before] : fans_before) {
+    const std::size_t now = fan_count(x);
+    if (now > std::max<std::size_t>(before, 1)) return false;
+    if (before == 0 && now != 1) return false;
+    if (keep_every_face && now == 0 && before > 0) return false;
+  }
+  return true;
+}
+
+void Filler::add_face(const Face& f) {
+  faces_.add(f);
+  face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
+}
+
+// Puts back graph edges the pass took out, with their step, features and id.
+void Filler::restore_edges(const std::vector<std::pair<EdgeKey, EdgeInfo>>& edges) {
+  for (const auto& [e, info] : edges) {
+    graph_.add_edge(e.first, e.second, info.step);
+    graph_.info(e.first, e.second) = info;
+  }
 }
 
 // Rule 3's condition 1 on a new edge ab of the closing pass, in the graph
@@ -388,8 +394,7 @@ bool Filler::close_component(std::vector<std::size_t> points,
       }
       continue;
     }
-    faces_.add(t);
-    face_boxes_.insert(faces_.size() - 1, triangle_box(points_, t));
+    add_face(t);
     if (graph_.add_edge(e.a, e.b, 7)) {
       new_edges.push_back(edge_key(e.a, e.b));
       if (edge_boxes_) edge_boxes_->insert(edge_key(e.a, e.b), rule01_reach_box(points_, edge_key(e.a, e.b), rule01_));

@@ -77,6 +77,13 @@ class Filler {
   std::size_t fan_count(std::size_t x) const;
   bool close_loop(const BoundaryLoop& loop);
   bool close_widened(const BoundaryLoop& loop);
+  bool fill_by_attempts(const std::vector<std::size_t>& points,
+                        const std::function<bool(const std::vector<EdgeKey>&)>& test,
+                        const std::set<std::size_t>* within = nullptr);
+  bool has_open_edge(const std::vector<EdgeKey>& edges) const;
+  bool fans_hold(const std::map<std::size_t, std::size_t>& fans_before, bool keep_every_face) const;
+  void add_face(const Face& f);
+  void restore_edges(const std::vector<std::pair<EdgeKey, EdgeInfo>>& edges);
   Verdict closing_edge_rule03(std::size_t a, std::size_t b);
   // Fills from the edge pairs at `points` (only pairs within `within` when
   // given) by the current attempt's rules; kept when closed_test holds.

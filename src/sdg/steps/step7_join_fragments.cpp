@@ -121,19 +121,12 @@ bool Filler::join(const std::vector<Face>& fragment, const std::set<std::size_t>
     const std::size_t now = pieces().size();
     return one_piece_less ? now < pieces_before : now <= pieces_before;
   };
-  for (std::size_t k = 0; k < closing_attempts_.size(); ++k) {
-    closing_rules_ = &closing_attempts_[k];
-    lifted_text_ = closing_lifted_[k];
-    if (close_component(std::vector<std::size_t>(around.begin(), around.end()), joined)) {
-      for (const Face& f : fragment)
-        if (!faces_.contains(f)) record_taken_out(f, "a fragment of its object, joined to the object's surface");
-      return true;
-    }
+  if (fill_by_attempts(std::vector<std::size_t>(around.begin(), around.end()), joined)) {
+    for (const Face& f : fragment)
+      if (!faces_.contains(f)) record_taken_out(f, "a fragment of its object, joined to the object's surface");
+    return true;
   }
-  for (const Face& f : fragment) {
-    faces_.add(f);
-    face_boxes_.insert(faces_.size() - 1, triangle_box(points_, f));
-  }
+  for (const Face& f : fragment) add_face(f);
   for (std::size_t v : own) fans_.reset(v);
   return false;
 }
