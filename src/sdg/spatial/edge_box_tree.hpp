@@ -3,11 +3,12 @@
 // for the faces of Rule 10).
 //
 // Each inserted edge carries a box (normally segment_reach_box of the edge).
-// query() returns, without duplicates and sorted, EVERY inserted edge whose box
-// meets the query box: the boxes live in an R-tree (Boost.Geometry, R*-tree
-// insertion), whose intersection query is exact on the double boxes (a box it
-// skips is certainly disjoint from the query box). The tree's shape depends on
-// the insertion order, its answer does not: the result is sorted.
+// query() returns, without duplicates and sorted, exactly the inserted edges
+// whose box meets the query box: the boxes live in an R-tree (Boost.Geometry,
+// quadratic splits) that sorts them by a thickened copy (no side shorter than
+// an eighth of the longest, so that flat boxes have a volume to compare), and
+// each box the tree reports is tested itself. The tree's shape depends on the
+// insertion order, its answer does not: the result is sorted.
 #pragma once
 
 #include "sdg/core/edge_key.hpp"

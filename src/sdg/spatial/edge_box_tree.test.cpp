@@ -81,5 +81,41 @@ TEST_CASE("EdgeBoxTree counts touching boxes as meeting", "[spatial]") {
   REQUIRE(found.empty());
 }
 
+TEST_CASE("EdgeBoxTree answers exactly for flat boxes", "[spatial]") {
+  // Boxes of faces in the planes z = 0 and x = 0 (no volume): the tree sorts
+  // them by thickened copies, but a box only near one is not reported.
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> position(-1, 1), size(0, 0.02);
+  EdgeBoxTree tree;
+  std::vector<std::pair<EdgeKey, Box>> inserted;
+  for (std::size_t i = 0; i < 3000; ++i) {
+    Box b;
+    for (int k = 0; k < 3; ++k) {
+      b.lo[k] = position(random);
+      b.hi[k] = b.lo[k] + size(random);
+    }
+    const int flat = i % 2 == 0 ? 2 : 0;
+    b.lo[flat] = b.hi[flat] = 0;
+    tree.insert({i, i}, b);
+    inserted.push_back({{i, i}, b});
+  }
+  std::vector<EdgeKey> found;
+  tree.query(Box{{-1, -1, 1e-3}, {1, 1, 2e-3}}, found);  // meets only the x = 0 boxes
+  for (const EdgeKey& e : found) REQUIRE(e.first % 2 == 1);
+  for (int q = 0; q < 300; ++q) {
+    Box query;
+    for (int k = 0; k < 3; ++k) {
+      query.lo[k] = position(random) / 20;
+      query.hi[k] = query.lo[k] + size(random);
+    }
+    std::vector<EdgeKey> expected;
+    for (const auto& [edge, box] : inserted)
+      if (boxes_intersect(box, query)) expected.push_back(edge);
+    found.clear();
+    tree.query(query, found);
+    REQUIRE(found == expected);
+  }
+}
+
 }  // namespace
 }  // namespace sdg
