@@ -31,6 +31,7 @@
 #include <filesystem>
 #include <iostream>
 #include <thread>
+#include <utility>
 
 namespace sdg::cli {
 namespace {
@@ -64,9 +65,13 @@ void check_outputs(const ReconstructOptions& o) {
     throw std::invalid_argument("only one of -o, --report and --trace can be '-' (standard output)");
 }
 
-// The mesh as `sdg verify` reads it back: the input points in input order, faces by input index.
-RawMesh as_written(const PointSet& points, const std::vector<Point3>& input, const std::vector<Face>& faces) {
-  RawMesh mesh{input, {}, ""};
+// The mesh as `sdg verify` reads it back: the input points in input order
+// (rebuilt from the canonical points, which are the same numbers), faces by
+// input index.
+RawMesh as_written(const PointSet& points, const std::vector<Face>& faces) {
+  RawMesh mesh{{}, {}, ""};
+  mesh.vertices.reserve(points.input_size());
+  for (std::size_t c : points.canonical_of_input) mesh.vertices.push_back(points.points[c]);
   for (const Face& f : faces)
     mesh.faces.push_back({points.input_index[f[0]], points.input_index[f[1]], points.input_index[f[2]]});
   return mesh;
@@ -85,11 +90,12 @@ int run_reconstruct(const ReconstructOptions& o) {
   const Params params = o.params.resolve();
   const RuleSet rules = o.rules.resolve();
   const ReadingSet readings = o.readings.resolve();
-  const RawMesh raw = read_mesh_file(o.input, o.format);
+  RawMesh raw = read_mesh_file(o.input, o.format);
   const std::string name = input_name(o.input);
   if (!raw.ignored.empty()) std::cerr << "sdg: note: " << name << ": " << raw.ignored << " ignored (only x y z are used)\n";
   if (!raw.faces.empty()) std::cerr << "sdg: note: " << name << ": its " << raw.faces.size() << " faces are ignored\n";
-  const PointSet points = make_point_set(raw.vertices, name);
+  // The input's own copy of the points is not kept beside the canonical one.
+  const PointSet points = make_point_set(std::move(raw.vertices), name);
   if (points.duplicates_merged > 0)
     std::cerr << "sdg: warning: " << points.duplicates_merged << " exact duplicate point(s) merged\n";
   const bool mesh = o.upto == kFinalStage;
@@ -172,8 +178,8 @@ int run_reconstruct(const ReconstructOptions& o) {
                 << topology.non_manifold_edges << " edge(s) with more than two faces, "
                 << topology.vertices_without_face << " unused point(s) (sdg verify MESH --points IN tells more)\n";
     if (o.require_valid) {
-      const verify::Certificate certificate =
-          verify::certify(as_written(points, raw.vertices, topology.oriented), &raw.vertices, check_options(params));
+      const RawMesh written = as_written(points, topology.oriented);
+      const verify::Certificate certificate = verify::certify(written, &written.vertices, check_options(params));
       report["certified"] = certificate.valid;
       say << "certificate: " << (certificate.valid ? "VALID" : "INVALID") << '\n';
       if (!certificate.valid) {

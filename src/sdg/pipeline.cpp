@@ -64,7 +64,7 @@ PipelineResult run_pipeline(const Context& given, int upto, Trace& trace, const 
     timed(6, [&] { return step6_associated_edges(context, previous(), result.features, result.clustering, trace); });
   if (upto >= 7)
     timed(7, [&] {
-      Step7Result filled = step7_fill_triangles(context, result.stages.back(), trace, [&](double fraction) {
+      Step7Result filled = step7_fill_triangles(context, previous(), trace, [&](double fraction) {
         if (progress) progress(7, fraction, nullptr);
       });
       result.faces = std::move(filled.faces);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 namespace sdg {
 
@@ -26,7 +27,7 @@ PointSet make_point_set(std::vector<Point3> input, const std::string& source, st
     if (!set.points.empty() && set.points.back() == input[i]) {
       ++set.duplicates_merged;
     } else {
-      set.points.push_back(input[i]);
+      set.points.push_back(std::move(input[i]));  // input[i] is not read again
       set.input_index.push_back(i);
     }
     set.canonical_of_input[i] = set.points.size() - 1;

@@ -1,33 +1,48 @@
 #include "sdg/steps/step7_edge_pairs.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <stdexcept>
 #include <utility>
 
 namespace sdg::step7 {
 
+std::uint32_t ExactKeys::add() {
+  if (next_ == std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("Step 7: more than 2^32 - 1 edge pairs");
+  return next_++;
+}
+
 const Rational& ExactKeys::key(const EdgePair& e) const {
-  auto& k = keys_[e.id];
-  if (!k) k = std::make_unique<Rational>(angle_key_at(points_[e.p], points_[e.a], points_[e.b]));
-  return *k;
+  auto it = keys_.find(e.id);
+  if (it == keys_.end()) it = keys_.emplace(e.id, angle_key_at(points_[e.p], points_[e.a], points_[e.b])).first;
+  return it->second;
 }
 
 EdgePair make_pair_at(const std::vector<Point3>& points, ExactKeys& keys, std::size_t p, std::size_t a,
                       std::size_t b) {
   if (a > b) std::swap(a, b);
-  return {angle_key_bounds_at(points[p], points[a], points[b]), keys.add(), p, a, b};
+  return {angle_key_bounds_at(points[p], points[a], points[b]), keys.add(), std::uint32_t(p), std::uint32_t(a),
+          std::uint32_t(b)};
+}
+
+PushedPairs::PushedPairs(std::size_t vertex_count) : at_(vertex_count) {
+  if (vertex_count > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("Step 7: more than 2^32 - 1 points");
 }
 
 bool PushedPairs::insert(std::size_t p, std::size_t a, std::size_t b) {
   auto& here = at_[p];
-  if (std::find(here.begin(), here.end(), EdgeKey{a, b}) != here.end()) return false;
-  here.push_back({a, b});
+  const std::pair<std::uint32_t, std::uint32_t> ab(a, b);
+  if (std::find(here.begin(), here.end(), ab) != here.end()) return false;
+  here.push_back(ab);
   ++size_;
   return true;
 }
 
 void PushedPairs::erase(std::size_t p, std::size_t a, std::size_t b) {
   auto& here = at_[p];
-  const auto it = std::find(here.begin(), here.end(), EdgeKey{a, b});
+  const auto it = std::find(here.begin(), here.end(), std::pair<std::uint32_t, std::uint32_t>(a, b));
   if (it == here.end()) return;
   *it = here.back();
   here.pop_back();

@@ -16,34 +16,37 @@
 #include "sdg/exact/rational.hpp"
 
 #include <cstddef>
-#include <deque>
+#include <cstdint>
 #include <tuple>
-#include <memory>
 #include <optional>
 #include <queue>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace sdg::step7 {
 
+// Point indices in 32 bits (Step 7 holds millions of pairs; a point set has
+// fewer than 2^32 points, checked by PushedPairs).
 struct EdgePair {
   AngleKeyBounds key;
-  std::size_t id;  // index into ExactKeys
-  std::size_t p, a, b;
+  std::uint32_t id;  // the pair's number, the key of its exact key in ExactKeys
+  std::uint32_t p, a, b;
 };
 
-// The exact keys of the pairs, computed on first request.
+// The exact keys of the pairs, computed on first request and kept only for
+// the pairs that needed one (few: the enclosures decide almost every
+// comparison).
 class ExactKeys {
  public:
   explicit ExactKeys(const std::vector<Point3>& points) : points_(points) {}
-  std::size_t add() {
-    keys_.emplace_back();
-    return keys_.size() - 1;
-  }
+  std::uint32_t add();
   const Rational& key(const EdgePair& e) const;
 
  private:
   const std::vector<Point3>& points_;
-  mutable std::deque<std::unique_ptr<Rational>> keys_;
+  std::uint32_t next_ = 0;
+  mutable std::unordered_map<std::uint32_t, Rational> keys_;
 };
 
 // The priority queue's "less": lower priority = larger angle, then larger (p, a, b).
@@ -67,13 +70,13 @@ EdgePair make_pair_at(const std::vector<Point3>& points, ExactKeys& keys, std::s
 // (a point has a few dozen pairs), used as a set.
 class PushedPairs {
  public:
-  explicit PushedPairs(std::size_t vertex_count) : at_(vertex_count) {}
+  explicit PushedPairs(std::size_t vertex_count);
   bool insert(std::size_t p, std::size_t a, std::size_t b);
   void erase(std::size_t p, std::size_t a, std::size_t b);
   std::size_t size() const { return size_; }
 
  private:
-  std::vector<std::vector<EdgeKey>> at_;
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> at_;
   std::size_t size_ = 0;
 };
 

@@ -12,11 +12,11 @@
 namespace sdg {
 namespace step7 {
 
-Filler::Filler(const Context& context, const Sdg& graph, Trace& trace)
+Filler::Filler(const Context& context, Sdg graph, Trace& trace)
     : context_(context),
       points_(context.points.points),
       trace_(trace),
-      graph_(graph),
+      graph_(std::move(graph)),
       faces_(points_.size()),
       rule01_(context.params),
       rule02_(context.params, context.readings),
@@ -128,9 +128,9 @@ void Filler::insert(const EdgePair& e, const Face& t) {
 
 }  // namespace step7
 
-Step7Result step7_fill_triangles(const Context& context, const Sdg& graph, Trace& trace,
+Step7Result step7_fill_triangles(const Context& context, Sdg graph, Trace& trace,
                                  const std::function<void(double)>& progress) {
-  return step7::Filler(context, graph, trace).run(progress);
+  return step7::Filler(context, std::move(graph), trace).run(progress);
 }
 
 }  // namespace sdg

@@ -48,7 +48,8 @@ struct Step7Result {
 
 // `progress`, when given, is called about every 1% of the edge pairs with the
 // fraction considered so far (pairs considered / pairs queued so far).
-Step7Result step7_fill_triangles(const Context& context, const Sdg& graph, Trace& trace,
+// `graph` is taken by value: the pipeline moves the last stage in.
+Step7Result step7_fill_triangles(const Context& context, Sdg graph, Trace& trace,
                                  const std::function<void(double)>& progress = {});
 
 }  // namespace sdg

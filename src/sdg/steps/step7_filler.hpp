@@ -38,7 +38,7 @@ namespace sdg::step7 {
 
 class Filler {
  public:
-  Filler(const Context& context, const Sdg& graph, Trace& trace);
+  Filler(const Context& context, Sdg graph, Trace& trace);
   Filler(const Filler&) = delete;  // the bound rules point into this object
   Filler& operator=(const Filler&) = delete;
 
