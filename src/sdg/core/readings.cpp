@@ -62,8 +62,11 @@ const std::vector<ReadingInfo>& reading_registry() {
        {{"every_pair", "every triangle-inducing edge pair is bounded by edgepair_anglemax"},
         {"border_pairs",
          "the bound detects borders: it judges a pair of border edges (each already with exactly one triangle); a "
-         "pair with an edge that has no triangle yet is not a border"}},
-       in_profiles("every_pair", "border_pairs", "border_pairs"), false, "docs/spec/readings.md#rule13_scope"},
+         "pair with an edge that has no triangle yet is not a border"},
+        {"fan_border_pairs",
+         "the bound judges a pair of consecutive border edges: the two border edges (one triangle each) of one fan at "
+         "p; a pair that would join two fans at p, or with an edge that has no triangle yet, encloses no border angle"}},
+       in_profiles("every_pair", "fan_border_pairs", "fan_border_pairs"), false, "docs/spec/readings.md#rule13_scope"},
       {"rule14_scope", "Rule 14",
        "A triangle which is induced by an edge pair of a point pi can be inserted if the triangulation around this "
        "point stays optimal according to Definition 5",

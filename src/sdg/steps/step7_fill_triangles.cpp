@@ -23,7 +23,7 @@ Filler::Filler(const Context& context, const Sdg& graph, Trace& trace)
       rule03_(context.params),
       rule11_(context.params),
       rule02_induced_(context.readings.is("rule02_in_step7", "induced_triangle")),
-      rule13_border_pairs_(context.readings.is("rule13_scope", "border_pairs")),
+      rule13_scope_(context.readings),
       rule14_all_corners_(context.readings.is("rule14_scope", "all_corners")),
       facepair_(context.params.facepair_anglemin),
       edgepair_(context.params.edgepair_anglemax),

@@ -18,6 +18,7 @@
 #include "sdg/rules/rule02_thin_triangle.hpp"
 #include "sdg/rules/rule03_graph_clustering.hpp"
 #include "sdg/rules/rule11_overlaying_faces.hpp"
+#include "sdg/rules/rule13_edge_pair_angle.hpp"
 #include "sdg/rules/step_rules.hpp"
 #include "sdg/spatial/edge_box_tree.hpp"
 #include "sdg/spatial/face_box_tree.hpp"
@@ -110,7 +111,10 @@ class Filler {
   Rule02 rule02_;
   Rule03 rule03_;  // the closing pass's new edges (close_holes)
   Rule11 rule11_;
-  bool rule02_induced_, rule13_border_pairs_, rule14_all_corners_;  // readings (docs/spec/readings.md)
+  // readings (docs/spec/readings.md)
+  bool rule02_induced_;
+  Rule13Scope rule13_scope_;
+  bool rule14_all_corners_;
   AngleThreshold facepair_, edgepair_;
   TriangleIntersection intersection_;
   std::optional<EdgeBoxTree> edge_boxes_;

@@ -29,9 +29,7 @@ void Filler::bind_rules() {
       {{"rule13",
         {"rule13",
          [this](const TriangleCandidate& t) {
-           // Reading rule13_scope = border_pairs: only a pair of border edges (one triangle each) is judged.
-           if (rule13_border_pairs_ && (faces_.at_edge(t.p, t.a).size() != 1 || faces_.at_edge(t.p, t.b).size() != 1))
-             return Verdict::accept();
+           if (!rule13_scope_.judges(faces_, t.p, t.a, t.b)) return Verdict::accept();
            return rule13_edge_pair_angle(points_, t.p, t.a, t.b, edgepair_);
          }}},
        {"degenerate",
