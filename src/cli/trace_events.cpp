@@ -4,6 +4,7 @@
 
 #include "sdg/io/input_error.hpp"
 #include "sdg/io/raw_mesh.hpp"
+#include "sdg/rules/registry.hpp"
 
 #include <map>
 #include <sstream>
@@ -90,17 +91,14 @@ nlohmann::json to_json(const TraceEvent& e) {
 }
 
 std::string rule_name(const std::string& rule) {
-  static const std::map<int, std::string> names = {
-      {1, "Overlaying Edges"},   {2, "Thin Triangle"},      {3, "Graph Clustering"},
-      {4, "Ring Clustering"},    {5, "Path Connection"},    {6, "Quadrilateral"},
-      {7, "Search Space"},       {8, "Object"},             {9, "Triangle Incidence"},
-      {10, "Triangle Intersection"}, {11, "Overlaying Faces"}, {12, "Face Pair/Angle"},
-      {13, "Edge Pair/Angle"},   {14, "Smoothness"}};
-  if (rule.size() >= 6 && rule.compare(0, 4, "rule") == 0 && std::isdigit(rule[4]) && std::isdigit(rule[5])) {
-    const int n = std::stoi(rule.substr(4, 2));
-    const auto it = names.find(n);
-    if (it != names.end()) return "Rule " + std::to_string(n) + " (" + it->second + ")";
-  }
+  // "rule01", "rule01_overlaying_edges": the registry's paper number and title without " Rule".
+  if (rule.size() >= 6 && rule.compare(0, 4, "rule") == 0 && std::isdigit(rule[4]) && std::isdigit(rule[5]))
+    if (const RuleInfo* r = find_rule_info(rule.substr(0, 6))) {
+      const std::string suffix = " Rule";
+      const std::string& t = r->title;
+      const bool ends = t.size() > suffix.size() && t.compare(t.size() - suffix.size(), suffix.size(), suffix) == 0;
+      return r->paper + " (" + (ends ? t.substr(0, t.size() - suffix.size()) : t) + ")";
+    }
   static const std::map<std::string, std::string> others = {
       {"emst", "EMST"},
       {"step2_leaf_extension", "leaf extension"},

@@ -8,22 +8,20 @@ std::vector<BuiltinRule<EdgeCandidate>> rules01_02(const RuleContext& context, c
   const auto& points = context.points.points;
   return {
       {"rule01",
-       {"rule01_overlaying_edges",
-        [&context, &points, &rule01, overlay_index](const EdgeCandidate& c) {
-          Verdict v = rule01_overlaying_edges(context, c.graph, c.edge, rule01, overlay_index);
-          if (v.accepted && c.partner) {
-            const EdgeKey& e = c.edge;
-            const EdgeKey& f = *c.partner;
-            if (edges_overlay(points[f.first], points[f.second], points[e.first], points[e.second], rule01))
-              return Verdict::rejected_by_edge(f.first, f.second);
-          }
-          return v;
-        }}},
+       [&context, &points, &rule01, overlay_index](const EdgeCandidate& c) {
+         Verdict v = rule01_overlaying_edges(context, c.graph, c.edge, rule01, overlay_index);
+         if (v.accepted && c.partner) {
+           const EdgeKey& e = c.edge;
+           const EdgeKey& f = *c.partner;
+           if (edges_overlay(points[f.first], points[f.second], points[e.first], points[e.second], rule01))
+             return Verdict::rejected_by_edge(f.first, f.second);
+         }
+         return v;
+       }},
       {"rule02",
-       {"rule02_thin_triangle",
-        [&context, &rule02, points_index](const EdgeCandidate& c) {
-          return rule02_in_reading(context, c.graph, c.edge, rule02, points_index);
-        }}},
+       [&context, &rule02, points_index](const EdgeCandidate& c) {
+         return rule02_in_reading(context, c.graph, c.edge, rule02, points_index);
+       }},
   };
 }
 

@@ -7,60 +7,60 @@ namespace sdg {
 
 const std::vector<RuleInfo>& rule_registry() {
   static const std::vector<RuleInfo> table = {
-      {"rule01", "Rule 1", "Overlaying Edges Rule",
+      {"rule01", "rule01_overlaying_edges", "Rule 1", "Overlaying Edges Rule",
        "a new edge must not overlay an edge of the graph (tetrahedron nearly flat at either edge)", {2, 5, 6, 7},
        {"edge_overlay_anglemin"}, {}, 0, ""},
-      {"rule02", "Rule 2", "Thin Triangle Rule",
+      {"rule02", "rule02_thin_triangle", "Rule 2", "Thin Triangle Rule",
        "a new edge ab is refused when a point beside it sees ab under an angle below the minimum at a or b",
        {2, 5, 6, 7}, {"thin_triangle_anglemin"}, {}, 0, ""},
-      {"rule03", "Rule 3", "Graph Clustering Rule",
+      {"rule03", "rule03_graph_clustering", "Rule 3", "Graph Clustering Rule",
        "an edge much longer than the edges near one of its end points is deleted, unless it connects rings or a "
        "ring and a path",
        {4}, {"clustering_factormax"}, {}, 0, ""},
-      {"rule04", "Rule 4", "Ring Clustering Rule",
+      {"rule04", "rule04_ring_clustering", "Rule 4", "Ring Clustering Rule",
        "an edge between two rings whose centroid connection is almost perpendicular to both normals is deleted",
        {4}, {}, {"def3"}, 0, ""},
-      {"rule05", "Rule 5", "Path Connection Rule",
+      {"rule05", "rule05_path_connection", "Rule 5", "Path Connection Rule",
        "two path ends are joined when the path definition holds across the joint and the edge is not too long",
        {5}, {"path_conn_factormax", "path_classifier_anglemin"}, {}, 5,
        "Step 5 joins exactly the path ends that Rule 5 admits"},
-      {"rule06", "Rule 6", "Quadrilateral Rule",
+      {"rule06", "rule06_quadrilateral", "Rule 6", "Quadrilateral Rule",
        "a new side of a Step 6 quadrilateral must not enclose a small angle with an edge at its end points", {6},
        {"quadri_edge_anglemin"}, {}, 0, ""},
-      {"rule07", "Rule 7", "Search Space Rule",
+      {"rule07", "rule07_search_space", "Rule 7", "Search Space Rule",
        "the partner edge of Step 6 lies beside e: its midpoint direction is at least the minimum off e's line",
        {6}, {"search_space_anglemin"}, {}, 0, ""},
-      {"rule08", "Rule 8", "Object Rule",
+      {"rule08", "rule08_object", "Rule 8", "Object Rule",
        "a new side of a Step 6 quadrilateral must not join two objects or two rings that Step 4 separated", {6}, {},
        {}, 0, ""},
-      {"rule09", "Rule 9", "Triangle Incidence Rule", "at most two triangles at an edge", {7}, {}, {}, 0, ""},
-      {"rule10", "Rule 10", "Triangle Intersection Rule", "triangles do not intersect each other", {7}, {}, {}, 0,
+      {"rule09", "rule09", "Rule 9", "Triangle Incidence Rule", "at most two triangles at an edge", {7}, {}, {}, 0, ""},
+      {"rule10", "rule10", "Rule 10", "Triangle Intersection Rule", "triangles do not intersect each other", {7}, {}, {}, 0,
        ""},
-      {"rule11", "Rule 11", "Overlaying Faces Rule",
+      {"rule11", "rule11", "Rule 11", "Overlaying Faces Rule",
        "no point close above the new triangle (the faces it spans with an edge must not fold onto it)", {7},
        {"overlay_anglemin"}, {}, 0, ""},
-      {"rule12", "Rule 12", "Face Pair/Angle Rule",
+      {"rule12", "rule12", "Rule 12", "Face Pair/Angle Rule",
        "the new triangle and a triangle at a common edge enclose at least the minimum dihedral angle (no foldover)",
        {7}, {"facepair_anglemin"}, {}, 0, ""},
-      {"rule13", "Rule 13", "Edge Pair/Angle Rule",
+      {"rule13", "rule13", "Rule 13", "Edge Pair/Angle Rule",
        "the edge pair inducing a triangle encloses at most the maximum angle (border and hole detection)", {7},
        {"edgepair_anglemax"}, {}, 0, ""},
-      {"rule14", "Rule 14", "Smoothness Rule",
+      {"rule14", "rule14", "Rule 14", "Smoothness Rule",
        "the triangle lies in an optimal triangulation around its edge pair's point (Definition 5)", {7}, {},
        {"def5", "rule09"}, 0, ""},
-      {"def1", "Definition 1", "Ring",
+      {"def1", "def1_ring", "Definition 1", "Ring",
        "a cycle turning consistently by small angles around a plane: Step 3 classifies its edges as a ring", {3},
        {"ring_classifier_anglemin", "ring_classifier_percentagemax"}, {}, 0, ""},
-      {"def2", "Definition 2", "Path",
+      {"def2", "def2_path", "Definition 2", "Path",
        "a chain of edges continuing almost straight: Step 3 classifies its edges as a path", {3, 5},
        {"path_classifier_anglemin"}, {}, 0, ""},
-      {"def3", "Definition 3", "Almost Perpendicular",
+      {"def3", "def3", "Definition 3", "Almost Perpendicular",
        "two vectors enclose at least the minimum angle on both sides (Rule 4's condition 1)", {4},
        {"almost_perpendicular_classifier_anglemin"}, {}, 0, ""},
-      {"def4", "Definition 4", "Almost Parallel",
+      {"def4", "def4", "Definition 4", "Almost Parallel",
        "two edges enclose at most the maximum angle: the partners Step 6 joins into a quadrilateral", {6},
        {"almost_parallel_classifier_anglemax"}, {}, 6, "Step 6 searches the nearest almost parallel edge"},
-      {"def5", "Definition 5", "Optimal Triangulation Around a Point",
+      {"def5", "def5", "Definition 5", "Optimal Triangulation Around a Point",
        "the triangulations around a point that maximise the sum of the dihedral angles at its edges (Rule 14)", {7},
        {}, {}, 0, ""},
   };
@@ -87,6 +87,18 @@ const std::vector<std::string>& rules_of_step(int step) {
   };
   if (step < 1 || step > int(order.size())) throw std::invalid_argument("no step " + std::to_string(step));
   return order[std::size_t(step - 1)];
+}
+
+std::string trace_name(const std::string& name, int step) {
+  if (step == 7) return name;
+  const RuleInfo* r = find_rule_info(name);
+  return r ? r->trace_name : name;
+}
+
+std::string all_rules_text() {
+  std::size_t rules = 0, definitions = 0;
+  for (const RuleInfo& r : rule_registry()) (r.paper.rfind("Rule ", 0) == 0 ? rules : definitions) += 1;
+  return "all " + std::to_string(rules) + " rules and " + std::to_string(definitions) + " definitions of the paper";
 }
 
 std::string rules_table() {

@@ -3,9 +3,12 @@
 // augmenting the system by further feature detection algorithms, and rules
 // based on them"): for each Rule 1–14 and Definition 1–5 its name, paper
 // number, title, one-line description, the steps that apply it, the
-// parameters it reads, what it cannot run without, and whether a step cannot
-// run without it. Every step takes its rules, in its order of evaluation, from
-// rules_of_step(); `sdg rules` prints this table (docs/spec/rules.md).
+// parameters it reads, what it cannot run without, whether a step cannot
+// run without it, and the name its decisions are recorded under in the trace.
+// Every step takes its rules, in its order of evaluation, from
+// rules_of_step(), and their trace names from trace_name(); `sdg rules`
+// prints this table (docs/spec/rules.md). A new rule is one row here and one
+// name in rules_of_step().
 #pragma once
 
 #include <string>
@@ -15,6 +18,7 @@ namespace sdg {
 
 struct RuleInfo {
   std::string name;                 // "rule01" .. "rule14", "def1" .. "def5" (the --disable NAME)
+  std::string trace_name;           // its decisions in Steps 1-6 ("rule01_overlaying_edges"); Step 7 writes `name`
   std::string paper;                // "Rule 1", "Definition 5"
   std::string title;                // "Overlaying Edges Rule"
   std::string description;          // one line
@@ -36,6 +40,16 @@ const RuleInfo* find_rule_info(const std::string& name);
 // Step 7's list also holds "degenerate", its own refusal of a collinear
 // triangle (Definition 5's remark), which is no registry entry and is always on.
 const std::vector<std::string>& rules_of_step(int step);
+
+// The name a decision of `name` (a registry name, or a step's own refusal
+// such as "degenerate") is recorded under in the trace of `step`: Step 7
+// writes the registry name (its verdict counts and the closing pass use it),
+// Steps 1-6 the entry's trace_name. A name that is no registry entry is
+// written as it is.
+std::string trace_name(const std::string& name, int step);
+
+// "all 14 rules and 5 definitions of the paper", counted from the registry.
+std::string all_rules_text();
 
 // The table printed by `sdg rules`.
 std::string rules_table();

@@ -105,7 +105,7 @@ std::vector<std::string> RuleSet::user_rules() const {
 
 std::string RuleSet::summary() const {
   const std::vector<std::string> off = disabled(), extra = user_rules();
-  if (off.empty() && extra.empty()) return "all 14 rules and 5 definitions of the paper";
+  if (off.empty() && extra.empty()) return all_rules_text();
   auto join = [](const std::vector<std::string>& v) {
     std::string s;
     for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;

@@ -6,6 +6,7 @@
 #include "sdg/defs/def2_path.hpp"
 #include "sdg/exact/angle_filter.hpp"
 #include "sdg/exact/edge_length_order.hpp"
+#include "sdg/rules/registry.hpp"
 #include "sdg/steps/step3_continuations.hpp"
 #include "sdg/steps/step3_search.hpp"
 
@@ -130,7 +131,7 @@ std::vector<Path> find_paths(const Context& context, const Sdg& graph, std::size
   for (const auto& p : closed) paths.push_back({p, true});
   std::sort(paths.begin(), paths.end(), [](const Path& x, const Path& y) { return x.vertices < y.vertices; });
   for (const Path& p : paths)
-    trace.record(feature_decision("def2_path", p.vertices, true, p.closed ? "a closed path" : "a maximal path"));
+    trace.record(feature_decision(trace_name("def2", 3), p.vertices, true, p.closed ? "a closed path" : "a maximal path"));
   return paths;
 }
 

@@ -7,6 +7,7 @@
 #include "sdg/defs/def1_ring.hpp"
 #include "sdg/exact/angle_filter.hpp"
 #include "sdg/exact/turn_predicate.hpp"
+#include "sdg/rules/registry.hpp"
 #include "sdg/steps/step3_continuations.hpp"
 #include "sdg/steps/step3_search.hpp"
 
@@ -62,7 +63,7 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
     if (!cycles_seen.insert(cycle).second) continue;  // the reverse direction
     const RingCheck check = check_ring(points, cycle, def);
     if (check.failed_condition == 0) rings.push_back(check.ring);
-    trace.record(feature_decision("def1_ring", cycle, check.failed_condition == 0,
+    trace.record(feature_decision(trace_name("def1", 3), cycle, check.failed_condition == 0,
                                   check.failed_condition == 0
                                       ? "a ring"
                                       : "condition " + std::to_string(check.failed_condition) + " fails"));
@@ -95,7 +96,7 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
           if (path.size() >= 3 && path[1] < path.back() && turn.allows(cur, s, v1)) {
             const RingCheck check = check_ring(points, path, def);
             if (check.failed_condition == 0) rings.push_back(check.ring);
-            trace.record(feature_decision("def1_ring", path, check.failed_condition == 0,
+            trace.record(feature_decision(trace_name("def1", 3), path, check.failed_condition == 0,
                                           check.failed_condition == 0
                                               ? "a ring"
                                               : "condition " + std::to_string(check.failed_condition) + " fails"));

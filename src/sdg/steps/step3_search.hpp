@@ -15,7 +15,7 @@
 namespace sdg::step3 {
 
 // A Step 3 decision: a feature (ring, path) or a search bound, with its note.
-inline Decision feature_decision(const char* rule, std::vector<std::size_t> candidate, bool accepted,
+inline Decision feature_decision(const std::string& rule, std::vector<std::size_t> candidate, bool accepted,
                                  std::string note) {
   Decision d;
   d.step = 3;

@@ -62,20 +62,19 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
   const StepRules<EdgeCandidate> rules = bind_step_rules<EdgeCandidate>(
       context.rules, context, 4,
       {{"rule03",
-        {"rule03_graph_clustering",
-         [&](const EdgeCandidate& c) {
-           return rule03_graph_clustering(context, graph, feature_index, c.edge, rule03, kd_tree ? &*kd_tree : nullptr,
-                                          adjacency ? &*adjacency : nullptr);
-         }}},
+        [&](const EdgeCandidate& c) {
+          return rule03_graph_clustering(context, graph, feature_index, c.edge, rule03, kd_tree ? &*kd_tree : nullptr,
+                                         adjacency ? &*adjacency : nullptr);
+        }},
        {"rule04",
-        {"rule04_ring_clustering",
-         [&](const EdgeCandidate& c) {
-           rings = rule04_violating_rings(points, feature_index, c.edge, rule04);
-           return rings ? rule04_ring_clustering(points, feature_index, c.edge, rule04) : Verdict::accept();
-         }}}},
+        [&](const EdgeCandidate& c) {
+          rings = rule04_violating_rings(points, feature_index, c.edge, rule04);
+          return rings ? rule04_ring_clustering(points, feature_index, c.edge, rule04) : Verdict::accept();
+        }}},
       context.rules.edge_rules());
 
   clustering.separated_rings.clear();
+  const std::string rule03_name = trace_name("rule03", 4);
   std::vector<EdgeKey> deleted;
   for (const EdgeKey& e : graph.edges()) {
     Decision d;
@@ -84,7 +83,7 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
     rings.reset();
     const auto [failed, verdict] = first_failure(rules, EdgeCandidate{4, graph, e, std::nullopt});
     if (failed) d.rule = failed->name;
-    if (d.rule == "rule03_graph_clustering") {
+    if (d.rule == rule03_name) {
       d.note = "|ab| > clustering_factormax * average length of Nbhd(witness), and ab connects no ring with a ring or path";
     } else if (rings) {
       d.note = "rings " + std::to_string(rings->first) + " (" +
@@ -97,7 +96,7 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
     }
     if (verdict.accepted) continue;  // only deletions are recorded per edge
     d.accepted = false;
-    if (trace.enabled() && d.rule == "rule03_graph_clustering")
+    if (trace.enabled() && d.rule == rule03_name)
       add_rule03_values(points, graph, e, verdict.witness.front(), rule03, kd_tree ? &*kd_tree : nullptr, d);
     d.witness_kind = verdict.witness_kind;
     d.witness = verdict.witness;

@@ -140,7 +140,7 @@ Sdg step5_path_connection(const Context& context, Sdg graph, const Features& fea
     if (graph.has_edge(p.point, c.point)) continue;  // both ends of an earlier pair on this edge
     const Verdict rule5 = rule05_path_connection(points, p, c, rule05);
     if (!rule5.accepted) {
-      d.rule = "rule05_path_connection";
+      d.rule = trace_name("rule05", 5);
       d.witness_kind = rule5.witness_kind;
       d.witness = rule5.witness;
       d.note = rule5.witness.empty() ? "longer than path_conn_factormax * max end edge"

@@ -153,9 +153,8 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
     nearest[k] = nearest_associated_edge(points, partners, partners.edges[k], search, context.brute);
   });
   std::vector<BuiltinRule<EdgeCandidate>> builtins = {
-      {"rule08", {"rule08_object", [&](const EdgeCandidate& c) { return rule08_object(rule08, c.edge); }}},
-      {"rule06",
-       {"rule06_quadrilateral", [&](const EdgeCandidate& c) { return rule06_quadrilateral(points, graph, c.edge, rule06); }}},
+      {"rule08", [&](const EdgeCandidate& c) { return rule08_object(rule08, c.edge); }},
+      {"rule06", [&](const EdgeCandidate& c) { return rule06_quadrilateral(points, graph, c.edge, rule06); }},
   };
   for (auto& r : rules01_02(context, rule01, overlay_index.get(), rule02,
                             kd_tree ? &*kd_tree : nullptr))
@@ -174,14 +173,14 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
     d.candidate = {e.first, e.second};
     const std::optional<EdgeKey>& e1 = nearest[k];
     if (!e1) {
-      d.rule = "rule07_search_space";
+      d.rule = trace_name("rule07", 6);
       d.note = "no almost parallel edge (Definition 4) without a common point in the search space of e";
       trace.record(std::move(d));
       continue;
     }
     if (search.parallel_after_nearest &&
         !almost_parallel(points[e.second] - points[e.first], points[e1->second] - points[e1->first], search.def4)) {
-      d.rule = "def4";
+      d.rule = trace_name("def4", 6);
       d.witness_kind = WitnessKind::kEdge;
       d.witness = {e1->first, e1->second};
       d.note = "the nearest edge in the search space of e, " + edge_text(context.points, *e1) +

@@ -28,16 +28,15 @@ Filler::Filler(const Context& context, const Sdg& graph, Trace& trace)
       facepair_(context.params.facepair_anglemin),
       edgepair_(context.params.edgepair_anglemax),
       intersection_(points_),
+      overlay_index_(context, graph_, rule01_),
+      edge_boxes_(overlay_index_.tree()),
       pushed_(points_.size()),
       fans_(points_, graph_, faces_, intersection_),
       refused14_(points_.size()),
       keys_(points_),
       queue_(LaterPair{&keys_}),
       revisit_(context.readings.is("step7_pair_revisit", "until_no_insertion")) {
-  if (!context.brute) {
-    edge_boxes_.emplace(rule01_index(points_, graph_, rule01_));
-    kd_.emplace(points_);
-  }
+  if (!context.brute) kd_.emplace(points_);
   bind_rules();
 }
 
@@ -118,7 +117,7 @@ void Filler::insert(const EdgePair& e, const Face& t) {
     }
   }
   if (graph_.add_edge(e.a, e.b, 7)) {
-    if (edge_boxes_) edge_boxes_->insert(edge_key(e.a, e.b), rule01_reach_box(points_, edge_key(e.a, e.b), rule01_));
+    overlay_index_.edge_added(edge_key(e.a, e.b));
     for (const auto& [x, y] : {std::pair{e.a, e.b}, std::pair{e.b, e.a}})
       for (std::size_t z : graph_.neighbours(x))
         if (z != y) push(x, y, z);

@@ -21,8 +21,8 @@
 // - Rules 1 and 2 concern edges to be inserted: they are checked for the
 //   closing edge ab only, and only when ab is not yet in G (pa, pb are in G).
 // - A degenerate triangle (p, a, b collinear) is refused (Definition 5's remark).
-// - Rules are evaluated cheapest first (13, degenerate, 9, 12, 1, 2, 11, 10, 14,
-//   then the user-defined ones; rules/registry.hpp); the verdict is the
+// - Rules are evaluated cheapest first, in the order of rules_of_step(7)
+//   (rules/registry.hpp), then the user-defined ones; the verdict is the
 //   conjunction of the enabled ones and the first failing rule is recorded.
 // - Definition 5 for Rule 14 sees the current G (N(p)) and the faces of FT at p.
 #pragma once

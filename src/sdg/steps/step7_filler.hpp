@@ -113,7 +113,8 @@ class Filler {
   bool rule02_induced_, rule13_border_pairs_, rule14_all_corners_;  // readings (docs/spec/readings.md)
   AngleThreshold facepair_, edgepair_;
   TriangleIntersection intersection_;
-  std::optional<EdgeBoxTree> edge_boxes_;
+  Rule01Index overlay_index_;  // Rule 1's index over graph_; told of each edge the main loop adds
+  EdgeBoxTree* edge_boxes_;    // its tree (null when brute), for the closing pass's new edges
   std::optional<PointKdTree> kd_;
   FaceBoxTree face_boxes_;
   PushedPairs pushed_;

@@ -1,93 +1,72 @@
 // Step 7's rules and trace lines: the rules the paper names for Step 7
 // ("Rules 1, 2, 9, 10, 11, 12, 13 AND p fulfills Rule 14") taken from the
 // registry (rules_of_step(7)) and bound to the step's graph, faces and
-// indices, and the trace line of each decision (docs/spec/step7.md,
-// docs/spec/trace.md).
+// indices (step_rules.hpp), and the trace line of each decision
+// (docs/spec/step7.md, docs/spec/trace.md).
 #include "sdg/steps/step7_filler.hpp"
 
 #include "sdg/graph/trace_numbers.hpp"
+#include "sdg/rules/new_edge_rules.hpp"
 #include "sdg/rules/rule09_triangle_incidence.hpp"
 #include "sdg/rules/rule10_triangle_intersection.hpp"
 #include "sdg/rules/rule12_face_pair_angle.hpp"
 #include "sdg/rules/rule13_edge_pair_angle.hpp"
 #include "sdg/rules/rule14_smoothness.hpp"
 
-#include <algorithm>
 #include <array>
-#include <optional>
 
 namespace sdg::step7 {
 
-// The rules of Step 7 from the registry, cheapest first (rules_of_step(7)):
-// 13, degenerate, 9, 12, 1, 2, 11, 10, 14; Rules 1 and 2 and the user-defined
-// edge rules judge the closing edge ab, and only when it is not yet in G
-// (pa, pb are); then the user-defined triangle rules.
+// The rules of Step 7 from the registry, in the order of rules_of_step(7):
+// the triangle rules bound here, and Rules 1 and 2 as Steps 2, 5 and 6 bind
+// them (rules01_02) applied to the closing edge ab of the triangle, only when
+// ab is not yet in G (ClosingEdge); under the reading rule02_in_step7 =
+// induced_triangle Rule 2 judges the triangle instead. Then the user-defined
+// edge rules, on the closing edge, and the user-defined triangle rules.
 void Filler::bind_rules() {
-  auto closing_is_old = [this](const TriangleCandidate& t) { return graph_.has_edge(t.a, t.b); };
-  rules_ = bind_step_rules<TriangleCandidate>(
-      context_.rules, 7,
-      {{"rule13",
-        {"rule13",
-         [this](const TriangleCandidate& t) {
-           // Reading rule13_scope = border_pairs: only a pair of border edges (one triangle each) is judged.
-           if (rule13_border_pairs_ && (faces_.at_edge(t.p, t.a).size() != 1 || faces_.at_edge(t.p, t.b).size() != 1))
-             return Verdict::accept();
-           return rule13_edge_pair_angle(points_, t.p, t.a, t.b, edgepair_);
-         }}},
-       {"degenerate",
-        {"degenerate",
-         [this](const TriangleCandidate& t) {
-           return collinear(points_[t.p], points_[t.a], points_[t.b]) ? Verdict::reject() : Verdict::accept();
-         }}},
-       {"rule09", {"rule09", [this](const TriangleCandidate& t) { return rule09_triangle_incidence(faces_, t.face); }}},
-       {"rule12",
-        {"rule12",
-         [this](const TriangleCandidate& t) { return rule12_face_pair_angle(points_, faces_, t.face, facepair_); }}},
-       {"rule01",
-        {"rule01",
-         [this, closing_is_old](const TriangleCandidate& t) {
-           if (closing_is_old(t)) return Verdict::accept();
-           return rule01_overlaying_edges(context_, graph_, edge_key(t.a, t.b), rule01_,
-                                          edge_boxes_ ? &*edge_boxes_ : nullptr);
-         }}},
-       {"rule02",
-        {"rule02",
-         [this, closing_is_old](const TriangleCandidate& t) {
-           if (rule02_induced_) return rule02_induced_triangle(points_, t.p, t.a, t.b, rule02_);
-           if (closing_is_old(t)) return Verdict::accept();
-           return rule02_in_reading(context_, graph_, edge_key(t.a, t.b), rule02_, kd_ ? &*kd_ : nullptr);
-         }}},
-       {"rule11",
-        {"rule11",
-         [this](const TriangleCandidate& t) {
-           return kd_ ? rule11_overlaying_faces_indexed(points_, t.face, rule11_, *kd_)
-                      : rule11_overlaying_faces_brute(points_, t.face, rule11_);
-         }}},
-       {"rule10",
-        {"rule10",
-         [this](const TriangleCandidate& t) {
-           return kd_ ? rule10_triangle_intersection_indexed(points_, faces_, t.face, intersection_, face_boxes_)
-                      : rule10_triangle_intersection_brute(faces_, t.face, intersection_);
-         }}},
-       {"rule14",
-        {"rule14",
-         [this](const TriangleCandidate& t) {
-           Verdict v = rule14_smoothness(fans_.fan(t.p), t.a, t.b, context_.brute);
-           if (!v.accepted || !rule14_all_corners_) return v;
-           for (const auto& [corner, x, y] : {std::array{t.a, t.p, t.b}, std::array{t.b, t.p, t.a}}) {
-             Verdict w = rule14_smoothness(fans_.fan_with(corner, y), x, y, context_.brute);
-             if (!w.accepted) return w;
-           }
-           return v;
-         }}}});
-  for (const UserRule<EdgeRule>& u : context_.rules.edge_rules()) {
-    if (!context_.rules.enabled(u.name) || std::find(u.steps.begin(), u.steps.end(), 7) == u.steps.end()) continue;
-    const EdgeRule& f = u.rule;
-    rules_.push_back({u.name, [this, closing_is_old, &f](const TriangleCandidate& t) {
-                        if (closing_is_old(t)) return Verdict::accept();
-                        return f(context_, EdgeCandidate{7, graph_, edge_key(t.a, t.b), std::nullopt});
-                      }});
-  }
+  std::vector<BuiltinRule<TriangleCandidate>> builtins = {
+      {"rule13",
+       [this](const TriangleCandidate& t) {
+         // Reading rule13_scope = border_pairs: only a pair of border edges (one triangle each) is judged.
+         if (rule13_border_pairs_ && (faces_.at_edge(t.p, t.a).size() != 1 || faces_.at_edge(t.p, t.b).size() != 1))
+           return Verdict::accept();
+         return rule13_edge_pair_angle(points_, t.p, t.a, t.b, edgepair_);
+       }},
+      {"degenerate",
+       [this](const TriangleCandidate& t) {
+         return collinear(points_[t.p], points_[t.a], points_[t.b]) ? Verdict::reject() : Verdict::accept();
+       }},
+      {"rule09", [this](const TriangleCandidate& t) { return rule09_triangle_incidence(faces_, t.face); }},
+      {"rule12", [this](const TriangleCandidate& t) { return rule12_face_pair_angle(points_, faces_, t.face, facepair_); }},
+      {"rule11",
+       [this](const TriangleCandidate& t) {
+         return kd_ ? rule11_overlaying_faces_indexed(points_, t.face, rule11_, *kd_)
+                    : rule11_overlaying_faces_brute(points_, t.face, rule11_);
+       }},
+      {"rule10",
+       [this](const TriangleCandidate& t) {
+         return kd_ ? rule10_triangle_intersection_indexed(points_, faces_, t.face, intersection_, face_boxes_)
+                    : rule10_triangle_intersection_brute(faces_, t.face, intersection_);
+       }},
+      {"rule14",
+       [this](const TriangleCandidate& t) {
+         Verdict v = rule14_smoothness(fans_.fan(t.p), t.a, t.b, context_.brute);
+         if (!v.accepted || !rule14_all_corners_) return v;
+         for (const auto& [corner, x, y] : {std::array{t.a, t.p, t.b}, std::array{t.b, t.p, t.a}}) {
+           Verdict w = rule14_smoothness(fans_.fan_with(corner, y), x, y, context_.brute);
+           if (!w.accepted) return w;
+         }
+         return v;
+       }}};
+  for (BuiltinRule<TriangleCandidate>& r : lifted<TriangleCandidate>(
+           rules01_02(context_, rule01_, overlay_index_.get(), rule02_, kd_ ? &*kd_ : nullptr), ClosingEdge{}))
+    if (r.registry_name != "rule02" || !rule02_induced_) builtins.push_back(std::move(r));
+  if (rule02_induced_)
+    builtins.push_back({"rule02", [this](const TriangleCandidate& t) {
+                          return rule02_induced_triangle(points_, t.p, t.a, t.b, rule02_);
+                        }});
+  rules_ = bind_step_rules(context_.rules, 7, std::move(builtins));
+  append_user_rules(context_.rules, context_, 7, context_.rules.edge_rules(), rules_, ClosingEdge{});
   append_user_rules(context_.rules, context_, 7, context_.rules.triangle_rules(), rules_);
   refusals_.assign(rules_.size(), 0);
   bind_closing_attempts();
