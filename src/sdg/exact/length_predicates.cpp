@@ -5,6 +5,8 @@
 #include <CGAL/CORE_Expr.h>
 #include <CGAL/mpq_class.h>
 
+#include <algorithm>
+
 namespace sdg {
 namespace {
 
@@ -40,6 +42,35 @@ bool ClosedBall::contains(const Point3& q) const {
   if (d.inf() > radius_squared_hi_) return false;
   if (!radius_squared_) radius_squared_ = squared_distance(a_, b_);
   return squared_distance(q, centre_) <= *radius_squared_;
+}
+
+bool longer(const Point3& u, const Point3& v, const Point3& x, const Point3& y) {
+  {  // the squared lengths' enclosures decide when they are apart
+    const FastIntervalVector3 iu = unprotected_interval_of(u), iv = unprotected_interval_of(v),
+                              ix = unprotected_interval_of(x), iy = unprotected_interval_of(y);
+    const FastInterval::Protector upward;
+    const FastIntervalVector3 uv = iv - iu, xy = iy - ix;
+    const FastInterval l_uv = dot(uv, uv), l_xy = dot(xy, xy);
+    if (l_uv.inf() > l_xy.sup()) return true;
+    if (l_uv.sup() <= l_xy.inf()) return false;
+  }
+  return squared_distance(u, v) > squared_distance(x, y);
+}
+
+bool within_scaled_longer(const Point3& a, const Point3& b, const Rational& factor, const Point3& c, const Point3& d,
+                          const Point3& e, const Point3& f) {
+  {  // the same comparison on enclosures of the points
+    const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
+                              ic = unprotected_interval_of(c), id = unprotected_interval_of(d),
+                              ie = unprotected_interval_of(e), if_ = unprotected_interval_of(f);
+    const FastInterval k = unprotected_interval_of(factor);
+    const FastInterval::Protector upward;
+    const FastIntervalVector3 cd = ic - id, ef = ie - if_, ab = ia - ib;
+    const FastInterval lhs = dot(ab, ab), rhs = k * k * CGAL::max(dot(cd, cd), dot(ef, ef));
+    if (lhs.sup() <= rhs.inf()) return true;
+    if (lhs.inf() > rhs.sup()) return false;
+  }
+  return squared_distance(a, b) <= factor * factor * std::max(squared_distance(c, d), squared_distance(e, f));
 }
 
 Comparison compare_scaled_length_sum(const std::vector<Point3>& points, const std::pair<std::size_t, std::size_t>& ab,

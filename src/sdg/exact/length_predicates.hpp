@@ -1,5 +1,6 @@
 // Exact predicates on distances and sums of lengths (Rule 3's neighbourhood
-// and average length, docs/spec/rule03.md, docs/spec/exact.md "Filters").
+// and average length, Rule 5's length condition, Rule 11's longest edge;
+// docs/spec/rule03.md, docs/spec/exact.md "Filters").
 // Each decides first on certified enclosures computed from the points (no
 // exact subtraction) and exactly only when they do not separate.
 #pragma once
@@ -29,6 +30,13 @@ class ClosedBall {
   double radius_squared_lo_, radius_squared_hi_;  // a certified enclosure of |ab|²
   mutable std::optional<Rational> radius_squared_;
 };
+
+// |uv| > |xy|, exactly.
+bool longer(const Point3& u, const Point3& v, const Point3& x, const Point3& y);
+
+// |ab| <= factor · max(|cd|, |ef|), exactly (compared squared). Precondition: factor >= 0.
+bool within_scaled_longer(const Point3& a, const Point3& b, const Rational& factor, const Point3& c, const Point3& d,
+                          const Point3& e, const Point3& f);
 
 // k·|ab| compared with factor·Σ|cd| over the segments (c, d), the segments
 // and ab given as pairs of indices into points. Sums of square roots,

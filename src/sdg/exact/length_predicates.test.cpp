@@ -76,3 +76,31 @@ TEST_CASE("compare_scaled_length_sum decides irrational sums (√2 + √8 = 3√
   CHECK(compare_scaled_length_sum(points, {0, 1}, 2, {{2, 3}, {4, 5}}, 2) == CGAL::EQUAL);
   CHECK(compare_scaled_length_sum(points, {0, 1}, 0, {}, 1) == CGAL::EQUAL);  // an empty sum against k = 0
 }
+
+TEST_CASE("longer and within_scaled_longer decide as the exact squared lengths do, ties included",
+          "[exact][length]") {
+  testing::RandomPoints random(5);
+  std::vector<Point3> points = random.blobs(40, 1);
+  for (const Point3& p : testing::RandomPoints::grid(3, 3, 3)) points.push_back(p);  // exact ties
+  const Rational hair(1, 1000000000000);
+  points.push_back({2 + hair, 0, 0});
+  const auto pick = [&] { return points[std::size_t(random.integer(0, long(points.size()) - 1))]; };
+  std::size_t longer_count = 0, ties = 0, within = 0, beyond = 0;
+  for (int i = 0; i < 3000; ++i) {
+    Point3 u = pick(), v = pick(), x = pick(), y = pick(), e = pick(), f = pick();
+    if (i % 3 == 0) u = points[40], v = points[42], x = points[40], y = points[58];  // grid: |uv| = |xy| = 2
+    if (i % 5 == 0) v = points.back(), u = points[40], x = points[40], y = points[42];  // 2 + hair against 2
+    const Rational uv = squared_distance(u, v), xy = squared_distance(x, y);
+    CHECK(longer(u, v, x, y) == (uv > xy));
+    longer_count += uv > xy;
+    ties += uv == xy;
+    const Rational factor = i % 2 ? Rational(1) : Rational(3, 2);
+    const bool exact = uv <= factor * factor * std::max(xy, squared_distance(e, f));
+    CHECK(within_scaled_longer(u, v, factor, x, y, e, f) == exact);
+    (exact ? within : beyond)++;
+  }
+  CHECK(longer_count > 300);
+  CHECK(ties > 300);
+  CHECK(within > 300);
+  CHECK(beyond > 300);
+}

@@ -1,11 +1,10 @@
 #include "sdg/rules/rule02_thin_triangle.hpp"
 
-#include "sdg/exact/interval.hpp"
 #include "sdg/exact/point_filters.hpp"
+#include "sdg/exact/side_of_line.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 namespace sdg {
 namespace {
@@ -98,31 +97,9 @@ Verdict rule02_thin_triangle_indexed(const std::vector<Point3>& points, const Ed
 bool every_triangle_on_is_thin(const std::vector<Point3>& points, std::size_t a, std::size_t p, std::size_t b,
                                const Rule02& rule, const PointKdTree* index) {
   const Point3 &pa = points[a], &pp = points[p];
-  // x on b's side of the line ap: (x − a)·w > 0 for w = ab − t·u, u = p − a,
-  // t = ab·u / |u|², the direction from the line towards b. Times |u|² > 0 the
-  // sign is that of (x − a)·ab |u|² − (ab·u)((x − a)·u): filtered on the
-  // points; w itself (exact) only when the filter fails.
-  const FastIntervalVector3 ia = unprotected_interval_of(pa), ip = unprotected_interval_of(pp),
-                            ib = unprotected_interval_of(points[b]);
-  std::optional<Vector3> w;
-  auto on_b_side = [&](std::size_t x) {
-    {
-      const FastIntervalVector3 ix = unprotected_interval_of(points[x]);
-      const FastInterval::Protector upward;
-      const FastIntervalVector3 u = ip - ia, ab = ib - ia, xa = ix - ia;
-      const FastInterval s = dot(xa, ab) * dot(u, u) - dot(ab, u) * dot(xa, u);
-      if (s.inf() > 0) return true;
-      if (s.sup() <= 0) return false;
-    }
-    if (!w) {
-      const Vector3 u = pp - pa, ab = points[b] - pa;
-      const Rational t = dot(ab, u) / squared_length(u);
-      w = Vector3{ab.x - t * u.x, ab.y - t * u.y, ab.z - t * u.z};
-    }
-    return sgn(dot(points[x] - pa, *w)) > 0;
-  };
+  const SideOfLine side(pa, pp, points[b]);  // x on b's side of the line ap
   auto sees_wide = [&](std::size_t x) {
-    if (x == a || x == p || !on_b_side(x)) return false;
+    if (x == a || x == p || !side.on_b_side(points[x])) return false;
     const Point3& px = points[x];
     return compare_angle_at(px, pa, pp, rule.thin) != CGAL::SMALLER &&
            compare_angle_at(pa, pp, px, rule.thin) != CGAL::SMALLER &&

@@ -1,6 +1,6 @@
 #include "sdg/rules/rule11_overlaying_faces.hpp"
 
-#include "sdg/exact/interval.hpp"
+#include "sdg/exact/length_predicates.hpp"
 #include "sdg/exact/point_filters.hpp"
 #include "sdg/spatial/box.hpp"
 
@@ -47,21 +47,6 @@ Verdict first_violator(const std::vector<Point3>& points, const Face& f, const R
     if (i != f[0] && i != f[1] && i != f[2] && overlays_face_filtered(filter, a, b, c, points[i], rule))
       return Verdict::rejected_by_point(i);
   return Verdict::accept();
-}
-
-// |uv| > |xy|, exactly: the squared lengths' enclosures decide when they are
-// apart, the exact squared lengths otherwise.
-bool longer(const Point3& u, const Point3& v, const Point3& x, const Point3& y) {
-  {
-    const FastIntervalVector3 iu = unprotected_interval_of(u), iv = unprotected_interval_of(v),
-                              ix = unprotected_interval_of(x), iy = unprotected_interval_of(y);
-    const FastInterval::Protector upward;
-    const FastIntervalVector3 uv = iv - iu, xy = iy - ix;
-    const FastInterval l_uv = dot(uv, uv), l_xy = dot(xy, xy);
-    if (l_uv.inf() > l_xy.sup()) return true;
-    if (l_uv.sup() <= l_xy.inf()) return false;
-  }
-  return squared_distance(u, v) > squared_distance(x, y);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "sdg/steps/step7_mesh_topology.hpp"
 
-#include "sdg/exact/interval.hpp"
+#include "sdg/exact/signed_volume.hpp"
 #include "sdg/graph/partition.hpp"
 #include "sdg/graph/sdg.hpp"
 
@@ -112,32 +112,11 @@ MeshTopology mesh_topology(const std::vector<Point3>& points, const std::vector<
   std::vector<bool> outward = t.closed;  // the closed orientable components are turned outward
   for (std::size_t c : t.non_orientable) outward[c] = false;
   // Six times the signed volume of each component that is turned outward (the
-  // others keep their orientation): its sign from an interval sum of the
-  // triple products a·(b × c), exactly only when the interval holds 0.
-  std::vector<int> volume_sign(t.components, 0);
-  {
-    std::vector<Interval> volume(t.components, Interval(0));
-    for (std::size_t id = 0; id < faces.size(); ++id) {
-      if (!outward[t.component_of_face[id]]) continue;
-      const Face& f = t.oriented[id];
-      const FastIntervalVector3 a = unprotected_interval_of(points[f[0]]), b = unprotected_interval_of(points[f[1]]),
-                                c = unprotected_interval_of(points[f[2]]);
-      const FastInterval::Protector upward;
-      volume[t.component_of_face[id]] += protected_interval(dot(a, cross(b, c)));
-    }
-    for (std::size_t c = 0; c < t.components; ++c)
-      if (outward[c]) volume_sign[c] = volume[c].inf() > 0 ? 1 : volume[c].sup() < 0 ? -1 : 2;  // 2: undecided
-  }
-  std::vector<Rational> exact_volume(t.components, Rational(0));
-  for (std::size_t id = 0; id < faces.size(); ++id) {
-    if (volume_sign[t.component_of_face[id]] != 2) continue;
-    const Face& f = t.oriented[id];
-    const Point3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
-    exact_volume[t.component_of_face[id]] +=
-        dot(Vector3{a.x, a.y, a.z}, cross(Vector3{b.x, b.y, b.z}, Vector3{c.x, c.y, c.z}));
-  }
-  for (std::size_t c = 0; c < t.components; ++c)
-    if (volume_sign[c] == 2) volume_sign[c] = sgn(exact_volume[c]);
+  // others keep their orientation).
+  std::vector<std::size_t> group_of(faces.size(), t.components);
+  for (std::size_t id = 0; id < faces.size(); ++id)
+    if (outward[t.component_of_face[id]]) group_of[id] = t.component_of_face[id];
+  const std::vector<int> volume_sign = volume_signs(points, t.oriented, group_of, t.components);
   for (std::size_t id = 0; id < faces.size(); ++id)
     if (volume_sign[t.component_of_face[id]] < 0) std::swap(t.oriented[id][0], t.oriented[id][1]);
   return t;
