@@ -174,8 +174,9 @@ if command -v rsvg-convert >/dev/null; then
     ok "render: y up for data tallest along y, --up z kept"
   else fail "render up axis: $(grep -o '([xyz] up)' "$work/pic/points.svg")"; fi
   "$sdg" render "$work/s.xyz" -o "$work/pics" --svg --profile legacy >/dev/null 2>&1
-  if grep -q "bow-tie vertex(es) (ringed)" "$work/pics/mesh.svg" && grep -q "stroke='#ff8c00'" "$work/pics/mesh.svg"; then
-    ok "render marks the bow-tie vertices"
+  # the picture's fans (cli/stage_scene.cpp) against the mesh topology's (Step 7): the same bow-ties
+  if grep -q "${bowties:-?} bow-tie vertex(es) (ringed)" "$work/pics/mesh.svg" && grep -q "stroke='#ff8c00'" "$work/pics/mesh.svg"; then
+    ok "render marks the bow-tie vertices, as many as the mesh has"
   else fail "render: no bow-tie marks"; fi
   "$sdg" render "$(dirname "$0")/../fixtures/certified/mobius/input.xyz" -o "$work/picm" --svg >/dev/null 2>&1
   if grep -q "orientation fold" "$work/picm/mesh.svg"; then ok "render marks the fold of a non-orientable mesh"

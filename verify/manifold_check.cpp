@@ -4,7 +4,8 @@
 // non-manifold vertex (bow-tie). A fin (3 faces on one edge) is one class at
 // its end points, so it is reported once, as an edge.
 #include "checks.hpp"
-#include "disjoint_sets.hpp"
+
+#include <boost/pending/disjoint_sets.hpp>
 
 #include <algorithm>
 
@@ -16,20 +17,20 @@ VertexFans vertex_fans(const TriangleMesh& m) {
     const auto& v = m.triangles[t].v;
     return 3 * static_cast<std::size_t>(t) + static_cast<std::size_t>(std::find(v.begin(), v.end(), vertex) - v.begin());
   };
-  DisjointSets joined(3 * m.triangles.size());
+  boost::disjoint_sets_with_storage<> joined(3 * m.triangles.size());
   for (const Edge& e : m.edges) {
     const std::uint32_t t0 = m.edge_triangles[e.first];
     for (std::uint32_t i = 1; i < e.count; ++i) {
       const std::uint32_t t = m.edge_triangles[e.first + i];
-      joined.unite(corner_of(t0, e.a), corner_of(t, e.a));
-      joined.unite(corner_of(t0, e.b), corner_of(t, e.b));
+      joined.union_set(corner_of(t0, e.a), corner_of(t, e.a));
+      joined.union_set(corner_of(t0, e.b), corner_of(t, e.b));
     }
   }
   // (vertex, smallest triangle, root) per class: the smallest triangle is the first slot met in slot order.
   const std::size_t slots = 3 * m.triangles.size();
   std::vector<std::size_t> first_slot_of_root(slots, slots);
   for (std::size_t c = 0; c < slots; ++c) {
-    const std::size_t r = joined.find(c);
+    const std::size_t r = joined.find_set(c);
     if (first_slot_of_root[r] == slots) first_slot_of_root[r] = c;
   }
   std::vector<std::size_t> firsts;  // the first slot of each fan
@@ -42,7 +43,7 @@ VertexFans vertex_fans(const TriangleMesh& m) {
   VertexFans fans;
   std::vector<std::size_t> fan_of_root(slots);
   for (std::size_t f = 0; f < firsts.size(); ++f) {
-    fan_of_root[joined.find(firsts[f])] = f;
+    fan_of_root[joined.find_set(firsts[f])] = f;
     fans.vertex.push_back(vertex_of_slot(firsts[f]));
     fans.triangle.push_back(firsts[f] / 3);
     fans.number.push_back(f > 0 && fans.vertex[f - 1] == fans.vertex[f] ? fans.number[f - 1] + 1 : 0);
@@ -51,7 +52,7 @@ VertexFans vertex_fans(const TriangleMesh& m) {
   for (std::size_t f = firsts.size(); f-- > 0;)
     fans.of_vertex[f] = f + 1 < firsts.size() && fans.vertex[f + 1] == fans.vertex[f] ? fans.of_vertex[f + 1] : fans.number[f] + 1;
   fans.of_corner.resize(slots);
-  for (std::size_t c = 0; c < slots; ++c) fans.of_corner[c] = fan_of_root[joined.find(c)];
+  for (std::size_t c = 0; c < slots; ++c) fans.of_corner[c] = fan_of_root[joined.find_set(c)];
   return fans;
 }
 

@@ -8,7 +8,8 @@
 // (2 − χ′ − b)/2 for orientable components without an edge of > 2 faces, with
 // χ′ = fans − edges + faces.
 #include "checks.hpp"
-#include "disjoint_sets.hpp"
+
+#include <boost/pending/disjoint_sets.hpp>
 
 #include <algorithm>
 #include <deque>
@@ -32,13 +33,13 @@ std::size_t corner_slot(const TriangleMesh& m, std::size_t t, std::size_t vertex
 // Components numbered by their first triangle (= smallest face index: triangles keep file order).
 std::vector<std::size_t> face_components(const TriangleMesh& m, std::size_t& count) {
   const std::size_t n = m.triangles.size();
-  DisjointSets joined(n);
+  boost::disjoint_sets_with_storage<> joined(n);
   for (const Edge& e : m.edges)
-    for (std::uint32_t i = 1; i < e.count; ++i) joined.unite(m.edge_triangles[e.first], m.edge_triangles[e.first + i]);
+    for (std::uint32_t i = 1; i < e.count; ++i) joined.union_set(m.edge_triangles[e.first], m.edge_triangles[e.first + i]);
   std::vector<std::size_t> component(n);
   std::map<std::size_t, std::size_t> number_of_root;
   for (std::size_t t = 0; t < n; ++t) {
-    auto [it, fresh] = number_of_root.try_emplace(joined.find(t), number_of_root.size());
+    auto [it, fresh] = number_of_root.try_emplace(joined.find_set(t), number_of_root.size());
     component[t] = it->second;
   }
   count = number_of_root.size();
@@ -50,19 +51,19 @@ std::vector<BoundaryLoop> boundary_loops(const TriangleMesh& m, const VertexFans
                                          const std::vector<std::size_t>& component) {
   const std::size_t nfans = fans.vertex.size();
   std::vector<std::vector<std::size_t>> neighbours(nfans);
-  DisjointSets pieces(nfans);
+  boost::disjoint_sets_with_storage<> pieces(nfans);
   for (const Edge& e : m.edges) {
     if (e.count != 1) continue;
     const std::size_t t = m.edge_triangles[e.first];
     const std::size_t fa = fans.of_corner[corner_slot(m, t, e.a)], fb = fans.of_corner[corner_slot(m, t, e.b)];
     neighbours[fa].push_back(fb);
     neighbours[fb].push_back(fa);
-    pieces.unite(fa, fb);
+    pieces.union_set(fa, fb);
   }
   // Fans of each piece, in fan order (so the first is the piece's start).
   std::map<std::size_t, std::vector<std::size_t>> fans_of_piece;
   for (std::size_t f = 0; f < nfans; ++f)
-    if (!neighbours[f].empty()) fans_of_piece[pieces.find(f)].push_back(f);
+    if (!neighbours[f].empty()) fans_of_piece[pieces.find_set(f)].push_back(f);
   std::vector<std::pair<std::size_t, BoundaryLoop>> loops;  // (start fan, loop)
   for (const auto& [root, members] : fans_of_piece) {
     BoundaryLoop loop;

@@ -2,13 +2,13 @@
 
 #include "cli/graph_edges.hpp"
 
+#include "sdg/graph/partition.hpp"
 #include "sdg/io/input_error.hpp"
 #include "sdg/io/raw_mesh.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <map>
-#include <numeric>
 #include <set>
 
 namespace sdg::cli {
@@ -128,11 +128,6 @@ std::map<std::array<std::size_t, 2>, std::vector<std::size_t>> faces_at_edges(co
   return at;
 }
 
-std::size_t root(std::vector<std::size_t>& parent, std::size_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
 // +1 when face f runs from a to b, -1 when from b to a.
 int direction(const std::array<std::size_t, 3>& f, std::size_t a, std::size_t b) {
   for (int i = 0; i < 3; ++i)
@@ -144,8 +139,7 @@ int direction(const std::array<std::size_t, 3>& f, std::size_t a, std::size_t b)
 
 std::vector<std::size_t> bowtie_vertices(const Corners& faces) {
   // Corner 3f+i; corners of one vertex joined across each edge through it.
-  std::vector<std::size_t> parent(3 * faces.size());
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  Partition fans_of_corners(3 * faces.size());
   auto corner = [&](std::size_t f, std::size_t v) {
     for (std::size_t i = 0; i < 3; ++i)
       if (faces[f][i] == v) return 3 * f + i;
@@ -153,9 +147,9 @@ std::vector<std::size_t> bowtie_vertices(const Corners& faces) {
   };
   for (const auto& [e, ids] : faces_at_edges(faces))
     for (std::size_t k = 1; k < ids.size(); ++k)
-      for (std::size_t v : e) parent[root(parent, corner(ids[k], v))] = root(parent, corner(ids[0], v));
+      for (std::size_t v : e) fans_of_corners.unite(corner(ids[k], v), corner(ids[0], v));
   std::map<std::size_t, std::set<std::size_t>> fans;
-  for (std::size_t c = 0; c < parent.size(); ++c) fans[faces[c / 3][c % 3]].insert(root(parent, c));
+  for (std::size_t c = 0; c < 3 * faces.size(); ++c) fans[faces[c / 3][c % 3]].insert(fans_of_corners.find(c));
   std::vector<std::size_t> out;
   for (const auto& [v, roots] : fans)
     if (roots.size() > 1) out.push_back(v);

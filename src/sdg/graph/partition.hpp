@@ -1,6 +1,6 @@
 // A partition of 0 .. n−1 into classes, merged by unite (Boost.Graph's
 // disjoint sets, union by rank with path compression): Kruskal's components
-// in Step 1, the fans and boundary loops of the mesh.
+// in Step 1, the fans and boundary loops of the mesh, the fans of a picture.
 #pragma once
 
 #include <boost/pending/disjoint_sets.hpp>
