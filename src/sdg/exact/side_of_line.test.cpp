@@ -8,7 +8,7 @@
 
 using namespace sdg;
 
-TEST_CASE("SideOfLine: strictly on b's side of the line ap, exactly; points on the dividing plane are not",
+TEST_CASE("SideOfLine: strictly on b's side of the line ap, exactly (points on the dividing plane are not)",
           "[exact]") {
   testing::RandomPoints random(7);
   std::vector<Point3> points = random.blobs(50, 1);
