@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
 #include <tuple>
 
 namespace sdg {
@@ -11,6 +14,8 @@ TriangulationAroundPoint::TriangulationAroundPoint(const std::vector<Point3>& po
                                                    std::vector<std::size_t> neighbours,
                                                    const TriangleIntersection& test)
     : points_(points), p_(p), neighbours_(std::move(neighbours)), test_(test) {
+  if (points.size() > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("Definition 5: more than 2^32 - 1 points");  // the memos' keys
   set_kept({});
 }
 
@@ -30,7 +35,8 @@ bool TriangulationAroundPoint::compatible(int pos1, int pos2) const {
   EdgeKey e1{neighbours_[std::size_t(a.first)], neighbours_[std::size_t(a.second)]};
   EdgeKey e2{neighbours_[std::size_t(b.first)], neighbours_[std::size_t(b.second)]};
   if (e2 < e1) std::swap(e1, e2);
-  const std::array<std::size_t, 4> key{e1.first, e1.second, e2.first, e2.second};
+  const std::array<std::uint32_t, 4> key{std::uint32_t(e1.first), std::uint32_t(e1.second), std::uint32_t(e2.first),
+                                         std::uint32_t(e2.second)};
   const auto it = compatible_memo_.find(key);
   if (it != compatible_memo_.end()) return it->second;
   const bool ok = !test_.intersect(canonical_face(p_, e1.first, e1.second), canonical_face(p_, e2.first, e2.second));
@@ -40,8 +46,9 @@ bool TriangulationAroundPoint::compatible(int pos1, int pos2) const {
 
 const ExactAngle& TriangulationAroundPoint::weight(int v, int a, int b) const {
   if (a > b) std::swap(a, b);
-  const std::array<std::size_t, 3> key{neighbours_[std::size_t(v)], neighbours_[std::size_t(a)],
-                                       neighbours_[std::size_t(b)]};
+  const std::array<std::uint32_t, 3> key{std::uint32_t(neighbours_[std::size_t(v)]),
+                                         std::uint32_t(neighbours_[std::size_t(a)]),
+                                         std::uint32_t(neighbours_[std::size_t(b)])};
   auto it = weights_.find(key);
   if (it == weights_.end())
     it = weights_.emplace(std::piecewise_construct, std::forward_as_tuple(key),

@@ -97,17 +97,19 @@ class TriangulationAroundPoint {
   std::vector<std::pair<int, int>> kept_;          // local pairs
   std::vector<std::pair<int, int>> admissible_;    // local pairs (i < j), lexicographic
   std::vector<std::vector<int>> admissible_at_;    // per local vertex: positions in admissible_
-  // Memos keyed by point indices (they survive set_neighbours).
+  // Memos keyed by point indices (they survive set_neighbours), in 32 bits
+  // (checked by the constructor); the hash is noexcept, so the tables do not
+  // store it beside each entry. Only looked up, never iterated.
   template <std::size_t K>
   struct KeyHash {
-    std::size_t operator()(const std::array<std::size_t, K>& k) const {
+    std::size_t operator()(const std::array<std::uint32_t, K>& k) const noexcept {
       std::size_t h = 0;
-      for (std::size_t x : k) h = h * 1000003u ^ x;
+      for (std::uint32_t x : k) h = h * 1000003u ^ x;
       return h;
     }
   };
-  mutable std::unordered_map<std::array<std::size_t, 4>, bool, KeyHash<4>> compatible_memo_;  // (x1, y1, x2, y2)
-  mutable std::unordered_map<std::array<std::size_t, 3>, ExactAngle, KeyHash<3>> weights_;      // (x, y, z), y < z
+  mutable std::unordered_map<std::array<std::uint32_t, 4>, bool, KeyHash<4>> compatible_memo_;  // (x1, y1, x2, y2)
+  mutable std::unordered_map<std::array<std::uint32_t, 3>, ExactAngle, KeyHash<3>> weights_;      // (x, y, z), y < z
   mutable std::size_t nodes_ = 0;
   // The optimum of the current kept set, computed on first use.
   mutable bool optimum_known_ = false;
