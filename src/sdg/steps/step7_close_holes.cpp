@@ -238,18 +238,28 @@ bool Filler::close_loop(const BoundaryLoop& loop) {
 }
 
 // A loop that did not close, widened by one ring: the faces at its points
-// are taken out and the wider hole filled by the same attempts, from pairs
-// within it; kept when no edge of the taken-out faces, of the loop or of the
-// fill has one triangle left, no point has more fans than before and no
-// point that had a face is left without one; otherwise the faces are put back.
+// are taken out and the wider hole filled by the same attempts (refill_band).
 bool Filler::close_widened(const BoundaryLoop& loop) {
   std::set<std::size_t> rim;
   for (const EdgeKey& e : loop.edges) rim.insert({e.first, e.second});
+  return refill_band(rim, loop.edges, std::set<std::size_t>(loop.points.begin(), loop.points.end()),
+                     "its loop was widened by one ring");
+}
+
+// Takes out every face at a point of `rim` (the band) with the Step 7 edges
+// that lose all their faces, and fills the region (`region`, the band's
+// points and the points in no face next to them) by the pass's attempts, from
+// pairs within it; kept when no edge of the band, of `watched` or of the fill
+// has one triangle left, no point has more fans than before, a point that had
+// no face has one fan and no point that had a face is left without one, and
+// the pieces are not more; otherwise the faces and edges are put back.
+bool Filler::refill_band(const std::set<std::size_t>& rim, const std::vector<EdgeKey>& watched_seed,
+                         std::set<std::size_t> region, const char* why, std::optional<std::size_t> first) {
   const std::vector<Face> all = faces_.faces();
+  const std::size_t pieces_before = pieces().size();
   std::vector<Face> kept, band;
   for (const Face& f : all) (rim.count(f[0]) || rim.count(f[1]) || rim.count(f[2]) ? band : kept).push_back(f);
-  std::set<EdgeKey> watched(loop.edges.begin(), loop.edges.end());
-  std::set<std::size_t> region(loop.points.begin(), loop.points.end());
+  std::set<EdgeKey> watched(watched_seed.begin(), watched_seed.end());
   for (const Face& f : band)
     for (int k = 0; k < 3; ++k) {
       watched.insert(edge_key(f[k], f[(k + 1) % 3]));
@@ -274,11 +284,12 @@ bool Filler::close_widened(const BoundaryLoop& loop) {
   }
   const std::vector<EdgeKey> watched_edges(watched.begin(), watched.end());
   auto closed_test = [&](const std::vector<EdgeKey>& new_edges) {
-    return !has_open_edge(watched_edges) && !has_open_edge(new_edges) && fans_hold(fans_before, true);
+    return !has_open_edge(watched_edges) && !has_open_edge(new_edges) && fans_hold(fans_before, true) &&
+           pieces().size() <= pieces_before;
   };
-  if (fill_by_attempts(std::vector<std::size_t>(region.begin(), region.end()), closed_test, &region)) {
+  if (fill_by_attempts(std::vector<std::size_t>(region.begin(), region.end()), closed_test, {&region, first})) {
     for (const Face& f : band)
-      if (!faces_.contains(f)) record_taken_out(f, "its loop was widened by one ring");
+      if (!faces_.contains(f)) record_taken_out(f, why);
     for (const auto& edge : freed)
       if (!graph_.has_edge(edge.first.first, edge.first.second)) record_taken_out_chord(edge.first);
     return true;
@@ -292,12 +303,11 @@ bool Filler::close_widened(const BoundaryLoop& loop) {
 // The pass's attempts in turn (Rule 13 lifted, then Rules 13 and 2, ...),
 // until one fill from the pairs at `points` passes `test`.
 bool Filler::fill_by_attempts(const std::vector<std::size_t>& points,
-                              const std::function<bool(const std::vector<EdgeKey>&)>& test,
-                              const std::set<std::size_t>* within) {
+                              const std::function<bool(const std::vector<EdgeKey>&)>& test, const FillScope& scope) {
   for (std::size_t k = 0; k < closing_attempts_.size(); ++k) {
     closing_rules_ = &closing_attempts_[k];
     lifted_text_ = closing_lifted_[k];
-    if (close_component(points, test, within)) return true;
+    if (close_component(points, test, scope)) return true;
   }
   return false;
 }
@@ -354,25 +364,29 @@ Verdict Filler::closing_edge_rule03(std::size_t a, std::size_t b) {
 
 bool Filler::close_component(std::vector<std::size_t> points,
                              const std::function<bool(const std::vector<EdgeKey>&)>& closed_test,
-                             const std::set<std::size_t>* within) {
+                             const FillScope& scope) {
   const std::size_t faces_before = faces_.size();
   std::vector<EdgeKey> new_edges;
   std::vector<Decision> decisions, refusals;
-  EdgePairQueue queue(LaterPair{&keys_});
+  EdgePairQueue queue(LaterPair{&keys_}), later(LaterPair{&keys_});  // later: pairs without scope.first
   std::set<std::array<std::size_t, 3>> pushed;
   auto push = [&](std::size_t p, std::size_t a, std::size_t b) {
     if (a > b) std::swap(a, b);
+    const auto* within = scope.within;
     if (within && (!within->count(p) || !within->count(a) || !within->count(b))) return;
-    if (pushed.insert({p, a, b}).second) queue.push(make_pair_at(points_, keys_, p, a, b));
+    if (!pushed.insert({p, a, b}).second) return;
+    const bool first = !scope.first || *scope.first == p || *scope.first == a || *scope.first == b;
+    (first ? queue : later).push(make_pair_at(points_, keys_, p, a, b));
   };
   for (std::size_t x : points) {
     const std::vector<std::size_t> open = open_neighbours(x);
     for (std::size_t i = 0; i < open.size(); ++i)
       for (std::size_t j = i + 1; j < open.size(); ++j) push(x, open[i], open[j]);
   }
-  while (!queue.empty()) {
-    const EdgePair e = queue.top();
-    queue.pop();
+  while (!queue.empty() || !later.empty()) {
+    EdgePairQueue& from = queue.empty() ? later : queue;
+    const EdgePair e = from.top();
+    from.pop();
     const Face t = canonical_face(e.p, e.a, e.b);
     if (faces_.contains(t)) continue;
     auto [failed, verdict] = first_failure(*closing_rules_, TriangleCandidate{graph_, faces_, e.p, e.a, e.b, t});

@@ -37,6 +37,13 @@
 
 namespace sdg::step7 {
 
+// Which edge pairs a fill of the closing pass takes: only pairs within
+// `within` (when given); pairs with the point `first` before all others.
+struct FillScope {
+  const std::set<std::size_t>* within = nullptr;
+  std::optional<std::size_t> first;
+};
+
 class Filler {
  public:
   Filler(const Context& context, const Sdg& graph, Trace& trace);
@@ -78,19 +85,19 @@ class Filler {
   std::size_t fan_count(std::size_t x) const;
   bool close_loop(const BoundaryLoop& loop);
   bool close_widened(const BoundaryLoop& loop);
+  bool refill_band(const std::set<std::size_t>& rim, const std::vector<EdgeKey>& watched_seed,
+                   std::set<std::size_t> region, const char* why, std::optional<std::size_t> first = {});
   bool fill_by_attempts(const std::vector<std::size_t>& points,
-                        const std::function<bool(const std::vector<EdgeKey>&)>& test,
-                        const std::set<std::size_t>* within = nullptr);
+                        const std::function<bool(const std::vector<EdgeKey>&)>& test, const FillScope& scope = {});
   bool has_open_edge(const std::vector<EdgeKey>& edges) const;
   bool fans_hold(const std::map<std::size_t, std::size_t>& fans_before, bool keep_every_face) const;
   void add_face(const Face& f);
   void restore_edges(const std::vector<std::pair<EdgeKey, EdgeInfo>>& edges);
   Verdict closing_edge_rule03(std::size_t a, std::size_t b);
-  // Fills from the edge pairs at `points` (only pairs within `within` when
-  // given) by the current attempt's rules; kept when closed_test holds.
+  // Fills from the edge pairs at `points` (in `scope`) by the current
+  // attempt's rules; kept when closed_test holds.
   bool close_component(std::vector<std::size_t> points,
-                       const std::function<bool(const std::vector<EdgeKey>&)>& closed_test,
-                       const std::set<std::size_t>* within = nullptr);
+                       const std::function<bool(const std::vector<EdgeKey>&)>& closed_test, const FillScope& scope);
   // The trace line of a face the pass takes out (or puts back).
   void record_taken_out(const Face& f, const char* why, bool put_back = false);
   void record_taken_out_chord(const EdgeKey& e);
@@ -101,6 +108,7 @@ class Filler {
   std::optional<std::vector<Face>> next_fragment(const std::set<std::vector<Face>>& tried) const;
   void join_fragments();
   bool join(const std::vector<Face>& fragment, const std::set<std::size_t>& own, bool one_piece_less);
+  bool join_widened(std::size_t x);
 
   const Context& context_;
   const std::vector<Point3>& points_;

@@ -8,7 +8,9 @@
 //   fragment ends with one fan, no other point has more fans than before,
 //   and there is one piece less. Otherwise the fragment is put back.
 // - Then each point in no face that has a graph edge, the same way: kept when
-//   it ends with one fan and no piece is added.
+//   it ends with one fan and no piece is added. If that fails, the faces at
+//   its graph neighbours are taken out and the region refilled with it
+//   (refill_band): kept when it closes as before and the point has one fan.
 #include "sdg/steps/step7_filler.hpp"
 
 #include <algorithm>
@@ -89,7 +91,18 @@ void Filler::join_fragments() {
     join(*fragment, own, true);
   }
   for (std::size_t x = 0; x < points_.size(); ++x)
-    if (faces_.at_vertex(x).empty() && graph_.degree(x) > 0) join({}, {x}, false);
+    if (faces_.at_vertex(x).empty() && graph_.degree(x) > 0 && !join({}, {x}, false)) join_widened(x);
+}
+
+// A point x in no face whose graph neighbours' umbrellas leave it no edge
+// pair (typically a leaf at a point whose umbrella is closed): the faces at
+// its graph neighbours are taken out and the region refilled (refill_band),
+// the edge pairs with x first, so that the old umbrella is not simply made
+// again; kept when x ends with one fan and the region closes as before.
+bool Filler::join_widened(std::size_t x) {
+  const std::vector<std::size_t> near = graph_.neighbours(x);
+  return refill_band(std::set<std::size_t>(near.begin(), near.end()), {}, {x},
+                     "widened by one ring to take in a point in no face", x);
 }
 
 // Takes out `fragment`, fills from the pairs at `own` and their graph
