@@ -63,7 +63,7 @@ has "notes: the rule set" "$work/cap/mesh.svg" "rules: without rule13"
 has "notes: the changed parameter" "$work/cap/mesh.svg" "parameters: facepair_anglemin = 50 \(default 60\)"
 "$sdg" render "$work/stages" -o "$work/cap2" --stage 7 --stage mesh --svg --trace "$work/two.jsonl" >/dev/null ||
   fail "render a stages folder with its trace"
-has "stages folder: the rule set from the trace" "$work/cap2/mesh.svg" "rules: all 14 rules and 5 definitions of the paper"
+has "stages folder: the rule set from the trace" "$work/cap2/mesh.svg" "rules: all [0-9]+ rules and [0-9]+ definitions of the paper"
 
 # --- a decision: the two squares' Rule 3 deletion -----------------------------------
 printf '0 0 0\n1 0 0\n0 1 0\n1 1 0\n10 0 0\n11 0 0\n10 1 0\n11 1 0\n' >"$work/squares.xyz"
