@@ -1,5 +1,6 @@
 #include "sdg/defs/def1_ring.hpp"
 
+#include "sdg/exact/angle_key.hpp"
 #include "sdg/exact/turn_predicate.hpp"
 
 namespace sdg {
@@ -71,9 +72,7 @@ RingCheck check_ring(const std::vector<Point3>& points, const std::vector<std::s
       deviation_sum += 1;
       continue;
     }
-    const Rational d = dot(t, n);
-    const Rational signed_cos_squared = Rational(sgn(d)) * d * d / (dot(t, t) * nn);
-    deviation_sum += 1 - signed_cos_squared;
+    deviation_sum += 1 - angle_key(dot(t, n), dot(t, t) * nn);  // 1 − sign(cos)·cos² of the deviation
   }
   if (deviation_sum * 100 > def.percentage_max * Rational(long(m))) return result.failed_condition = 2, result;
   // 3. no intersections of the projected edges
