@@ -46,7 +46,7 @@ struct FillScope {
 
 class Filler {
  public:
-  Filler(const Context& context, const Sdg& graph, Trace& trace);
+  Filler(const Context& context, Sdg graph, Trace& trace);
   Filler(const Filler&) = delete;  // the bound rules point into this object
   Filler& operator=(const Filler&) = delete;
 
