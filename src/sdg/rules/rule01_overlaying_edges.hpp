@@ -59,8 +59,6 @@ class Rule01Index {
  public:
   Rule01Index(const RuleContext& context, const Sdg& graph, const Rule01& rule);
   const EdgeBoxTree* get() const { return tree_ ? &*tree_ : nullptr; }
-  // The tree itself, for a caller that inserts its edges' rule01_reach_box itself.
-  EdgeBoxTree* tree() { return tree_ ? &*tree_ : nullptr; }
   void edge_added(const EdgeKey& e);
 
  private:

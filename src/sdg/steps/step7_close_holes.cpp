@@ -411,7 +411,7 @@ bool Filler::close_component(std::vector<std::size_t> points,
     add_face(t);
     if (graph_.add_edge(e.a, e.b, 7)) {
       new_edges.push_back(edge_key(e.a, e.b));
-      if (edge_boxes_) edge_boxes_->insert(edge_key(e.a, e.b), rule01_reach_box(points_, edge_key(e.a, e.b), rule01_));
+      overlay_index_.edge_added(edge_key(e.a, e.b));
       for (const auto& [x, y] : {std::pair{e.a, e.b}, std::pair{e.b, e.a}})
         for (std::size_t z : open_neighbours(x))
           if (z != y) push(x, y, z);

@@ -29,7 +29,6 @@ Filler::Filler(const Context& context, Sdg graph, Trace& trace)
       edgepair_(context.params.edgepair_anglemax),
       intersection_(points_),
       overlay_index_(context, graph_, rule01_),
-      edge_boxes_(overlay_index_.tree()),
       pushed_(points_.size()),
       fans_(points_, graph_, faces_, intersection_),
       refused14_(points_.size()),

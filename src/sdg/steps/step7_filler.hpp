@@ -126,7 +126,6 @@ class Filler {
   AngleThreshold facepair_, edgepair_;
   TriangleIntersection intersection_;
   Rule01Index overlay_index_;  // Rule 1's index over graph_; told of each edge the main loop adds
-  EdgeBoxTree* edge_boxes_;    // its tree (null when brute), for the closing pass's new edges
   std::optional<PointKdTree> kd_;
   FaceBoxTree face_boxes_;
   PushedPairs pushed_;
