@@ -20,6 +20,8 @@
 // (step7_join_fragments.cpp). Every face taken out or put back is traced.
 #include "sdg/steps/step7_filler.hpp"
 
+#include "sdg/graph/partition.hpp"
+
 #include <algorithm>
 #include <array>
 #include <map>
@@ -68,6 +70,7 @@ void Filler::close_holes() {
       }
   }
   join_fragments();
+  take_out_extra_fans();
 }
 
 void Filler::record_taken_out_chord(const EdgeKey& e) {
@@ -101,21 +104,16 @@ void Filler::rebuild_faces(const std::vector<Face>& faces) {
 // sorted, in order of their first face.
 std::vector<std::vector<std::size_t>> Filler::fans_at(std::size_t x) const {
   const auto& ids = faces_.at_vertex(x);
-  std::vector<std::size_t> parent(ids.size());
-  for (std::size_t k = 0; k < ids.size(); ++k) parent[k] = k;
-  auto find = [&](std::size_t k) {
-    while (parent[k] != k) k = parent[k] = parent[parent[k]];
-    return k;
-  };
-  std::map<std::size_t, std::size_t> first_at;
+  Partition fans(ids.size());
+  std::map<std::size_t, std::size_t> first_at;  // the other corner -> the first face at x with it
   for (std::size_t k = 0; k < ids.size(); ++k)
     for (std::size_t v : faces_.faces()[ids[k]]) {
       if (v == x) continue;
       const auto [it, fresh] = first_at.emplace(v, k);
-      if (!fresh) parent[find(k)] = find(it->second);
+      if (!fresh) fans.unite(k, it->second);
     }
   std::map<std::size_t, std::vector<std::size_t>> groups;
-  for (std::size_t k = 0; k < ids.size(); ++k) groups[find(k)].push_back(ids[k]);
+  for (std::size_t k = 0; k < ids.size(); ++k) groups[fans.find(k)].push_back(ids[k]);
   std::vector<std::vector<std::size_t>> out;
   for (auto& [root, members] : groups) out.push_back(std::move(members));
   std::sort(out.begin(), out.end());
@@ -130,28 +128,66 @@ bool Filler::fan_is_closed(std::size_t x, const std::vector<std::size_t>& fan) c
   return std::all_of(seen.begin(), seen.end(), [](const auto& kv) { return kv.second == 2; });
 }
 
+// The fans at x but the one the pass keeps (the largest closed fan, else the
+// largest fan; ties: the first).
+std::vector<std::vector<std::size_t>> Filler::extra_fans(std::size_t x) const {
+  auto fans = fans_at(x);
+  if (fans.size() < 2) return {};
+  std::size_t keep = 0;
+  bool keep_closed = fan_is_closed(x, fans[0]);
+  for (std::size_t k = 1; k < fans.size(); ++k) {
+    const bool closed = fan_is_closed(x, fans[k]);
+    if (std::make_pair(closed, fans[k].size()) > std::make_pair(keep_closed, fans[keep].size())) {
+      keep = k;
+      keep_closed = closed;
+    }
+  }
+  fans.erase(fans.begin() + std::ptrdiff_t(keep));
+  return fans;
+}
+
 std::vector<Face> Filler::faces_to_take_out() const {
   std::set<std::size_t> out;
-  for (std::size_t x = 0; x < points_.size(); ++x) {
-    const auto fans = fans_at(x);
-    if (fans.size() < 2) continue;
-    std::size_t keep = 0;
-    bool keep_closed = fan_is_closed(x, fans[0]);
-    for (std::size_t k = 1; k < fans.size(); ++k) {
-      const bool closed = fan_is_closed(x, fans[k]);
-      if (std::make_pair(closed, fans[k].size()) > std::make_pair(keep_closed, fans[keep].size())) {
-        keep = k;
-        keep_closed = closed;
-      }
-    }
-    for (std::size_t k = 0; k < fans.size(); ++k)
-      if (k != keep) out.insert(fans[k].begin(), fans[k].end());
-  }
+  for (std::size_t x = 0; x < points_.size(); ++x)
+    for (const auto& fan : extra_fans(x)) out.insert(fan.begin(), fan.end());
   for (const std::vector<std::size_t>& piece : pieces())
     if (piece.size() <= 2) out.insert(piece.begin(), piece.end());
   std::vector<Face> faces;
   for (std::size_t id : out) faces.push_back(faces_.faces()[id]);
   return faces;
+}
+
+// Last, at a bow-tie vertex the pass could not repair: the faces of each
+// extra fan are taken out when every corner of every one of them keeps
+// another face (no point is left in no face; the flap's edges become border).
+void Filler::take_out_extra_fans() {
+  for (std::size_t x = 0; x < points_.size(); ++x)
+    while (take_out_one_extra_fan(x)) {
+    }
+}
+
+// The first extra fan at x whose corners all keep another face, taken out.
+bool Filler::take_out_one_extra_fan(std::size_t x) {
+  for (const auto& fan : extra_fans(x)) {
+    std::map<std::size_t, std::size_t> lost;  // corner -> faces of the fan at it
+    for (std::size_t id : fan)
+      for (std::size_t v : faces_.faces()[id]) ++lost[v];
+    if (!std::all_of(lost.begin(), lost.end(),
+                     [&](const auto& kv) { return faces_.at_vertex(kv.first).size() > kv.second; }))
+      continue;
+    std::set<Face> out;
+    for (std::size_t id : fan) out.insert(faces_.faces()[id]);
+    std::vector<Face> kept;
+    for (const Face& f : faces_.faces())
+      if (!out.count(f)) kept.push_back(f);
+    rebuild_faces(kept);
+    for (const Face& f : out) {
+      record_taken_out(f, "an extra fan at a bow-tie vertex that the pass could not join");
+      for (std::size_t v : f) fans_.reset(v);
+    }
+    return true;
+  }
+  return false;
 }
 
 // The boundary loops, traced through fans: from an edge xy with one triangle,

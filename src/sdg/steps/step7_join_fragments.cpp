@@ -13,6 +13,8 @@
 //   (refill_band): kept when it closes as before and the point has one fan.
 #include "sdg/steps/step7_filler.hpp"
 
+#include "sdg/graph/partition.hpp"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -21,43 +23,31 @@ namespace sdg::step7 {
 
 // The pieces: sorted lists of face ids joined through edges, in order of their first face.
 std::vector<std::vector<std::size_t>> Filler::pieces() const {
+  Partition joined(faces_.size());
+  for (std::size_t id = 0; id < faces_.size(); ++id) {
+    const Face& f = faces_.faces()[id];
+    for (int k = 0; k < 3; ++k)
+      for (std::size_t other : faces_.at_edge(f[k], f[(k + 1) % 3])) joined.unite(id, other);
+  }
+  std::map<std::size_t, std::size_t> piece_of_root;
   std::vector<std::vector<std::size_t>> out;
-  std::vector<bool> seen(faces_.size(), false);
-  for (std::size_t start = 0; start < faces_.size(); ++start) {
-    if (seen[start]) continue;
-    std::vector<std::size_t> piece{start}, stack{start};
-    seen[start] = true;
-    while (!stack.empty()) {
-      const Face f = faces_.faces()[stack.back()];
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k)
-        for (std::size_t id : faces_.at_edge(f[k], f[(k + 1) % 3]))
-          if (!seen[id]) {
-            seen[id] = true;
-            piece.push_back(id);
-            stack.push_back(id);
-          }
-    }
-    std::sort(piece.begin(), piece.end());
-    out.push_back(std::move(piece));
+  for (std::size_t id = 0; id < faces_.size(); ++id) {
+    const auto [it, fresh] = piece_of_root.emplace(joined.find(id), out.size());
+    if (fresh) out.emplace_back();
+    out[it->second].push_back(id);
   }
   return out;
 }
 
 // The object of each point: the smallest point of its component in the graph.
 std::vector<std::size_t> Filler::objects() const {
-  std::vector<std::size_t> root(points_.size());
-  for (std::size_t k = 0; k < root.size(); ++k) root[k] = k;
-  auto find = [&](std::size_t k) {
-    while (root[k] != k) k = root[k] = root[root[k]];
-    return k;
-  };
-  for (const EdgeKey& e : graph_.edges()) {
-    const std::size_t a = find(e.first), b = find(e.second);
-    root[std::max(a, b)] = std::min(a, b);
-  }
-  for (std::size_t k = 0; k < root.size(); ++k) root[k] = find(k);
-  return root;
+  Partition components(points_.size());
+  for (const EdgeKey& e : graph_.edges()) components.unite(e.first, e.second);
+  std::map<std::size_t, std::size_t> smallest;  // root -> smallest point of its class
+  for (std::size_t k = 0; k < points_.size(); ++k) smallest.emplace(components.find(k), k);
+  std::vector<std::size_t> object(points_.size());
+  for (std::size_t k = 0; k < points_.size(); ++k) object[k] = smallest.at(components.find(k));
+  return object;
 }
 
 // The smallest fragment not yet tried (ties: the earliest face); none when
