@@ -43,18 +43,8 @@ void Filler::bind_closing_attempts() {
 }
 
 void Filler::close_holes() {
-  std::vector<Face> removed = faces_to_take_out();
-  if (!removed.empty()) {
-    std::set<Face> out(removed.begin(), removed.end());
-    std::vector<Face> kept;
-    for (const Face& f : faces_.faces())
-      if (!out.count(f)) kept.push_back(f);
-    rebuild_faces(kept);
-    for (const Face& f : removed) {
-      record_taken_out(f, "an extra fan at one of its corners, or a piece of at most two faces");
-      for (std::size_t v : f) fans_.reset(v);
-    }
-  }
+  const std::vector<Face> removed = faces_to_take_out();
+  take_out_faces(removed, "an extra fan at one of its corners, or a piece of at most two faces");
   for (const BoundaryLoop& loop : boundary_loops()) {
     if (close_loop(loop) || close_widened(loop)) continue;
     // put back the faces taken out at its points that a point needs (one of
@@ -71,6 +61,20 @@ void Filler::close_holes() {
   }
   join_fragments();
   take_out_extra_fans();
+}
+
+// Takes `out` out of FT for good, each face traced (in the order given) with `why`.
+void Filler::take_out_faces(const std::vector<Face>& out, const char* why) {
+  if (out.empty()) return;
+  const std::set<Face> gone(out.begin(), out.end());
+  std::vector<Face> kept;
+  for (const Face& f : faces_.faces())
+    if (!gone.count(f)) kept.push_back(f);
+  rebuild_faces(kept);
+  for (const Face& f : out) {
+    record_taken_out(f, why);
+    for (std::size_t v : f) fans_.reset(v);
+  }
 }
 
 void Filler::record_taken_out_chord(const EdgeKey& e) {
@@ -175,16 +179,9 @@ bool Filler::take_out_one_extra_fan(std::size_t x) {
     if (!std::all_of(lost.begin(), lost.end(),
                      [&](const auto& kv) { return faces_.at_vertex(kv.first).size() > kv.second; }))
       continue;
-    std::set<Face> out;
-    for (std::size_t id : fan) out.insert(faces_.faces()[id]);
-    std::vector<Face> kept;
-    for (const Face& f : faces_.faces())
-      if (!out.count(f)) kept.push_back(f);
-    rebuild_faces(kept);
-    for (const Face& f : out) {
-      record_taken_out(f, "an extra fan at a bow-tie vertex that the pass could not join");
-      for (std::size_t v : f) fans_.reset(v);
-    }
+    std::vector<Face> out;
+    for (std::size_t id : fan) out.push_back(faces_.faces()[id]);
+    take_out_faces(out, "an extra fan at a bow-tie vertex that the pass could not join");
     return true;
   }
   return false;

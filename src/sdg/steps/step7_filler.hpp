@@ -81,6 +81,7 @@ class Filler {
   bool fan_is_closed(std::size_t x, const std::vector<std::size_t>& fan) const;
   std::vector<std::vector<std::size_t>> extra_fans(std::size_t x) const;
   std::vector<Face> faces_to_take_out() const;
+  void take_out_faces(const std::vector<Face>& out, const char* why);
   void take_out_extra_fans();
   bool take_out_one_extra_fan(std::size_t x);
   std::vector<BoundaryLoop> boundary_loops() const;
