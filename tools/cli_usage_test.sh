@@ -7,9 +7,7 @@ set -u
 sdg=$(realpath "$1") sample=$(realpath "$2")
 work=$(mktemp -d)
 trap 'chmod -R u+w "$work"; rm -rf "$work"' EXIT
-failures=0 passed=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-ok() { echo "ok: $*"; passed=$((passed + 1)); }
+. "$(dirname "${BASH_SOURCE[0]}")/testlib.sh"
 
 "$sample" sphere 500 --seed 7 -o "$work/s.xyz" >/dev/null
 
@@ -188,5 +186,4 @@ if "$sdg" view "$work/s.xyz" -o "$work/v.html" >/dev/null 2>"$work/err"; then
 elif grep -q "viewer page .* is missing" "$work/err"; then echo "skip: view (no viewer page)"
 else fail "view: $(cat "$work/err")"; fi
 
-echo "$passed passed, $failures failed"
-[ $failures -eq 0 ]
+finish

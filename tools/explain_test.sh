@@ -16,12 +16,8 @@ set -u
 sdg=$1 sample=$2 afsr=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-ok() { echo "ok: $*"; }
-expect() {  # name file pattern (grep -E)
-  if grep -qE -- "$3" "$2"; then ok "$1"; else fail "$1: no match for '$3' in:"; head -20 "$2"; fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/testlib.sh"
+expect_show="head -20"
 
 # --- explain: two squares, input order as written ---------------------------
 printf '0 0 0\n1 0 0\n0 1 0\n1 1 0\n10 0 0\n11 0 0\n10 1 0\n11 1 0\n' >"$work/squares.xyz"
@@ -198,5 +194,4 @@ if (!(by.fill1.ink < by.mesh.ink)) { console.log('fill1 is not a part of the mes
 process.exit(bad ? 1 : 0);
 JS
 
-echo "$failures failure(s)"
-[ $failures -eq 0 ]
+finish

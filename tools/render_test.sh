@@ -15,12 +15,7 @@ set -u
 sdg=$1 sample=$2 scenarios=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-ok() { echo "ok: $*"; }
-has() {  # name file pattern (grep -E)
-  if grep -qE -- "$3" "$2"; then ok "$1"; else fail "$1: no match for '$3' in $2"; fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/testlib.sh"
 ink() {  # the number of non-white pixels of a PNG
   node -e '
 const fs = require("fs"), zlib = require("zlib"); const b = fs.readFileSync(process.argv[1]);
@@ -44,7 +39,7 @@ console.log(n);' "$1"
 # --- hidden lines and layout ----------------------------------------------------
 "$sdg" render "$work/stages" -o "$work/occ" --stage 1 --svg >/dev/null || fail "render occluded"
 "$sdg" render "$work/stages" -o "$work/all" --stage 1 --svg --no-occlude >/dev/null || fail "render --no-occlude"
-has "occluders: white faces in the drawing" "$work/occ/sdg1.svg" "<polygon points='[^']*' fill='#ffffff'"
+expect "occluders: white faces in the drawing" "$work/occ/sdg1.svg" "<polygon points='[^']*' fill='#ffffff'"
 if grep -q "fill='#ffffff' stroke='#ffffff'" "$work/all/sdg1.svg"; then fail "--no-occlude still draws occluders"; else ok "--no-occlude: no occluders"; fi
 a=$(ink "$work/occ/sdg1.png") b=$(ink "$work/all/sdg1.png")
 [ "$a" -lt "$b" ] && ok "hidden lines removed: $a < $b inked pixels" || fail "occlusion hides nothing: $a vs $b inked pixels"
@@ -58,34 +53,34 @@ awk -v y="${legend_y:-0}" -v h="$area_h" 'BEGIN { exit !(y > h) }' && ok "legend
 # --- captions: rule set and parameters -------------------------------------------
 "$sdg" render "$work/two.xyz" -o "$work/cap" --stage mesh --svg --disable rule13 --param facepair_anglemin=50 >/dev/null ||
   fail "render with a rule off"
-has "caption: Rule 13 off" "$work/cap/mesh.svg" "Step 7: triangle filling \(Rules 1, 2, 9–12, 14; Definition 5; Rule 13 off\)"
-has "notes: the rule set" "$work/cap/mesh.svg" "rules: without rule13"
-has "notes: the changed parameter" "$work/cap/mesh.svg" "parameters: facepair_anglemin = 50 \(default 60\)"
+expect "caption: Rule 13 off" "$work/cap/mesh.svg" "Step 7: triangle filling \(Rules 1, 2, 9–12, 14; Definition 5; Rule 13 off\)"
+expect "notes: the rule set" "$work/cap/mesh.svg" "rules: without rule13"
+expect "notes: the changed parameter" "$work/cap/mesh.svg" "parameters: facepair_anglemin = 50 \(default 60\)"
 "$sdg" render "$work/stages" -o "$work/cap2" --stage 7 --stage mesh --svg --trace "$work/two.jsonl" >/dev/null ||
   fail "render a stages folder with its trace"
-has "stages folder: the rule set from the trace" "$work/cap2/mesh.svg" "rules: all [0-9]+ rules and [0-9]+ definitions of the paper"
+expect "stages folder: the rule set from the trace" "$work/cap2/mesh.svg" "rules: all [0-9]+ rules and [0-9]+ definitions of the paper"
 
 # --- a decision: the two squares' Rule 3 deletion -----------------------------------
 printf '0 0 0\n1 0 0\n0 1 0\n1 1 0\n10 0 0\n11 0 0\n10 1 0\n11 1 0\n' >"$work/squares.xyz"
 "$sdg" render "$work/squares.xyz" -o "$work/dec" --decision 1,4 --svg --label 1=a --label 4=b >/dev/null ||
   fail "render --decision"
 [ -s "$work/dec/sdg4.png" ] && ok "--decision draws the decision's stage (SDG(4))" || fail "--decision: no sdg4.png"
-has "--decision: the sentence" "$work/dec/sdg4.svg" "Step 4, Rule 3 \(Graph Clustering\): deleted edge 1–4; witness point"
-has "--decision: the candidate" "$work/dec/sdg4.svg" "stroke='#e8008a'"
-has "--decision: the witness" "$work/dec/sdg4.svg" "<circle [^>]*stroke='#f0a800'"
-has "--label: the names" "$work/dec/sdg4.svg" "font-weight='bold'[^>]*>a</text>"
+expect "--decision: the sentence" "$work/dec/sdg4.svg" "Step 4, Rule 3 \(Graph Clustering\): deleted edge 1–4; witness point"
+expect "--decision: the candidate" "$work/dec/sdg4.svg" "stroke='#e8008a'"
+expect "--decision: the witness" "$work/dec/sdg4.svg" "<circle [^>]*stroke='#f0a800'"
+expect "--label: the names" "$work/dec/sdg4.svg" "font-weight='bold'[^>]*>a</text>"
 "$sdg" render "$work/squares.xyz" -o "$work/dec2" --decision 99999 >/dev/null 2>&1
 [ $? -eq 2 ] && ok "--decision of a missing line: status 2" || fail "--decision of a missing line: not status 2"
 
 # --- highlight, zoom, labels, new only, slides ----------------------------------------
 "$sdg" render "$work/stages" -o "$work/hl" --stage 6 --svg --highlight 0,1,2 --witness 5 >/dev/null || fail "render --highlight"
-has "--highlight: a face" "$work/hl/sdg6.svg" "<polygon points='[^']*' fill='#e8008a' fill-opacity"
+expect "--highlight: a face" "$work/hl/sdg6.svg" "<polygon points='[^']*' fill='#e8008a' fill-opacity"
 "$sdg" render "$work/stages" -o "$work/zoom" --stage 6 --svg --around 0 --index-labels >/dev/null || fail "render --around"
-has "--around: the note" "$work/zoom/sdg6.svg" "within [0-9.]+ of point 0"
+expect "--around: the note" "$work/zoom/sdg6.svg" "within [0-9.]+ of point 0"
 labels=$(grep -c "fill='#102040'" "$work/zoom/sdg6.svg")
 [ "$labels" -gt 3 ] && [ "$labels" -lt 200 ] && ok "--around --index-labels: $labels labels" || fail "--around --index-labels: $labels labels"
 "$sdg" render "$work/stages" -o "$work/new" --stage 2 --svg --new-only >/dev/null || fail "render --new-only"
-has "--new-only: the rest grey" "$work/new/sdg2.svg" "stroke='#b8b8b8'"
+expect "--new-only: the rest grey" "$work/new/sdg2.svg" "stroke='#b8b8b8'"
 "$sdg" render "$work/stages" -o "$work/slides" --slides --stage 1 --stage 2 >/dev/null || fail "render --slides"
 pages=$(grep -ac "/Type /Page\b" "$work/slides/slides.pdf" 2>/dev/null || echo 0)
 [ "$pages" -eq 2 ] && ok "--slides: 2 pages" || fail "--slides: $pages pages in slides.pdf"
@@ -99,5 +94,4 @@ done
 count=$(ls "$work/scen"/*.png 2>/dev/null | wc -l)
 [ "$count" -eq "$n" ] && ok "every scenario fixture rendered ($n)" || fail "$count of $n scenario pictures"
 
-echo "$failures failure(s)"
-[ $failures -eq 0 ]
+finish

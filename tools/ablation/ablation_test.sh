@@ -10,9 +10,7 @@
 set -u
 sdg=$1 dir=$2
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-ok() { echo "ok: $*"; }
+. "$(dirname "${BASH_SOURCE[0]}")/../testlib.sh"
 
 loops() {  # the certificate's boundary loop count
   python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["topology"]["boundary_loops"])' "$1"
@@ -69,4 +67,4 @@ has_face "$work/fig12_rule14.obj" 0 3 4 && ok "Fig. 12: without Rule 14 the tria
 [ "$("$sdg" rules | grep -cE '^(rule(0[1-9]|1[0-4])|def[1-5])  ')" = 19 ] && ok "sdg rules lists 14 rules and 5 definitions" ||
   fail "sdg rules should list 14 rules and 5 definitions"
 
-[ $failures -eq 0 ] || exit 1
+finish

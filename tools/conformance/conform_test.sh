@@ -14,12 +14,7 @@ sdg=$1 sample=$2 here=$3 bundle=$4
 python=/usr/bin/python3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-ok() { echo "ok: $*"; }
-expect() {  # name file pattern (grep -E)
-  if grep -qE -- "$3" "$2"; then ok "$1"; else fail "$1: no match for '$3' in:"; head -30 "$2"; fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../testlib.sh"
 status() {  # name expected actual
   [ "$2" -eq "$3" ] && ok "$1: exit status $3" || fail "$1: exit status $3, expected $2"
 }
@@ -77,5 +72,4 @@ expect "declared: compared under it" "$work/declared.json" '"profile": "closed-s
 status "an unknown reading set" 2 $?
 expect "readings: named" "$work/readings.txt" 'nonesuch'
 
-echo "$failures failure(s)"
-[ "$failures" -eq 0 ]
+finish

@@ -9,12 +9,8 @@ set -u
 sdg=$(realpath "$1") sample=$(realpath "$2") here=$(realpath "$3")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-ok() { echo "ok: $*"; }
-expect() {  # name file pattern (grep -E)
-  if grep -qE -- "$3" "$2"; then ok "$1"; else fail "$1: no match for '$3' in:"; tail -30 "$2"; fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../testlib.sh"
+expect_show="tail -30"
 command -v snakemake >/dev/null || { echo "FAIL: snakemake is not installed (tools/setup installs it)"; exit 1; }
 
 mkdir -p "$work/in"
@@ -47,5 +43,4 @@ new=$(grep -E '^    wildcards: name=pd-sphere-4$' -c "$work/run3.log")
 rows=$(tail -n +2 "$work/out/summary.tsv" | wc -l)
 [ "$rows" -eq 6 ] && ok "summary: 6 rows" || fail "summary after the new input: $rows rows"
 
-echo "$failures failure(s)"
-[ "$failures" -eq 0 ]
+finish

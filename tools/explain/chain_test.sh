@@ -11,12 +11,7 @@ set -u
 sdg=$1 src=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-ok() { echo "ok: $*"; }
-expect() {  # name file pattern (grep -E)
-  if grep -qE -- "$3" "$2"; then ok "$1"; else fail "$1: no match for '$3' in:"; head -30 "$2"; fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../testlib.sh"
 xyz=$src/fixtures/ablation/fig11_plane_with_hole.xyz
 "$sdg" reconstruct "$xyz" -o "$work/default.off" --trace "$work/default.jsonl" --quiet >/dev/null
 "$sdg" reconstruct "$xyz" -o "$work/no13.off" --disable rule13 --quiet >/dev/null
@@ -50,4 +45,4 @@ expect "a quadrilateral refused at its other side" "$work/squares.txt" \
   'upstream, 2–6: a side of the Step 6 quadrilateral of 0–2 and 4–6, whose other side 0–4 Rule 8 \(Object\) refused \[trace line 19\]'
 expect "the refusal listed under the edge" "$work/squares.txt" \
   '^    \[trace line 19\] Step 6, Rule 8 \(Object\): rejected edge 0–4; witness objects 0–4'
-[ "$failures" -eq 0 ] && echo "all passed" || { echo "$failures failure(s)"; exit 1; }
+finish

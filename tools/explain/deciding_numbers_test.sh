@@ -16,12 +16,7 @@ set -u
 sdg=$1 sample=$2 src=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-ok() { echo "ok: $*"; }
-expect() {  # name file pattern (grep -E)
-  if grep -qE -- "$3" "$2"; then ok "$1"; else fail "$1: no match for '$3' in:"; head -30 "$2"; fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../testlib.sh"
 X=$src/fixtures/ablation
 
 "$sdg" reconstruct "$X/fig12_ridge.xyz" -o "$work/f12.off" --trace "$work/f12.jsonl" --quiet >/dev/null
@@ -79,4 +74,4 @@ expect "Rule 3 recomputed for the deleted edge agrees with the trace" "$work/t2.
   'at 185: \|ab\| = 0\.4001 > 2 × 0\.1818 = 0\.3637'
 expect "Rule 3 recomputed: deleted" "$work/t2.txt" 'recomputed on SDG\(3\): deleted, condition 1 fails'
 
-[ "$failures" -eq 0 ] && echo "all passed" || { echo "$failures failure(s)"; exit 1; }
+finish
