@@ -24,16 +24,18 @@ TreeBox tree_box(const Box& b) {
   return {TreePoint(b.lo[0], b.lo[1], b.lo[2]), TreePoint(b.hi[0], b.hi[1], b.hi[2])};
 }
 
-// What the tree sorts by: the entry's box, each side at least an eighth of its
-// longest side. The boxes of flat geometry (faces and edges in a coordinate
-// plane, as on a scanned cube) have no volume, so the R-tree's split and
+// What the tree sorts by, with FlatBoxes::kThicken: the entry's box, each side
+// at least an eighth of its longest side. The boxes of flat geometry (faces in
+// a coordinate plane, as on a scanned cube) have no volume, so the R-tree's split and
 // choose-subtree heuristics, which compare volumes, see only ties and build a
 // tree whose query visits most of its nodes. The thickened box contains the
 // entry's box, so a query of the tree finds every entry whose own box meets
 // the query box; query() then keeps exactly those.
 struct ThickenedBox {
   using result_type = TreeBox;
+  bool thicken = false;  // off: the entry's box itself (boxes with a volume, such as reach boxes)
   TreeBox operator()(const TreeEntry& e) const {
+    if (!thicken) return e.first;
     const TreePoint& lo = e.first.min_corner();
     const TreePoint& hi = e.first.max_corner();
     const double side[3] = {hi.get<0>() - lo.get<0>(), hi.get<1>() - lo.get<1>(), hi.get<2>() - lo.get<2>()};
@@ -54,11 +56,14 @@ struct ThickenedBox {
 
 }  // namespace
 
+using Rtree = bgi::rtree<TreeEntry, bgi::quadratic<16>, ThickenedBox>;
+
 struct EdgeBoxTree::Tree {
-  bgi::rtree<TreeEntry, bgi::quadratic<16>, ThickenedBox> rtree;
+  Rtree rtree;
 };
 
-EdgeBoxTree::EdgeBoxTree() : tree_(std::make_unique<Tree>()) {}
+EdgeBoxTree::EdgeBoxTree(FlatBoxes flat)
+    : tree_(std::make_unique<Tree>(Tree{Rtree(bgi::quadratic<16>(), ThickenedBox{flat == FlatBoxes::kThicken})})) {}
 
 EdgeBoxTree::EdgeBoxTree(const std::vector<std::pair<EdgeKey, Box>>& entries) {
   std::vector<TreeEntry> boxes;
@@ -67,7 +72,7 @@ EdgeBoxTree::EdgeBoxTree(const std::vector<std::pair<EdgeKey, Box>>& entries) {
     boxes.push_back({tree_box(box), edges_.size()});
     edges_.push_back(edge);
   }
-  tree_ = std::make_unique<Tree>(Tree{{boxes.begin(), boxes.end(), bgi::quadratic<16>(), ThickenedBox()}});
+  tree_ = std::make_unique<Tree>(Tree{Rtree(boxes.begin(), boxes.end(), bgi::quadratic<16>(), ThickenedBox())});
 }
 EdgeBoxTree::~EdgeBoxTree() = default;
 EdgeBoxTree::EdgeBoxTree(EdgeBoxTree&&) noexcept = default;

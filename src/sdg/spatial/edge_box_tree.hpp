@@ -5,9 +5,10 @@
 // Each inserted edge carries a box (normally segment_reach_box of the edge).
 // query() returns, without duplicates and sorted, exactly the inserted edges
 // whose box meets the query box: the boxes live in an R-tree (Boost.Geometry,
-// quadratic splits) that sorts them by a thickened copy (no side shorter than
-// an eighth of the longest, so that flat boxes have a volume to compare), and
-// each box the tree reports is tested itself. The tree's shape depends on the
+// quadratic splits), and each box the tree reports is tested itself. A tree
+// made with FlatBoxes::kThicken sorts its boxes by thickened copies (no side
+// shorter than an eighth of the longest), so that flat boxes (faces in a
+// coordinate plane) have a volume to compare. The tree's shape depends on the
 // insertion order, its answer does not: the result is sorted.
 #pragma once
 
@@ -19,9 +20,13 @@
 
 namespace sdg {
 
+// kThicken for indices of boxes that may be flat (FaceBoxTree); reach boxes of
+// edges always have a volume and are cheaper to index as they are.
+enum class FlatBoxes { kAsTheyAre, kThicken };
+
 class EdgeBoxTree {
  public:
-  EdgeBoxTree();
+  explicit EdgeBoxTree(FlatBoxes flat = FlatBoxes::kAsTheyAre);
   // The same as inserting each entry, built at once (R-tree bulk loading).
   explicit EdgeBoxTree(const std::vector<std::pair<EdgeKey, Box>>& entries);
   ~EdgeBoxTree();

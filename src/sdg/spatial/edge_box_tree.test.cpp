@@ -86,7 +86,7 @@ TEST_CASE("EdgeBoxTree answers exactly for flat boxes", "[spatial]") {
   // them by thickened copies, but a box only near one is not reported.
   std::mt19937 random(13);
   std::uniform_real_distribution<double> position(-1, 1), size(0, 0.02);
-  EdgeBoxTree tree;
+  EdgeBoxTree tree(FlatBoxes::kThicken);
   std::vector<std::pair<EdgeKey, Box>> inserted;
   for (std::size_t i = 0; i < 3000; ++i) {
     Box b;

@@ -21,7 +21,7 @@ class FaceBoxTree {
   void query(const Box& box, std::vector<std::size_t>& out) const;
 
  private:
-  EdgeBoxTree tree_;  // entry (id, id) stands for face id
+  EdgeBoxTree tree_{FlatBoxes::kThicken};  // entry (id, id) stands for face id; faces in a plane have flat boxes
 };
 
 }  // namespace sdg
