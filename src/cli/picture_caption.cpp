@@ -44,6 +44,17 @@ std::string entries_text(const std::vector<std::string>& names) {
   return out;
 }
 
+// The rules of a step in the registry's order, as "Rules 13, 9, 12 and 14".
+std::string rules_in_order_text(int step) {
+  std::vector<std::string> numbers;
+  for (const std::string& name : rules_of_step(step))
+    if (name.rfind("rule", 0) == 0 && find_rule_info(name)) numbers.push_back(std::to_string(std::stoi(name.substr(4))));
+  std::string out = numbers.size() == 1 ? "Rule " : "Rules ";
+  for (std::size_t k = 0; k < numbers.size(); ++k)
+    out += (k == 0 ? "" : k + 1 == numbers.size() ? " and " : ", ") + numbers[k];
+  return out;
+}
+
 }  // namespace
 
 std::string stage_title(int stage) {
@@ -95,7 +106,7 @@ std::vector<std::string> stage_story(int stage) {
               "of the quadrilateral are added when Rules 6, 8, 1 and 2 hold: the wire frame closes."};
     default:
       return {"Edge pairs are taken smallest angle first; each induces a triangle unless a rule refuses it:",
-              "Rules 13, 9, 12, 1, 2, 11, 10 and 14 (the optimal triangulation around a point, Definition 5)."};
+              rules_in_order_text(7) + " (the optimal triangulation around a point, Definition 5)."};
   }
 }
 
