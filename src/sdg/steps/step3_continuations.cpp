@@ -1,9 +1,19 @@
 #include "sdg/steps/step3_continuations.hpp"
 
+#include "sdg/exact/angle_filter.hpp"
+
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/strong_components.hpp>
 
 namespace sdg {
+
+Continuations continuations_with_angle_at_least(const Sdg& graph, const std::vector<Point3>& points,
+                                                const std::vector<Box>& boxes, const AngleThreshold& angle_min) {
+  const AngleFilter angle(points, boxes, angle_min);
+  return Continuations(graph, [&](std::size_t u, std::size_t v, std::size_t w) {
+    return angle.compare(u, v, w) != CGAL::SMALLER;
+  });
+}
 
 ContinuationComponents::ContinuationComponents(const Continuations& c) {
   const std::size_t n = c.nb.size();

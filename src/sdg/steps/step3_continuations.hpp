@@ -6,6 +6,8 @@
 // closed walk at all.
 #pragma once
 
+#include "sdg/exact/angle_predicates.hpp"
+#include "sdg/exact/box.hpp"
 #include "sdg/graph/sdg.hpp"
 
 #include <algorithm>
@@ -40,6 +42,12 @@ struct Continuations {
     return std::binary_search(a.begin(), a.end(), w);
   }
 };
+
+// The continuations u → v → w whose angle at v is at least angle_min
+// (Definition 1's condition 1, Definition 2's condition), decided by the
+// filtered exact comparison (exact/angle_filter.hpp) on the points' boxes.
+Continuations continuations_with_angle_at_least(const Sdg& graph, const std::vector<Point3>& points,
+                                                const std::vector<Box>& boxes, const AngleThreshold& angle_min);
 
 // The strongly connected components of the continuation graph. Every closed
 // walk (every ring) lies inside one non-trivial component, so a walk never

@@ -74,10 +74,7 @@ std::vector<Path> find_paths(const Context& context, const Sdg& graph, std::size
   const auto& points = context.points.points;
   const Def2 def(context.params);
   const std::vector<Box> boxes = point_boxes(points);
-  const AngleFilter angle(points, boxes, def.angle_min);  // = path_angle_holds, filtered
-  const Continuations straight(graph, [&](std::size_t u, std::size_t v, std::size_t w) {
-    return angle.compare(u, v, w) != CGAL::SMALLER;
-  });
+  const Continuations straight = continuations_with_angle_at_least(graph, points, boxes, def.angle_min);  // path_angle_holds
   const std::size_t n = graph.vertex_count();
   std::set<std::vector<std::size_t>> open, closed;
   std::set<EdgeKey> covered;

@@ -24,15 +24,21 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
   const auto& points = context.points.points;
   const Def1 def(context.params);
   const std::vector<Box> boxes = point_boxes(points);
-  const AngleFilter angle(points, boxes, def.angle_min);  // = ring_angle_holds, filtered
-  const Continuations turn(graph, [&](std::size_t u, std::size_t v, std::size_t w) {
-    return angle.compare(u, v, w) != CGAL::SMALLER;
-  });
+  const Continuations turn = continuations_with_angle_at_least(graph, points, boxes, def.angle_min);  // ring_angle_holds
   const ContinuationComponents components(turn);
   const std::size_t n = graph.vertex_count();
   std::vector<char> on_path(n, 0);
   std::vector<Ring> rings;
   truncated = 0;
+  // Definition 1 on a closed walk, traced; a ring when it holds.
+  auto examine = [&](const std::vector<std::size_t>& cycle) {
+    const RingCheck check = check_ring(points, cycle, def);
+    if (check.failed_condition == 0) rings.push_back(check.ring);
+    trace.record(feature_decision(trace_name("def1", 3), cycle, check.failed_condition == 0,
+                                  check.failed_condition == 0
+                                      ? "a ring"
+                                      : "condition " + std::to_string(check.failed_condition) + " fails"));
+  };
   // A component that is a single directed cycle has exactly one closed walk:
   // the cycle itself, read off in linear time (no search from each of its vertices).
   std::set<std::vector<std::size_t>> cycles_seen;
@@ -61,12 +67,7 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
     }
     cycle = canonical_cycle(cycle);
     if (!cycles_seen.insert(cycle).second) continue;  // the reverse direction
-    const RingCheck check = check_ring(points, cycle, def);
-    if (check.failed_condition == 0) rings.push_back(check.ring);
-    trace.record(feature_decision(trace_name("def1", 3), cycle, check.failed_condition == 0,
-                                  check.failed_condition == 0
-                                      ? "a ring"
-                                      : "condition " + std::to_string(check.failed_condition) + " fails"));
+    examine(cycle);
   }
   for (std::size_t s = 0; s < n; ++s) {
     std::size_t expansions = 0;
@@ -93,14 +94,7 @@ std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size
           break;
         }
         if (w == s) {
-          if (path.size() >= 3 && path[1] < path.back() && turn.allows(cur, s, v1)) {
-            const RingCheck check = check_ring(points, path, def);
-            if (check.failed_condition == 0) rings.push_back(check.ring);
-            trace.record(feature_decision(trace_name("def1", 3), path, check.failed_condition == 0,
-                                          check.failed_condition == 0
-                                              ? "a ring"
-                                              : "condition " + std::to_string(check.failed_condition) + " fails"));
-          }
+          if (path.size() >= 3 && path[1] < path.back() && turn.allows(cur, s, v1)) examine(path);
           continue;
         }
         if (w < s || on_path[w] || components.component[components.node(turn, cur, w)] != component) continue;
