@@ -4,11 +4,11 @@
 // (sorted) index triple; face ids are the order of insertion.
 #pragma once
 
+#include "sdg/core/edge_face_table.hpp"
 #include "sdg/core/edge_key.hpp"
 #include "sdg/core/face.hpp"
 
 #include <algorithm>
-#include <unordered_map>
 #include <vector>
 
 namespace sdg {
@@ -26,7 +26,7 @@ class FaceSet {
     const std::size_t id = faces_.size();
     faces_.push_back(f);
     for (int k = 0; k < 3; ++k) {
-      at_edge_[edge_key(f[k], f[(k + 1) % 3])].push_back(id);
+      at_edge_.add(f[k], f[(k + 1) % 3], id);
       at_vertex_[f[k]].push_back(id);
     }
     return id;
@@ -35,27 +35,21 @@ class FaceSet {
   void pop_back() {
     const Face f = faces_.back();
     for (int k = 0; k < 3; ++k) {
-      auto it = at_edge_.find(edge_key(f[k], f[(k + 1) % 3]));
-      it->second.pop_back();
-      if (it->second.empty()) at_edge_.erase(it);
+      at_edge_.remove_last(f[k], f[(k + 1) % 3]);
       at_vertex_[f[k]].pop_back();
     }
     faces_.pop_back();
   }
   const std::vector<Face>& faces() const { return faces_; }
   std::size_t size() const { return faces_.size(); }
-  // Face ids at the edge ab, in increasing id.
-  const std::vector<std::size_t>& at_edge(std::size_t a, std::size_t b) const {
-    static const std::vector<std::size_t> none;
-    const auto it = at_edge_.find(edge_key(a, b));
-    return it == at_edge_.end() ? none : it->second;
-  }
+  // Face ids at the edge ab, in increasing id (valid until the next add or pop_back).
+  FaceIdRange at_edge(std::size_t a, std::size_t b) const { return at_edge_.ids(a, b); }
   // Face ids at the point v, in increasing id.
   const std::vector<std::size_t>& at_vertex(std::size_t v) const { return at_vertex_[v]; }
 
  private:
   std::vector<Face> faces_;
-  std::unordered_map<EdgeKey, std::vector<std::size_t>, EdgeKeyHash> at_edge_;
+  EdgeFaceTable at_edge_;
   std::vector<std::vector<std::size_t>> at_vertex_;
 };
 

@@ -5,11 +5,20 @@
 #include <limits>
 #include <queue>
 #include <tuple>
+#include <utility>
 
 namespace sdg {
 namespace {
 
 constexpr std::size_t kLeafSize = 8;
+constexpr std::size_t kMaxStack = 130;
+
+// inner lies inside outer (then every box inside inner meets outer).
+bool box_inside(const Box& inner, const Box& outer) {
+  for (int k = 0; k < 3; ++k)
+    if (inner.lo[k] < outer.lo[k] || inner.hi[k] > outer.hi[k]) return false;
+  return true;
+}
 
 Box merged(const Box& a, const Box& b) {
   Box m;
@@ -29,6 +38,11 @@ PointKdTree::PointKdTree(const std::vector<Point3>& points) {
   for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
   nodes_.reserve(2 * points.size() / kLeafSize + 2);
   if (!points.empty()) build(0, points.size());
+  // From here on boxes_[i] is the box of point order_[i]: a leaf's boxes lie side by side.
+  std::vector<Box> ordered;
+  ordered.reserve(order_.size());
+  for (std::size_t i : order_) ordered.push_back(boxes_[i]);
+  boxes_ = std::move(ordered);
 }
 
 std::size_t PointKdTree::build(std::size_t begin, std::size_t end) {
@@ -58,17 +72,22 @@ std::size_t PointKdTree::build(std::size_t begin, std::size_t end) {
 void PointKdTree::points_in_box(const Box& query, std::vector<std::size_t>& out) const {
   if (nodes_.empty()) return;
   const std::size_t first = out.size();
-  std::vector<std::size_t> stack{0};
-  while (!stack.empty()) {
-    const Node& node = nodes_[stack.back()];
-    stack.pop_back();
+  // Depth-first on a fixed stack: the tree is balanced (median splits), so
+  // its depth is below 64 and the stack never holds more than depth + 1 nodes.
+  std::size_t stack[kMaxStack];
+  std::size_t top = 0;
+  stack[top++] = 0;
+  while (top != 0) {
+    const Node& node = nodes_[stack[--top]];
     if (!boxes_intersect(node.bounds, query)) continue;
-    if (node.left == 0) {
+    if (box_inside(node.bounds, query)) {  // every point box below the node meets the query
+      out.insert(out.end(), order_.begin() + std::ptrdiff_t(node.begin), order_.begin() + std::ptrdiff_t(node.end));
+    } else if (node.left == 0) {
       for (std::size_t i = node.begin; i < node.end; ++i)
-        if (boxes_intersect(boxes_[order_[i]], query)) out.push_back(order_[i]);
+        if (boxes_intersect(boxes_[i], query)) out.push_back(order_[i]);
     } else {
-      stack.push_back(node.left);
-      stack.push_back(node.right);
+      stack[top++] = node.left;
+      stack[top++] = node.right;
     }
   }
   std::sort(out.begin() + std::ptrdiff_t(first), out.end());
@@ -93,7 +112,7 @@ void PointKdTree::visit_nearest_first(const Box& query, const std::function<doub
     const Node& node = nodes_[id];
     if (node.left == 0) {
       for (std::size_t i = node.begin; i < node.end; ++i)
-        queue.emplace(squared_distance_lower_bound(boxes_[order_[i]], query), false, order_[i]);
+        queue.emplace(squared_distance_lower_bound(boxes_[i], query), false, order_[i]);
     } else {
       queue.emplace(squared_distance_lower_bound(nodes_[node.left].bounds, query), true, node.left);
       queue.emplace(squared_distance_lower_bound(nodes_[node.right].bounds, query), true, node.right);

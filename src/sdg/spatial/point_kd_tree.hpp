@@ -44,7 +44,7 @@ class PointKdTree {
   };
   std::size_t build(std::size_t begin, std::size_t end);
 
-  std::vector<Box> boxes_;
+  std::vector<Box> boxes_;          // after the build, boxes_[i] is the box of point order_[i]
   std::vector<std::size_t> order_;
   std::vector<Node> nodes_;
 };

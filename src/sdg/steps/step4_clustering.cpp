@@ -4,6 +4,7 @@
 #include "sdg/rules/rule03_graph_clustering.hpp"
 #include "sdg/rules/rule04_ring_clustering.hpp"
 #include "sdg/rules/step_rules.hpp"
+#include "sdg/steps/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -57,8 +58,9 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
     adjacency.emplace(graph);
   }
 
-  // Rule 4's violating rings of the edge under test (set by its test, read for the note).
-  std::optional<std::pair<std::size_t, std::size_t>> rings;
+  // Rule 4's violating rings of the edge under test (set by its test, read for
+  // the note): one per thread, since the edges are judged in parallel.
+  static thread_local std::optional<std::pair<std::size_t, std::size_t>> rings_under_test;
   const StepRules<EdgeCandidate> rules = bind_step_rules<EdgeCandidate>(
       context.rules, context, 4,
       {{"rule03",
@@ -68,20 +70,37 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
         }},
        {"rule04",
         [&](const EdgeCandidate& c) {
-          rings = rule04_violating_rings(points, feature_index, c.edge, rule04);
-          return rings ? rule04_ring_clustering(points, feature_index, c.edge, rule04) : Verdict::accept();
+          rings_under_test = rule04_violating_rings(points, feature_index, c.edge, rule04);
+          return rings_under_test ? rule04_ring_clustering(points, feature_index, c.edge, rule04) : Verdict::accept();
         }}},
       context.rules.edge_rules());
+
+  // Every verdict reads SDG(3) only (the deletions come after), so the edges
+  // are judged in parallel into one slot each and committed in edge order:
+  // the output is the same for every thread count. User-defined rules are
+  // judged on one thread (nothing says they may run concurrently).
+  struct Judged {
+    const StepRule<EdgeCandidate>* failed = nullptr;
+    Verdict verdict = Verdict::accept();
+    std::optional<std::pair<std::size_t, std::size_t>> rings;
+  };
+  const std::vector<EdgeKey> edges = graph.edges();
+  std::vector<Judged> judged(edges.size());
+  for_each_index(context.rules.edge_rules().empty() ? context.threads : 1, edges.size(), [&](std::size_t i) {
+    rings_under_test.reset();
+    auto [failed, verdict] = first_failure(rules, EdgeCandidate{4, graph, edges[i], std::nullopt});
+    judged[i] = {failed, std::move(verdict), rings_under_test};
+  });
 
   clustering.separated_rings.clear();
   const std::string rule03_name = trace_name("rule03", 4);
   std::vector<EdgeKey> deleted;
-  for (const EdgeKey& e : graph.edges()) {
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const EdgeKey& e = edges[i];
+    const auto& [failed, verdict, rings] = judged[i];
     Decision d;
     d.step = 4;
     d.candidate = {e.first, e.second};
-    rings.reset();
-    const auto [failed, verdict] = first_failure(rules, EdgeCandidate{4, graph, e, std::nullopt});
     if (failed) d.rule = failed->name;
     if (d.rule == rule03_name) {
       d.note = "|ab| > clustering_factormax * average length of Nbhd(witness), and ab connects no ring with a ring or path";
