@@ -99,7 +99,8 @@ FIGURES = [
     dict(name="fig03a_rule01_overlaying_edges", paper="Figure 3(a)", shows="Rule 1",
          points=PLANE_7, decision={"rule": "rule01", "step": 6}, render=["--view", "-90,90"], labels={}),
     dict(name="fig03b_rule02_thin_triangle", paper="Figure 3(b)", shows="Rule 2",
-         points=PLANE_7B, decision={"rule": "rule02", "step": 6}, render=["--view", "-90,90"], labels={}),
+         points=PLANE_7B, decision={"rule": "rule02", "step": 6}, render=["--view", "-90,90"], labels={},
+         readings=["--reading", "rule02_point_range=all_beside"]),
     dict(name="fig06l_rule03_graph_clustering", paper="Figure 6 (left)", shows="Rule 3",
          points=two_squares(), decision={"rule": "rule03", "step": 4}, render=["--view", "-90,90"], labels={}),
     dict(name="fig06r_rule04_ring_clustering", paper="Figure 6 (right)", shows="Rule 4",
@@ -226,7 +227,8 @@ def excerpt(sdg, fig, work, src):
         xyz = os.path.join(src, "docs", "figures", "inputs", fig.get("input", name) + ".xyz")
         shown = "docs/figures/inputs/" + fig.get("input", name) + ".xyz"
     trace = os.path.join(work, name + ".jsonl")
-    run([sdg, "reconstruct", xyz, "-o", os.path.join(work, name + ".off"), "--trace", trace, "--quiet"])
+    run([sdg, "reconstruct", xyz, "-o", os.path.join(work, name + ".off"), "--trace", trace, "--quiet",
+         *fig.get("readings", [])])
     events = [json.loads(l) for l in open(trace)]
     line, event = decision_of(events, fig["decision"])
     args = explain_args(fig, event)
@@ -244,7 +246,7 @@ def render(sdg, fig, xyz, line, out_dir, work):
     cmd += ["--decision", str(line)] if line else ["--stage", "mesh"]
     for index, label in fig["labels"].items():
         cmd += ["--label", f"{index}={label}"]
-    cmd += fig["render"]
+    cmd += fig["render"] + fig.get("readings", [])
     png = run(cmd).split()[-1]
     shutil.copy(png, os.path.join(out_dir, fig["name"] + ".png"))
     if fig.get("mesh_too") and line:  # and the final mesh, as the decision left it

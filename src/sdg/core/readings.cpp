@@ -28,8 +28,12 @@ const std::vector<ReadingInfo>& reading_registry() {
          "graph edge with the other end, and on that side every triangle on this short edge is thin"},
         {"beside_except_short_edge",
          "every point beside ab, except one that makes ab thin at one end only and shares a graph edge with the other "
-         "end (whether or not a wider triangle on that short edge exists)"}},
-       in_profiles("all_beside", "beside_unforced", "beside_except_short_edge"), false, "docs/spec/readings.md#rule02_point_range"},
+         "end (whether or not a wider triangle on that short edge exists)"},
+        {"beside_except_needle",
+         "every point beside ab, except one that makes ab thin at one end only, shares a graph edge with the other end "
+         "and lies within |ab|*sin(thin_triangle_anglemin) of it: the thin triangle is a needle on a short edge, not a "
+         "cap over the middle of ab"}},
+       in_profiles("all_beside", "beside_except_needle", "beside_except_short_edge"), false, "docs/spec/readings.md#rule02_point_range"},
       {"rule02_in_step7", "Rule 2, Step 7",
        "IF the edge pair ee, the point p and the induced triangle fulfill ... Thin Triangle Rule 2",
        {{"closing_edge", "the closing edge ab, when new, is judged as any edge to be inserted (rule02_point_range)"},

@@ -57,6 +57,7 @@ Rule02::PointRange point_range_of(const ReadingSet& readings) {
   if (v == "neighbours_beside") return Rule02::PointRange::neighbours_beside;
   if (v == "beside_unforced") return Rule02::PointRange::beside_unforced;
   if (v == "beside_except_short_edge") return Rule02::PointRange::beside_except_short_edge;
+  if (v == "beside_except_needle") return Rule02::PointRange::beside_except_needle;
   return Rule02::PointRange::all_beside;
 }
 
@@ -120,6 +121,11 @@ bool every_triangle_on_is_thin(const std::vector<Point3>& points, std::size_t a,
   return true;
 }
 
+bool short_at_scale_of(const Point3& n, const Point3& p, const Point3& a, const Point3& b, const Rule02& rule) {
+  const Rational cos_squared_side = 1 - squared_distance(n, p) / squared_distance(a, b);
+  return rule.thin.compare_with_cos_squared(cos_squared_side) != CGAL::SMALLER;
+}
+
 bool forced_by_short_edge(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
                           std::size_t p, const Rule02& rule, const PointKdTree* index) {
   const auto [a, b] = candidate;
@@ -130,6 +136,7 @@ bool forced_by_short_edge(const std::vector<Point3>& points, const Sdg& graph, c
   const std::size_t near_end = thin_at_b ? a : b;  // the end p is close to: the short side is near_end p
   const std::size_t far_end = thin_at_b ? b : a;
   if (!graph.has_edge(near_end, p)) return false;
+  if (rule.range == Rule02::PointRange::beside_except_needle) return short_at_scale_of(points[near_end], pp, pa, pb, rule);
   return rule.range == Rule02::PointRange::beside_except_short_edge ||
          every_triangle_on_is_thin(points, near_end, p, far_end, rule, index);
 }

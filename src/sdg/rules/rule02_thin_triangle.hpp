@@ -31,7 +31,7 @@ namespace sdg {
 // Rule 2 prepared once per step.
 struct Rule02 {
   // Which points count (reading rule02_point_range, docs/spec/readings.md).
-  enum class PointRange { all_beside, neighbours_beside, beside_unforced, beside_except_short_edge };
+  enum class PointRange { all_beside, neighbours_beside, beside_unforced, beside_except_short_edge, beside_except_needle };
   explicit Rule02(const Params& params, PointRange range = PointRange::all_beside);
   Rule02(const Params& params, const ReadingSet& readings);
   PointRange range;
@@ -70,11 +70,20 @@ Verdict rule02_thin_triangle_neighbours(const std::vector<Point3>& points, const
 // the ball that holds every point seeing ap under the bound or more.
 bool every_triangle_on_is_thin(const std::vector<Point3>& points, std::size_t a, std::size_t p, std::size_t b,
                                const Rule02& rule, const PointKdTree* index);
+// beside_except_needle: the short edge np (n the end of ab that p is close
+// to) is no longer than |ab|·sin θ. Then every triangle n p x whose corner x
+// lies at least |ab| from n has an angle of at most θ at x (law of sines:
+// sin∠x = |np|·sin∠p / |nx| ≤ sin θ, and ∠x < ∠p): the thin triangle abp is
+// a needle on a short edge, not a cap whose apex p lies over the middle of ab.
+// Exact: 1 − |np|²/|ab|² ≥ cos²θ.
+bool short_at_scale_of(const Point3& n, const Point3& p, const Point3& a, const Point3& b, const Rule02& rule);
 bool forced_by_short_edge(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
                           std::size_t p, const Rule02& rule, const PointKdTree* index);
-// beside_unforced, and beside_except_short_edge (the same exemption without its
+// beside_unforced, beside_except_short_edge (the same exemption without its
 // last condition: any point that makes ab thin at one end only and shares a
-// graph edge with the other end is exempt), by rule.range.
+// graph edge with the other end is exempt) and beside_except_needle (that
+// exemption when the short edge is short at the scale of ab, see
+// short_at_scale_of), by rule.range.
 Verdict rule02_thin_triangle_unforced(const RuleContext& context, const Sdg& graph, const EdgeKey& candidate,
                                       const Rule02& rule, const PointKdTree* index);
 

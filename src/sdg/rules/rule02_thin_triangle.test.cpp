@@ -148,6 +148,32 @@ TEST_CASE("Rule 2, reading beside_unforced: a cap (thin at both ends) is never e
       CHECK_FALSE(judge(c, range, brute).accepted);
 }
 
+TEST_CASE("Rule 2, reading beside_except_needle: exempt on a short edge, not on a cap thin at one end", "[rule02][readings]") {
+  for (bool brute : {true, false}) {
+    // the close pair is a needle (|short edge| < |ab| sin θ) with or without a fair triangle on it
+    CHECK(judge(close_pair(false), Rule02::PointRange::beside_except_needle, brute).accepted);
+    CHECK(judge(close_pair(true), Rule02::PointRange::beside_except_needle, brute).accepted);
+    CHECK_FALSE(judge(close_pair(false, false), Rule02::PointRange::beside_except_needle, brute).accepted);
+  }
+  // p = (0.6, 0.1, 0) over ab = (0,0,0)-(1,0,0): 9.46° at a, 14.0° at b, joined to b, |bp| = 0.41 > sin 10° = 0.174
+  const std::vector<Point3> pts = {{0, 0, 0}, {1, 0, 0}, {q(3, 5), q(1, 10), 0}};
+  ClosePair cap{pts, Sdg(3), edge_key(0, 1), 1};
+  cap.graph.add_edge(1, 2, 1);
+  for (bool brute : {true, false}) {
+    const Verdict v = judge(cap, Rule02::PointRange::beside_except_needle, brute);
+    CHECK_FALSE(v.accepted);
+    CHECK(v.witness == std::vector<std::size_t>{2});
+    CHECK(judge(cap, Rule02::PointRange::beside_except_short_edge, brute).accepted);
+    CHECK(judge(cap, Rule02::PointRange::beside_unforced, brute).accepted);  // no point on a's side of bp
+  }
+  // exactly at the scale bound, sin²30° = 1/4: |bp| = |ab| / 2 is still a needle (1 − 1/4 = cos²30°)
+  Params p30;
+  p30.thin_triangle_anglemin = 30;
+  const Rule02 rule30(p30, Rule02::PointRange::beside_except_needle);
+  CHECK(short_at_scale_of({1, 0, 0}, {1, q(1, 2), 0}, {0, 0, 0}, {1, 0, 0}, rule30));
+  CHECK_FALSE(short_at_scale_of({1, 0, 0}, {1, q(501, 1000), 0}, {0, 0, 0}, {1, 0, 0}, rule30));
+}
+
 TEST_CASE("Rule 2, reading neighbours_beside: only graph neighbours of a or b count", "[rule02][readings]") {
   for (bool brute : {true, false}) {
     CHECK_FALSE(judge(close_pair(false), Rule02::PointRange::neighbours_beside, brute).accepted);
