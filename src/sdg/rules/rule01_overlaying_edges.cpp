@@ -1,6 +1,9 @@
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 
 #include "sdg/exact/point_filters.hpp"
+#include "sdg/rules/rule_set.hpp"
+
+#include <stdexcept>
 
 namespace sdg {
 
@@ -43,8 +46,8 @@ EdgeBoxTree rule01_index(const std::vector<Point3>& points, const Sdg& graph, co
   return EdgeBoxTree(entries);
 }
 
-Rule01Index::Rule01Index(const RuleContext& context, const Sdg& graph, const Rule01& rule)
-    : points_(context.points.points), rule_(rule) {
+Rule01Index::Rule01Index(const RuleContext& context, const Sdg& graph)
+    : points_(context.points.points), rule_(context.params) {
   if (!context.brute) tree_.emplace(rule01_index(points_, graph, rule_));
 }
 
@@ -85,6 +88,23 @@ Verdict rule01_overlaying_edges(const RuleContext& context, const Sdg& graph, co
   const auto& points = context.points.points;
   return context.brute || index == nullptr ? rule01_overlaying_edges_brute(points, graph, candidate, rule)
                                            : rule01_overlaying_edges_indexed(points, graph, candidate, rule, *index);
+}
+
+EdgeTest rule01_edge_form(const StepInputs& inputs) {
+  if (!inputs.rule01_index) throw std::logic_error("Rule 1 needs the step's Rule01Index");
+  const RuleContext& context = inputs.context;
+  const Rule01Index* index = inputs.rule01_index;
+  return [&context, index](const EdgeCandidate& c) {
+    Verdict v = rule01_overlaying_edges(context, c.graph, c.edge, index->rule(), index->get());
+    if (v.accepted && c.partner) {
+      const auto& points = context.points.points;
+      const EdgeKey& e = c.edge;
+      const EdgeKey& f = *c.partner;
+      if (edges_overlay(points[f.first], points[f.second], points[e.first], points[e.second], index->rule()))
+        return Verdict::rejected_by_edge(f.first, f.second);
+    }
+    return v;
+  };
 }
 
 }  // namespace sdg

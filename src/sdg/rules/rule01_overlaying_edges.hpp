@@ -27,6 +27,7 @@
 #include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/sdg.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 #include "sdg/spatial/edge_box_tree.hpp"
 
 #include <optional>
@@ -53,17 +54,19 @@ EdgeBoxTree rule01_index(const std::vector<Point3>& points, const Sdg& graph, co
 
 // Rule 1's index over a step's graph as the step adds edges: built from the
 // graph when the run is indexed, absent when it is brute (get() is null, and
-// rule01_overlaying_edges takes the brute form). The step calls edge_added
-// for each edge it adds. The context and the rule must outlive it.
+// rule01_overlaying_edges takes the brute form), with the rule prepared from
+// the parameters. The step calls edge_added for each edge it adds. The
+// context must outlive it.
 class Rule01Index {
  public:
-  Rule01Index(const RuleContext& context, const Sdg& graph, const Rule01& rule);
+  Rule01Index(const RuleContext& context, const Sdg& graph);
+  const Rule01& rule() const { return rule_; }
   const EdgeBoxTree* get() const { return tree_ ? &*tree_ : nullptr; }
   void edge_added(const EdgeKey& e);
 
  private:
   const std::vector<Point3>& points_;
-  const Rule01& rule_;
+  Rule01 rule_;
   std::optional<EdgeBoxTree> tree_;
 };
 
@@ -80,5 +83,10 @@ Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const
 // Brute when context.brute or index == nullptr, indexed otherwise.
 Verdict rule01_overlaying_edges(const RuleContext& context, const Sdg& graph, const EdgeKey& candidate,
                                 const Rule01& rule, const EdgeBoxTree* index);
+
+// The rule as Steps 2, 5, 6 and 7 apply it to a new edge (registry.cpp):
+// over the step's Rule01Index; in Step 6 it also holds between the two new
+// sides of a quadrilateral (EdgeCandidate::partner).
+EdgeTest rule01_edge_form(const StepInputs& inputs);
 
 }  // namespace sdg

@@ -2,6 +2,7 @@
 
 #include "sdg/exact/point_filters.hpp"
 #include "sdg/exact/side_of_line.hpp"
+#include "sdg/rules/rule_set.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -188,6 +189,22 @@ Verdict rule02_thin_triangle(const RuleContext& context, const EdgeKey& candidat
   const auto& points = context.points.points;
   return context.brute || index == nullptr ? rule02_thin_triangle_brute(points, candidate, rule)
                                            : rule02_thin_triangle_indexed(points, candidate, rule, *index);
+}
+
+EdgeTest rule02_edge_form(const StepInputs& inputs) {
+  const RuleContext& context = inputs.context;
+  const PointKdTree* index = inputs.points_index;
+  return [&context, rule = Rule02(context.params, inputs.readings), index](const EdgeCandidate& c) {
+    return rule02_in_reading(context, c.graph, c.edge, rule, index);
+  };
+}
+
+TriangleTest rule02_triangle_form(const StepInputs& inputs) {
+  if (!inputs.readings.is("rule02_in_step7", "induced_triangle")) return {};
+  const std::vector<Point3>& points = inputs.context.points.points;
+  return [&points, rule = Rule02(inputs.context.params, inputs.readings)](const TriangleCandidate& t) {
+    return rule02_induced_triangle(points, t.p, t.a, t.b, rule);
+  };
 }
 
 }  // namespace sdg

@@ -22,6 +22,7 @@
 #include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/sdg.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 
 #include <vector>
@@ -92,5 +93,13 @@ Verdict rule02_in_reading(const RuleContext& context, const Sdg& graph, const Ed
 // Brute when context.brute or index == nullptr, indexed otherwise.
 Verdict rule02_thin_triangle(const RuleContext& context, const EdgeKey& candidate, const Rule02& rule,
                              const PointKdTree* index);
+
+// The rule as Steps 2, 5, 6 and 7 apply it to a new edge (registry.cpp), in
+// the reading rule02_point_range, over the points' kd-tree.
+EdgeTest rule02_edge_form(const StepInputs& inputs);
+// Step 7 under the reading rule02_in_step7 = induced_triangle: the triangle
+// pab itself (rule02_induced_triangle); otherwise an empty test, and Step 7
+// applies the edge form to the closing edge.
+TriangleTest rule02_triangle_form(const StepInputs& inputs);
 
 }  // namespace sdg

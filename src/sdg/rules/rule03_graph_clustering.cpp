@@ -1,9 +1,12 @@
 #include "sdg/rules/rule03_graph_clustering.hpp"
 
 #include "sdg/exact/length_predicates.hpp"
+#include "sdg/rules/rule_set.hpp"
 #include "sdg/spatial/box.hpp"
 
 #include <algorithm>
+#include <memory>
+#include <stdexcept>
 
 namespace sdg {
 
@@ -72,6 +75,18 @@ Verdict rule03_graph_clustering(const RuleContext& context, const Sdg& graph, co
     return Verdict::rejected_by_point(p);
   }
   return Verdict::accept();
+}
+
+EdgeTest rule03_edge_form(const StepInputs& inputs) {
+  if (!inputs.features) throw std::logic_error("Rule 3 needs the step's feature index");
+  const RuleContext& context = inputs.context;
+  const FeatureIndex* features = inputs.features;
+  const PointKdTree* index = inputs.points_index;
+  std::shared_ptr<const Adjacency> adjacency;
+  if (!context.brute) adjacency = std::make_shared<const Adjacency>(inputs.graph);
+  return [&context, features, index, adjacency, rule = Rule03(context.params)](const EdgeCandidate& c) {
+    return rule03_graph_clustering(context, c.graph, *features, c.edge, rule, index, adjacency.get());
+  };
 }
 
 }  // namespace sdg

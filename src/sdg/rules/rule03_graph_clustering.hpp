@@ -26,6 +26,7 @@
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/rules/feature_connection.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 
 #include <vector>
@@ -65,5 +66,9 @@ bool rule03_length_holds_at(const std::vector<Point3>& points, const Sdg& graph,
 Verdict rule03_graph_clustering(const RuleContext& context, const Sdg& graph, const FeatureIndex& features,
                                 const EdgeKey& ab, const Rule03& rule, const PointKdTree* index,
                                 const Adjacency* adjacency = nullptr);
+
+// The rule as Step 4 applies it to an edge of SDG(3) (registry.cpp): over the
+// points' kd-tree and, in the indexed form, an Adjacency of SDG(3) it builds.
+EdgeTest rule03_edge_form(const StepInputs& inputs);
 
 }  // namespace sdg

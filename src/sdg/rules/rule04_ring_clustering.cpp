@@ -1,6 +1,10 @@
 #include "sdg/rules/rule04_ring_clustering.hpp"
 
+#include "sdg/core/rule_context.hpp"
+#include "sdg/rules/rule_set.hpp"
 #include "sdg/spatial/segment_distance.hpp"
+
+#include <stdexcept>
 
 namespace sdg {
 
@@ -38,6 +42,15 @@ Verdict rule04_ring_clustering(const std::vector<Point3>& points, const FeatureI
                                const Rule04& rule) {
   const auto pair = rule04_violating_rings(points, features, ab, rule);
   return pair ? rejected_by_rings(features, *pair) : Verdict::accept();
+}
+
+EdgeTest rule04_edge_form(const StepInputs& inputs) {
+  if (!inputs.features) throw std::logic_error("Rule 4 needs the step's feature index");
+  const std::vector<Point3>& points = inputs.context.points.points;
+  const FeatureIndex* features = inputs.features;
+  return [&points, features, rule = Rule04(inputs.context.params)](const EdgeCandidate& c) {
+    return rule04_ring_clustering(points, *features, c.edge, rule);
+  };
 }
 
 }  // namespace sdg

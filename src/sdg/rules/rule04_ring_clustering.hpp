@@ -20,6 +20,7 @@
 #include "sdg/defs/def3_almost_perpendicular.hpp"
 #include "sdg/graph/features.hpp"
 #include "sdg/rules/feature_connection.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 
 #include <optional>
 #include <utility>
@@ -46,5 +47,8 @@ std::optional<std::pair<std::size_t, std::size_t>> rule04_violating_rings(const 
 // Verdict form: witness_kind "rings", witness = the vertices of r1 followed by those of r2.
 Verdict rule04_ring_clustering(const std::vector<Point3>& points, const FeatureIndex& features, const EdgeKey& ab,
                                const Rule04& rule);
+
+// The rule as Step 4 applies it to an edge of SDG(3) (registry.cpp).
+EdgeTest rule04_edge_form(const StepInputs& inputs);
 
 }  // namespace sdg

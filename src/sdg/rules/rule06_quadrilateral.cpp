@@ -1,5 +1,8 @@
 #include "sdg/rules/rule06_quadrilateral.hpp"
 
+#include "sdg/core/rule_context.hpp"
+#include "sdg/rules/rule_set.hpp"
+
 namespace sdg {
 
 Rule06::Rule06(const Params& params) : angle_min(params.quadri_edge_anglemin) {}
@@ -13,6 +16,13 @@ Verdict rule06_quadrilateral(const std::vector<Point3>& points, const Sdg& graph
         return Verdict::rejected_by_edge(x, w);
   }
   return Verdict::accept();
+}
+
+EdgeTest rule06_edge_form(const StepInputs& inputs) {
+  const std::vector<Point3>& points = inputs.context.points.points;
+  return [&points, rule = Rule06(inputs.context.params)](const EdgeCandidate& c) {
+    return rule06_quadrilateral(points, c.graph, c.edge, rule);
+  };
 }
 
 }  // namespace sdg

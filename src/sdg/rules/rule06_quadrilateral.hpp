@@ -14,6 +14,7 @@
 #include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/graph/sdg.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 
 #include <vector>
 
@@ -28,5 +29,8 @@ struct Rule06 {
 // w increasing) that encloses a smaller angle with e.
 Verdict rule06_quadrilateral(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& e,
                              const Rule06& rule);
+
+// The rule as Step 6 applies it to a new side (registry.cpp).
+EdgeTest rule06_edge_form(const StepInputs& inputs);
 
 }  // namespace sdg

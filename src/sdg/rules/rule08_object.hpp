@@ -19,6 +19,7 @@
 #include "sdg/core/verdict.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/rules/feature_connection.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 
 #include <utility>
 #include <vector>
@@ -35,5 +36,10 @@ struct Rule08 {
 // labels (the smallest point of each object), or "rings" and the two rings'
 // vertices.
 Verdict rule08_object(const Rule08& rule, const EdgeKey& e);
+
+// The rule as Step 6 applies it to a new side (registry.cpp): the objects are
+// the components of the graph as Step 6 begins, the rings those of the
+// feature index, the separated pairs those of Step 4.
+EdgeTest rule08_edge_form(const StepInputs& inputs);
 
 }  // namespace sdg

@@ -1,5 +1,7 @@
 #include "sdg/rules/rule09_triangle_incidence.hpp"
 
+#include "sdg/rules/rule_set.hpp"
+
 namespace sdg {
 
 Verdict rule09_triangle_incidence(const FaceSet& faces, const Face& candidate) {
@@ -8,6 +10,10 @@ Verdict rule09_triangle_incidence(const FaceSet& faces, const Face& candidate) {
   for (const EdgeKey& e : edges)
     if (faces.at_edge(e.first, e.second).size() >= 2) return Verdict::rejected_by_edge(e.first, e.second);
   return Verdict::accept();
+}
+
+TriangleTest rule09_triangle_form(const StepInputs&) {
+  return [](const TriangleCandidate& t) { return rule09_triangle_incidence(t.faces, t.face); };
 }
 
 }  // namespace sdg

@@ -6,9 +6,13 @@
 
 #include "sdg/core/face_set.hpp"
 #include "sdg/core/verdict.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 
 namespace sdg {
 
 Verdict rule09_triangle_incidence(const FaceSet& faces, const Face& candidate);
+
+// The rule as Step 7 applies it to its triangle (registry.cpp).
+TriangleTest rule09_triangle_form(const StepInputs& inputs);
 
 }  // namespace sdg

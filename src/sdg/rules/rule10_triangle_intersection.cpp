@@ -1,5 +1,10 @@
 #include "sdg/rules/rule10_triangle_intersection.hpp"
 
+#include "sdg/core/rule_context.hpp"
+#include "sdg/rules/rule_set.hpp"
+
+#include <stdexcept>
+
 namespace sdg {
 
 Verdict rule10_triangle_intersection_brute(const FaceSet& faces, const Face& candidate,
@@ -20,6 +25,17 @@ Verdict rule10_triangle_intersection_indexed(const std::vector<Point3>& points, 
     if (test.intersect(candidate, f)) return Verdict::rejected_by_face(f);
   }
   return Verdict::accept();
+}
+
+TriangleTest rule10_triangle_form(const StepInputs& inputs) {
+  if (!inputs.intersection) throw std::logic_error("Rule 10 needs the step's triangle intersection test");
+  const std::vector<Point3>& points = inputs.context.points.points;
+  const TriangleIntersection* test = inputs.intersection;
+  const FaceBoxTree* index = inputs.face_boxes;
+  return [&points, test, index](const TriangleCandidate& t) {
+    return index ? rule10_triangle_intersection_indexed(points, t.faces, t.face, *test, *index)
+                 : rule10_triangle_intersection_brute(t.faces, t.face, *test);
+  };
 }
 
 }  // namespace sdg

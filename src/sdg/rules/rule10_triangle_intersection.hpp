@@ -22,6 +22,7 @@
 #include "sdg/core/face_set.hpp"
 #include "sdg/core/verdict.hpp"
 #include "sdg/exact/triangle_intersection.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 #include "sdg/spatial/face_box_tree.hpp"
 
 #include <vector>
@@ -35,5 +36,9 @@ Verdict rule10_triangle_intersection_brute(const FaceSet& faces, const Face& can
 Verdict rule10_triangle_intersection_indexed(const std::vector<Point3>& points, const FaceSet& faces,
                                              const Face& candidate, const TriangleIntersection& test,
                                              const FaceBoxTree& index);
+
+// The rule as Step 7 applies it to its triangle (registry.cpp): indexed over
+// the step's FaceBoxTree when it has one, brute otherwise.
+TriangleTest rule10_triangle_form(const StepInputs& inputs);
 
 }  // namespace sdg

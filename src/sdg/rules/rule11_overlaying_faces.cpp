@@ -1,7 +1,9 @@
 #include "sdg/rules/rule11_overlaying_faces.hpp"
 
+#include "sdg/core/rule_context.hpp"
 #include "sdg/exact/length_predicates.hpp"
 #include "sdg/exact/point_filters.hpp"
+#include "sdg/rules/rule_set.hpp"
 #include "sdg/spatial/box.hpp"
 
 #include <algorithm>
@@ -80,6 +82,15 @@ Verdict rule11_overlaying_faces_indexed(const std::vector<Point3>& points, const
   std::vector<std::size_t> near;
   index.points_in_box(box, near);
   return first_violator(points, candidate, rule, near);
+}
+
+TriangleTest rule11_triangle_form(const StepInputs& inputs) {
+  const std::vector<Point3>& points = inputs.context.points.points;
+  const PointKdTree* index = inputs.points_index;
+  return [&points, index, rule = Rule11(inputs.context.params)](const TriangleCandidate& t) {
+    return index ? rule11_overlaying_faces_indexed(points, t.face, rule, *index)
+                 : rule11_overlaying_faces_brute(points, t.face, rule);
+  };
 }
 
 }  // namespace sdg

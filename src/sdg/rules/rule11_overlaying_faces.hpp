@@ -23,6 +23,7 @@
 #include "sdg/core/params.hpp"
 #include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 
 #include <vector>
@@ -44,5 +45,9 @@ Verdict rule11_overlaying_faces_brute(const std::vector<Point3>& points, const F
 // Falls back to the brute form when the rule is unbounded (overlay_anglemin >= 90°).
 Verdict rule11_overlaying_faces_indexed(const std::vector<Point3>& points, const Face& candidate,
                                         const Rule11& rule, const PointKdTree& index);
+
+// The rule as Step 7 applies it to its triangle (registry.cpp): indexed over
+// the points' kd-tree when the step has one, brute otherwise.
+TriangleTest rule11_triangle_form(const StepInputs& inputs);
 
 }  // namespace sdg

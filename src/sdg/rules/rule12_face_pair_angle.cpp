@@ -1,5 +1,8 @@
 #include "sdg/rules/rule12_face_pair_angle.hpp"
 
+#include "sdg/core/rule_context.hpp"
+#include "sdg/rules/rule_set.hpp"
+
 namespace sdg {
 namespace {
 
@@ -24,6 +27,13 @@ Verdict rule12_face_pair_angle(const std::vector<Point3>& points, const FaceSet&
     }
   }
   return Verdict::accept();
+}
+
+TriangleTest rule12_triangle_form(const StepInputs& inputs) {
+  const std::vector<Point3>& points = inputs.context.points.points;
+  return [&points, facepair = AngleThreshold(inputs.context.params.facepair_anglemin)](const TriangleCandidate& t) {
+    return rule12_face_pair_angle(points, t.faces, t.face, facepair);
+  };
 }
 
 }  // namespace sdg

@@ -13,6 +13,7 @@
 #include "sdg/core/face_set.hpp"
 #include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 
 #include <vector>
 
@@ -20,5 +21,8 @@ namespace sdg {
 
 Verdict rule12_face_pair_angle(const std::vector<Point3>& points, const FaceSet& faces, const Face& candidate,
                                const AngleThreshold& facepair_anglemin);
+
+// The rule as Step 7 applies it to its triangle (registry.cpp).
+TriangleTest rule12_triangle_form(const StepInputs& inputs);
 
 }  // namespace sdg

@@ -1,5 +1,8 @@
 #include "sdg/rules/rule13_edge_pair_angle.hpp"
 
+#include "sdg/core/rule_context.hpp"
+#include "sdg/rules/rule_set.hpp"
+
 namespace sdg {
 
 Verdict rule13_edge_pair_angle(const std::vector<Point3>& points, std::size_t p, std::size_t a, std::size_t b,
@@ -39,6 +42,15 @@ bool Rule13Scope::judges(const FaceSet& faces, std::size_t p, std::size_t a, std
   if (kind_ == Kind::every_pair) return true;
   if (!is_border_edge(faces, p, a) || !is_border_edge(faces, p, b)) return false;
   return kind_ == Kind::border_pairs || same_fan(faces, p, a, b);
+}
+
+TriangleTest rule13_triangle_form(const StepInputs& inputs) {
+  const std::vector<Point3>& points = inputs.context.points.points;
+  return [&points, scope = Rule13Scope(inputs.readings),
+          edgepair = AngleThreshold(inputs.context.params.edgepair_anglemax)](const TriangleCandidate& t) {
+    if (!scope.judges(t.faces, t.p, t.a, t.b)) return Verdict::accept();
+    return rule13_edge_pair_angle(points, t.p, t.a, t.b, edgepair);
+  };
 }
 
 }  // namespace sdg

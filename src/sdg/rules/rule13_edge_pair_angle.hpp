@@ -13,6 +13,7 @@
 #include "sdg/core/readings.hpp"
 #include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 
 #include <vector>
 
@@ -36,5 +37,9 @@ class Rule13Scope {
  private:
   enum class Kind { every_pair, border_pairs, fan_border_pairs } kind_;
 };
+
+// The rule as Step 7 applies it to its edge pair (registry.cpp): the pairs
+// the reading rule13_scope judges; the others hold.
+TriangleTest rule13_triangle_form(const StepInputs& inputs);
 
 }  // namespace sdg

@@ -14,10 +14,17 @@
 
 #include "sdg/core/verdict.hpp"
 #include "sdg/defs/def5_optimal_triangulation.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 
 namespace sdg {
 
 // `around_p` holds N(p) and the faces of FT at p.
 Verdict rule14_smoothness(const TriangulationAroundPoint& around_p, std::size_t a, std::size_t b, bool brute);
+
+// The rule as Step 7 applies it to its triangle (registry.cpp), on the
+// step's triangulations around the points: at p, and under the reading
+// rule14_scope = all_corners at a and b as well (their neighbours completed
+// by the closing edge).
+TriangleTest rule14_triangle_form(const StepInputs& inputs);
 
 }  // namespace sdg

@@ -99,11 +99,16 @@ class RuleSet {
   std::vector<UserRule<TriangleRule>> triangle_rules_;
 };
 
-// One rule as a step applies it: the name its refusals are recorded under and its test.
+struct RuleInfo;  // registry.hpp
+
+// One rule as a step applies it: the name its refusals are recorded under,
+// its test, and the registry entry it was built from (null for a step's own
+// refusal and for a user-defined rule).
 template <class Candidate>
 struct StepRule {
   std::string name;
   std::function<Verdict(const Candidate&)> test;
+  const RuleInfo* entry = nullptr;
 };
 
 template <class Candidate>

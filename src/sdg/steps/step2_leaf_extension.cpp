@@ -2,7 +2,7 @@
 
 #include "sdg/rules/new_edge_rules.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
-#include "sdg/rules/rule02_thin_triangle.hpp"
+#include "sdg/rules/step_rules.hpp"
 #include "sdg/spatial/box.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 
@@ -103,15 +103,19 @@ Decision leaf_decision(std::size_t leaf) {
 Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
   const auto& points = context.points.points;
   const LeafSearch search(context.params, points);
-  const Rule01 rule01(context.params);
-  const Rule02 rule02(context.params, context.readings);
   std::optional<PointKdTree> kd_tree;
   if (!context.brute) kd_tree.emplace(points);
-  Rule01Index overlay_index(context, graph, rule01);
+  Rule01Index overlay_index(context, graph);
   const PointKdTree* points_index = kd_tree ? &*kd_tree : nullptr;
-  const StepRules<EdgeCandidate> rules =
-      bind_step_rules(context.rules, context, 2, rules01_02(context, rule01, overlay_index.get(), rule02, points_index),
-                      context.rules.edge_rules());
+  StepInputs inputs{2, context, context.rules, context.readings, graph};
+  inputs.points_index = points_index;
+  inputs.rule01_index = &overlay_index;
+  const StepRules<EdgeCandidate> rules = edge_rules_of_step(inputs);
+  // The note of an insertion: the search's length bound and the rules in force.
+  std::vector<std::string> holding = paper_names(paper_rules_in(rules));
+  holding.insert(holding.begin(), "length");
+  const std::string inserted_note =
+      "closest cone point; " + and_list(holding) + (holding.size() == 1 ? " holds" : " hold");
 
   const bool neighbour_reference = context.readings.is("step2_length_reference", "neighbour_edges");
   for (std::size_t leaf : leaves_by_edge_length(points, graph)) {
@@ -137,7 +141,7 @@ Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
     decide_new_edge(rules, {2, graph, candidate, std::nullopt}, d);
     if (d.accepted) {
       d.rule = "step2_leaf_extension";
-      d.note = "closest cone point; length, Rule 1 and Rule 2 hold";
+      d.note = inserted_note;
       graph.add_edge(leaf, *add, 2);
       overlay_index.edge_added(candidate);
     }

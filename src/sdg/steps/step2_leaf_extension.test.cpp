@@ -201,3 +201,29 @@ TEST_CASE("Step 2: no leaf of SDG(2) on a 2,000-point torus has a valid cone can
   CHECK(leaves > 0);
   CHECK(extended > 50);
 }
+
+TEST_CASE("Step 2: the note of an insertion names the rules in force only", "[step2]") {
+  std::vector<Point3> arc;
+  for (int k = 0; k < 23; ++k) {
+    const double t = k * 3.14159265358979323846 / 12;
+    arc.push_back(testing::RandomPoints::point(std::cos(t), std::sin(t), 0));
+  }
+  const PointSet set = make_point_set(arc, "arc");
+  const Params params;
+  auto inserted_notes = [&](const RuleSet& rules) {
+    Trace trace(true);
+    run_pipeline(Context{set, params, false, rules}, 2, trace);
+    std::vector<std::string> notes;
+    for (const Decision& d : trace.decisions())
+      if (d.step == 2 && d.accepted) notes.push_back(d.note);
+    return notes;
+  };
+  CHECK(inserted_notes(RuleSet()) == std::vector<std::string>{"closest cone point; length, Rule 1 and Rule 2 hold"});
+  RuleSet without02;
+  without02.disable("rule02");
+  CHECK(inserted_notes(without02) == std::vector<std::string>{"closest cone point; length and Rule 1 hold"});
+  RuleSet neither;
+  neither.disable("rule01");
+  neither.disable("rule02");
+  CHECK(inserted_notes(neither) == std::vector<std::string>{"closest cone point; length holds"});
+}

@@ -51,38 +51,26 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
   const Rule03 rule03(context.params);
   const Rule04 rule04(context.params);
   std::optional<PointKdTree> kd_tree;
-  std::optional<Adjacency> adjacency;  // of SDG(3), which every rule sees (deletions come after)
-  if (!context.brute) {
-    kd_tree.emplace(points);
-    adjacency.emplace(graph);
-  }
-
-  // Rule 4's violating rings of the edge under test (set by its test, read for the note).
-  std::optional<std::pair<std::size_t, std::size_t>> rings;
-  const StepRules<EdgeCandidate> rules = bind_step_rules<EdgeCandidate>(
-      context.rules, context, 4,
-      {{"rule03",
-        [&](const EdgeCandidate& c) {
-          return rule03_graph_clustering(context, graph, feature_index, c.edge, rule03, kd_tree ? &*kd_tree : nullptr,
-                                         adjacency ? &*adjacency : nullptr);
-        }},
-       {"rule04",
-        [&](const EdgeCandidate& c) {
-          rings = rule04_violating_rings(points, feature_index, c.edge, rule04);
-          return rings ? rule04_ring_clustering(points, feature_index, c.edge, rule04) : Verdict::accept();
-        }}},
-      context.rules.edge_rules());
+  if (!context.brute) kd_tree.emplace(points);
+  // Every rule sees SDG(3): the deletions come after all edges are decided.
+  StepInputs inputs{4, context, context.rules, context.readings, graph};
+  inputs.points_index = kd_tree ? &*kd_tree : nullptr;
+  inputs.features = &feature_index;
+  const StepRules<EdgeCandidate> rules = edge_rules_of_step(inputs);
 
   clustering.separated_rings.clear();
   const std::string rule03_name = trace_name("rule03", 4);
+  const std::string rule04_name = trace_name("rule04", 4);
   std::vector<EdgeKey> deleted;
   for (const EdgeKey& e : graph.edges()) {
     Decision d;
     d.step = 4;
     d.candidate = {e.first, e.second};
-    rings.reset();
     const auto [failed, verdict] = first_failure(rules, EdgeCandidate{4, graph, e, std::nullopt});
     if (failed) d.rule = failed->name;
+    // Rule 4 refuses exactly when it finds violating rings: the pair for the note.
+    std::optional<std::pair<std::size_t, std::size_t>> rings;
+    if (d.rule == rule04_name) rings = rule04_violating_rings(points, feature_index, e, rule04);
     if (d.rule == rule03_name) {
       d.note = "|ab| > clustering_factormax * average length of Nbhd(witness), and ab connects no ring with a ring or path";
     } else if (rings) {

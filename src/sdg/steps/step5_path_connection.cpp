@@ -2,7 +2,7 @@
 
 #include "sdg/rules/new_edge_rules.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
-#include "sdg/rules/rule02_thin_triangle.hpp"
+#include "sdg/rules/step_rules.hpp"
 #include "sdg/spatial/box.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 
@@ -116,15 +116,18 @@ std::vector<std::pair<PathEnd, PathEnd>> path_connection_candidates(const Contex
 Sdg step5_path_connection(const Context& context, Sdg graph, const Features& features, Trace& trace) {
   const auto& points = context.points.points;
   const Rule05 rule05(context.params);
-  const Rule01 rule01(context.params);
-  const Rule02 rule02(context.params, context.readings);
   std::optional<PointKdTree> kd_tree;
   if (!context.brute) kd_tree.emplace(points);
-  Rule01Index overlay_index(context, graph, rule01);
-  const StepRules<EdgeCandidate> rules =
-      bind_step_rules(context.rules, context, 5,
-                      rules01_02(context, rule01, overlay_index.get(), rule02, kd_tree ? &*kd_tree : nullptr),
-                      context.rules.edge_rules());
+  Rule01Index overlay_index(context, graph);
+  StepInputs inputs{5, context, context.rules, context.readings, graph};
+  inputs.points_index = kd_tree ? &*kd_tree : nullptr;
+  inputs.rule01_index = &overlay_index;
+  const StepRules<EdgeCandidate> rules = edge_rules_of_step(inputs);
+  // The note of a join: Rule 5, decided first, and the rules in force.
+  std::vector<std::string> holding = paper_rules_in(rules);
+  holding.insert(holding.begin(), "rule05");
+  const std::string joined_note =
+      "path ends joined: " + rules_in_words(holding) + (holding.size() == 1 ? " holds" : " hold");
   const std::vector<PathEnd> ends = path_ends(features, graph);
   std::set<std::size_t> joined;  // end points that are no longer path ends
   for (const auto& [p, c] : path_connection_candidates(context, graph, ends)) {
@@ -152,7 +155,7 @@ Sdg step5_path_connection(const Context& context, Sdg graph, const Features& fea
     decide_new_edge(rules, {5, graph, candidate, std::nullopt}, d);
     if (d.accepted) {
       d.rule = "step5_path_connection";
-      d.note = "path ends joined: Rules 5, 1 and 2 hold";
+      d.note = joined_note;
       graph.add_edge(p.point, c.point, 5);
       overlay_index.edge_added(candidate);
       joined.insert(p.point);

@@ -1,10 +1,9 @@
 #include "sdg/steps/step6_associated_edges.hpp"
 
-#include "sdg/rules/feature_connection.hpp"
-#include "sdg/rules/new_edge_rules.hpp"
-#include "sdg/rules/rule06_quadrilateral.hpp"
-#include "sdg/rules/rule08_object.hpp"
 #include "sdg/exact/edge_length_order.hpp"
+#include "sdg/rules/feature_connection.hpp"
+#include "sdg/rules/rule01_overlaying_edges.hpp"
+#include "sdg/rules/step_rules.hpp"
 #include "sdg/steps/parallel.hpp"
 
 #include <CGAL/mpq_class.h>
@@ -137,14 +136,10 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
   const auto& points = context.points.points;
   const AssociatedEdgeSearch search(context.params, context.rules.enabled("rule07"),
                                     context.readings.is("step6_partner", "nearest_in_search_space"));
-  const Rule01 rule01(context.params);
-  const Rule02 rule02(context.params, context.readings);
-  const Rule06 rule06(context.params);
   const FeatureIndex feature_index(features, graph.vertex_count());
-  const Rule08 rule08{component_labels(graph), clustering.separated_rings, &feature_index};
   std::optional<PointKdTree> kd_tree;
   if (!context.brute) kd_tree.emplace(points);
-  Rule01Index overlay_index(context, graph, rule01);
+  Rule01Index overlay_index(context, graph);
   const MidpointIndex partners(points, graph.edges());
   // The nearest associated edge of every e reads only the fixed SDG(5) index:
   // computed for all edges first (in parallel, one slot per edge), then used in order.
@@ -152,14 +147,16 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
   for_each_index(context.threads, nearest.size(), [&](std::size_t k) {
     nearest[k] = nearest_associated_edge(points, partners, partners.edges[k], search, context.brute);
   });
-  std::vector<BuiltinRule<EdgeCandidate>> builtins = {
-      {"rule08", [&](const EdgeCandidate& c) { return rule08_object(rule08, c.edge); }},
-      {"rule06", [&](const EdgeCandidate& c) { return rule06_quadrilateral(points, graph, c.edge, rule06); }},
-  };
-  for (auto& r : rules01_02(context, rule01, overlay_index.get(), rule02,
-                            kd_tree ? &*kd_tree : nullptr))
-    builtins.push_back(std::move(r));
-  const StepRules<EdgeCandidate> rules = bind_step_rules(context.rules, context, 6, std::move(builtins), context.rules.edge_rules());
+  StepInputs inputs{6, context, context.rules, context.readings, graph};
+  inputs.points_index = kd_tree ? &*kd_tree : nullptr;
+  inputs.rule01_index = &overlay_index;
+  inputs.features = &feature_index;
+  inputs.separated_rings = &clustering.separated_rings;
+  const StepRules<EdgeCandidate> rules = edge_rules_of_step(inputs);
+  // The note of an inserted side: the rules in force.
+  const std::vector<std::string> holding = paper_rules_in(rules);
+  const std::string holding_text =
+      holding.empty() ? "no rule in force" : rules_in_words(holding) + (holding.size() == 1 ? " holds" : " hold");
 
   // e in increasing exact squared length, ties by (smaller, larger) index: an
   // order that rotations keep (step6.md). partners.edges is sorted by key.
@@ -223,7 +220,7 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
       ins.rule = "step6_associated_edges";
       ins.candidate = {side.first, side.second};
       ins.accepted = true;
-      ins.note = about + ": Rules 1, 2, 6 and 8 hold";
+      ins.note = about + ": " + holding_text;
       trace.record(std::move(ins));
     }
   }

@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
+#include <string>
 
 using namespace sdg;
 
@@ -87,6 +89,30 @@ TEST_CASE("Step 6 scenario (Fig. 8): two parallel scan lines are joined into qua
   for (bool brute : {false, true})
     CHECK(nearest_associated_edge(l.set.points, index, edge_key(l.at(3, 0), l.at(4, 0)), search, brute) ==
           edge_key(l.at(3, 1), l.at(4, 1)));
+}
+
+TEST_CASE("Step 6: the note of an inserted side names the rules in force only", "[step6]") {
+  const Ladder l = ladder(8, true);
+  const Params params;
+  const Features none;
+  Clustering clustering;
+  auto inserted_notes = [&](const RuleSet& rules) {
+    Trace trace(true);
+    step6_associated_edges(Context{l.set, params, false, rules}, l.graph, none, clustering, trace);
+    std::set<std::string> endings;
+    for (const Decision& d : trace.decisions())
+      if (d.rule == "step6_associated_edges" && d.accepted) endings.insert(d.note.substr(d.note.rfind(": ")));
+    return endings;
+  };
+  CHECK(inserted_notes(RuleSet()) == std::set<std::string>{": Rules 1, 2, 6 and 8 hold"});
+  RuleSet without;
+  without.disable("rule06");
+  without.disable("rule08");
+  CHECK(inserted_notes(without) == std::set<std::string>{": Rules 1 and 2 hold"});
+  without.disable("rule02");
+  CHECK(inserted_notes(without) == std::set<std::string>{": Rule 1 holds"});
+  without.disable("rule01");
+  CHECK(inserted_notes(without) == std::set<std::string>{": no rule in force"});
 }
 
 TEST_CASE("Step 6 scenario: an edge between two separated objects is refused by Rule 8", "[step6][scenario]") {

@@ -8,6 +8,7 @@
 #include "sdg/core/face_set.hpp"
 #include "sdg/defs/def5_optimal_triangulation.hpp"
 #include "sdg/graph/sdg.hpp"
+#include "sdg/rules/rule_inputs.hpp"
 
 #include <cstddef>
 #include <memory>
@@ -15,7 +16,7 @@
 
 namespace sdg::step7 {
 
-class FanCache {
+class FanCache final : public FansAroundPoints {
  public:
   // graph and faces are read at each call: they are Step 7's G and FT as they grow.
   FanCache(const std::vector<Point3>& points, const Sdg& graph, const FaceSet& faces,
@@ -26,12 +27,14 @@ class FanCache {
   // The fan at p, with N(p) from the graph (unless neighbours_from_graph is
   // false: then its neighbours stay as last set) and the faces at p kept.
   TriangulationAroundPoint& fan(std::size_t p, bool neighbours_from_graph = true);
+  TriangulationAroundPoint& around(std::size_t p) override { return fan(p); }
 
   // fan(x), its neighbours completed by y when the closing edge xy is not yet
   // in the graph (Rule 14 at a corner of the triangle other than the pair's
   // point, reading rule14_scope = all_corners). The next fan(x) sees the
   // changed neighbour count and resets the cache.
   TriangulationAroundPoint& fan_with(std::size_t x, std::size_t y);
+  TriangulationAroundPoint& around_with(std::size_t x, std::size_t y) override { return fan_with(x, y); }
 
   // Forget the fan at x (its faces changed other than by insertion).
   void reset(std::size_t x) { fans_[x].reset(); }

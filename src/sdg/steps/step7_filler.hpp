@@ -3,7 +3,7 @@
 // Step 7 once; its member functions live by job in
 // - step7_fill_triangles.cpp: the main loop (queue the edge pairs, consider
 //   each, insert the accepted triangles, reconsider Rule 14's refusals);
-// - step7_rule_binding.cpp: Step 7's rules from the registry, bound to the
+// - step7_rule_binding.cpp: Step 7's rules from the registry, built from the
 //   step's graph, faces and indices, and the trace line of each decision;
 // - step7_close_holes.cpp: the closing pass (reading close_holes = on,
 //   beyond the paper);
@@ -15,10 +15,7 @@
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/exact/triangle_intersection.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
-#include "sdg/rules/rule02_thin_triangle.hpp"
 #include "sdg/rules/rule03_graph_clustering.hpp"
-#include "sdg/rules/rule11_overlaying_faces.hpp"
-#include "sdg/rules/rule13_edge_pair_angle.hpp"
 #include "sdg/rules/step_rules.hpp"
 #include "sdg/spatial/edge_box_tree.hpp"
 #include "sdg/spatial/face_box_tree.hpp"
@@ -119,15 +116,7 @@ class Filler {
   Trace& trace_;
   Sdg graph_;
   FaceSet faces_;
-  Rule01 rule01_;
-  Rule02 rule02_;
   Rule03 rule03_;  // the closing pass's new edges (close_holes)
-  Rule11 rule11_;
-  // readings (docs/spec/readings.md)
-  bool rule02_induced_;
-  Rule13Scope rule13_scope_;
-  bool rule14_all_corners_;
-  AngleThreshold facepair_, edgepair_;
   TriangleIntersection intersection_;
   Rule01Index overlay_index_;  // Rule 1's index over graph_; told of each edge the main loop adds
   std::optional<PointKdTree> kd_;
