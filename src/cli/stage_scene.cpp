@@ -2,6 +2,7 @@
 
 #include "cli/graph_edges.hpp"
 
+#include "sdg/graph/face_orientation.hpp"
 #include "sdg/graph/partition.hpp"
 #include "sdg/io/input_error.hpp"
 #include "sdg/io/raw_mesh.hpp"
@@ -113,29 +114,7 @@ std::vector<std::array<std::size_t, 2>> border_edges(const std::vector<std::arra
   return out;
 }
 
-namespace {
-
 using Corners = std::vector<std::array<std::size_t, 3>>;
-
-// Faces per undirected edge.
-std::map<std::array<std::size_t, 2>, std::vector<std::size_t>> faces_at_edges(const Corners& faces) {
-  std::map<std::array<std::size_t, 2>, std::vector<std::size_t>> at;
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    for (int i = 0; i < 3; ++i) {
-      const std::size_t a = faces[f][i], b = faces[f][(i + 1) % 3];
-      at[{std::min(a, b), std::max(a, b)}].push_back(f);
-    }
-  return at;
-}
-
-// +1 when face f runs from a to b, -1 when from b to a.
-int direction(const std::array<std::size_t, 3>& f, std::size_t a, std::size_t b) {
-  for (int i = 0; i < 3; ++i)
-    if (f[i] == a) return f[(i + 1) % 3] == b ? 1 : -1;
-  return 0;
-}
-
-}  // namespace
 
 std::vector<std::size_t> bowtie_vertices(const Corners& faces) {
   // Corner 3f+i; corners of one vertex joined across each edge through it.
@@ -147,7 +126,7 @@ std::vector<std::size_t> bowtie_vertices(const Corners& faces) {
   };
   for (const auto& [e, ids] : faces_at_edges(faces))
     for (std::size_t k = 1; k < ids.size(); ++k)
-      for (std::size_t v : e) fans_of_corners.unite(corner(ids[k], v), corner(ids[0], v));
+      for (std::size_t v : {e.first, e.second}) fans_of_corners.unite(corner(ids[k], v), corner(ids[0], v));
   std::map<std::size_t, std::set<std::size_t>> fans;
   for (std::size_t c = 0; c < 3 * faces.size(); ++c) fans[faces[c / 3][c % 3]].insert(fans_of_corners.find(c));
   std::vector<std::size_t> out;
@@ -157,28 +136,9 @@ std::vector<std::size_t> bowtie_vertices(const Corners& faces) {
 }
 
 std::vector<std::array<std::size_t, 2>> fold_edges(const Corners& faces) {
-  const auto at = faces_at_edges(faces);
-  std::vector<int> sign(faces.size(), 0);
-  std::set<std::array<std::size_t, 2>> folds;
-  for (std::size_t start = 0; start < faces.size(); ++start) {
-    if (sign[start]) continue;
-    sign[start] = 1;
-    std::vector<std::size_t> queue{start};
-    for (std::size_t q = 0; q < queue.size(); ++q) {
-      const std::size_t f = queue[q];
-      for (int i = 0; i < 3; ++i) {
-        const std::size_t a = faces[f][i], b = faces[f][(i + 1) % 3];
-        const std::array<std::size_t, 2> key = {std::min(a, b), std::max(a, b)};
-        const auto& ids = at.at(key);
-        if (ids.size() != 2) continue;
-        const std::size_t g = ids[0] == f ? ids[1] : ids[0];
-        const int wanted = -sign[f] * direction(faces[f], a, b) * direction(faces[g], a, b);
-        if (!sign[g]) sign[g] = wanted, queue.push_back(g);
-        else if (sign[g] != wanted) folds.insert(key);
-      }
-    }
-  }
-  return {folds.begin(), folds.end()};
+  std::vector<std::array<std::size_t, 2>> out;
+  for (const EdgeKey& e : orient_faces(faces, faces_at_edges(faces)).folds) out.push_back({e.first, e.second});
+  return out;
 }
 
 }  // namespace sdg::cli

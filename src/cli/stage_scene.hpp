@@ -49,9 +49,10 @@ std::vector<std::array<std::size_t, 2>> border_edges(const std::vector<std::arra
 // Mesh vertices whose faces form more than one fan (joined through edges at the vertex).
 std::vector<std::size_t> bowtie_vertices(const std::vector<std::array<std::size_t, 3>>& faces);
 
-// Edges of two faces where orienting each piece breadth-first from its first
-// face meets a face turned the other way: where a non-orientable piece folds
-// (one seam of a Möbius strip; none on an orientable piece).
+// Edges of two faces that both run the same way once the faces are oriented
+// as sdg orients its mesh (orient_faces, graph/face_orientation.hpp): where a
+// non-orientable piece folds (one seam of a Möbius strip; none on an
+// orientable piece).
 std::vector<std::array<std::size_t, 2>> fold_edges(const std::vector<std::array<std::size_t, 3>>& faces);
 
 }  // namespace sdg::cli

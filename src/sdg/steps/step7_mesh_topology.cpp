@@ -1,35 +1,19 @@
 #include "sdg/steps/step7_mesh_topology.hpp"
 
 #include "sdg/exact/signed_volume.hpp"
+#include "sdg/graph/face_orientation.hpp"
 #include "sdg/graph/partition.hpp"
-#include "sdg/graph/sdg.hpp"
 
-#include <queue>
-#include <unordered_map>
+#include <utility>
 
 namespace sdg {
-namespace {
-
-// True when f runs from u to v (u directly followed by v, cyclically).
-bool runs(const Face& f, std::size_t u, std::size_t v) {
-  for (int k = 0; k < 3; ++k)
-    if (f[k] == u && f[(k + 1) % 3] == v) return true;
-  return false;
-}
-
-}  // namespace
 
 MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& faces) {
   MeshTopology t;
-  t.oriented = faces;
-  std::unordered_map<EdgeKey, std::vector<std::size_t>, EdgeKeyHash> at_edge;  // only counted and looked up
-  at_edge.reserve(2 * faces.size());
+  const FacesAtEdges at_edge = faces_at_edges(faces);
   std::vector<bool> used(vertex_count, false);
-  for (std::size_t id = 0; id < faces.size(); ++id)
-    for (int k = 0; k < 3; ++k) {
-      at_edge[edge_key(faces[id][k], faces[id][(k + 1) % 3])].push_back(id);
-      used[faces[id][k]] = true;
-    }
+  for (const Face& f : faces)
+    for (std::size_t v : f) used[v] = true;
   for (bool u : used) t.vertices_without_face += u ? 0 : 1;
 
   // Corner 3·id + k is face id at its vertex faces[id][k]; corners at one vertex
@@ -68,42 +52,16 @@ MeshTopology mesh_topology(std::size_t vertex_count, const std::vector<Face>& fa
   for (std::size_t c = 0; c < 3 * faces.size(); ++c)
     if (on_boundary[c] && loops.find(c) == c) ++t.boundary_loops;
 
-  std::vector<bool> seen(faces.size(), false);
-  t.component_of_face.assign(faces.size(), 0);
-  for (std::size_t start = 0; start < faces.size(); ++start) {
-    if (seen[start]) continue;
-    const std::size_t component = t.components++;
-    bool orientable = true;
-    t.closed.push_back(true);
-    std::queue<std::size_t> queue;
-    queue.push(start);
-    seen[start] = true;
-    while (!queue.empty()) {
-      const std::size_t f = queue.front();
-      queue.pop();
-      t.component_of_face[f] = component;
-      for (int k = 0; k < 3; ++k) {
-        const std::size_t u = t.oriented[f][k], v = t.oriented[f][(k + 1) % 3];
-        const auto& ids = at_edge[edge_key(u, v)];
-        if (ids.size() != 2) t.closed[component] = false;
-        for (std::size_t g : ids) {
-          if (g == f) continue;
-          if (ids.size() != 2) {  // connected, but no orientation across a non-manifold edge
-            if (!seen[g]) seen[g] = true, queue.push(g);
-            continue;
-          }
-          if (!seen[g]) {
-            if (runs(t.oriented[g], u, v)) std::swap(t.oriented[g][0], t.oriented[g][1]);
-            seen[g] = true;
-            queue.push(g);
-          } else if (runs(t.oriented[g], u, v)) {
-            orientable = false;
-          }
-        }
-      }
-    }
-    if (!orientable) ++t.non_orientable_components, t.non_orientable.push_back(component);
-  }
+  FaceOrientation orientation = orient_faces(faces, at_edge);
+  t.oriented = std::move(orientation.oriented);
+  t.component_of_face = std::move(orientation.component_of_face);
+  t.components = orientation.components;
+  t.closed.assign(t.components, true);
+  for (std::size_t id = 0; id < faces.size(); ++id)
+    for (int k = 0; k < 3; ++k)
+      if (at_edge.at(edge_key(faces[id][k], faces[id][(k + 1) % 3])).size() != 2) t.closed[t.component_of_face[id]] = false;
+  for (std::size_t c = 0; c < t.components; ++c)
+    if (!orientation.orientable[c]) ++t.non_orientable_components, t.non_orientable.push_back(c);
   return t;
 }
 

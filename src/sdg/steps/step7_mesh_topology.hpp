@@ -2,14 +2,15 @@
 // components through shared edges), its boundary loops, and a consistent
 // orientation of the faces of every orientable component (docs/spec/step7.md).
 //
-// Orientation: breadth-first over the faces of a component, starting from its
-// smallest face id in canonical (sorted) corner order; across an edge with
-// exactly two faces the neighbour is turned so that it runs the edge the other
-// way. A conflict makes the component non-orientable (Möbius strip); its faces
-// keep the orientation the search gave them. Edges with more than two faces
-// (impossible under Rule 9) do not propagate orientation. With the points
-// given, every closed orientable component is turned outward: its signed
-// volume Σ det(a, b, c) / 6 (exact) is made positive.
+// Orientation (graph/face_orientation.hpp): breadth-first over the faces of
+// a component, starting from its smallest face id in canonical (sorted)
+// corner order; across an edge with exactly two faces the neighbour is turned
+// so that it runs the edge the other way. A conflict makes the component
+// non-orientable (Möbius strip); its faces keep the orientation the search
+// gave them. Edges with more than two faces (impossible under Rule 9) do not
+// propagate orientation. With the points given, every closed orientable
+// component is turned outward: its signed volume Σ det(a, b, c) / 6 (exact)
+// is made positive.
 //
 // Defects (the counts `sdg verify` gives, defined in docs/spec/mesh_counts.md;
 // counted here independently of the checker): a vertex's fans are its faces
