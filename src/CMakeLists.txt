@@ -84,6 +84,10 @@ add_test(NAME "layers: every include runs down the layers (rules and defs includ
                  ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties("layers: every include runs down the layers (rules and defs include no steps/ or io/ header)"
                      PROPERTIES LABELS layers)
+add_test(NAME "layers: no source or build file names an issue number"
+         COMMAND bash -c "bash $0 --self-test && cd $1 && bash $0 src verify proptests tools fixtures cmake CMakeLists.txt"
+                 ${PROJECT_SOURCE_DIR}/tools/check_issue_refs.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties("layers: no source or build file names an issue number" PROPERTIES LABELS layers)
 
 # Install and export sdg::sdg (find_package(sdg CONFIG)); a consumer project test.
 include(${PROJECT_SOURCE_DIR}/cmake/install.cmake)

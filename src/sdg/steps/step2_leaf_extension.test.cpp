@@ -28,6 +28,16 @@ struct Scene {
 
 Scene scene(const std::vector<Point3>& points) { return {make_point_set(points, "test")}; }
 
+// 23 of the 24 points of a circle: the EMST is the arc; its leaves see each other.
+PointSet open_arc() {
+  std::vector<Point3> arc;
+  for (int k = 0; k < 23; ++k) {
+    const double t = k * 3.14159265358979323846 / 12;
+    arc.push_back(testing::RandomPoints::point(std::cos(t), std::sin(t), 0));
+  }
+  return make_point_set(arc, "arc");
+}
+
 std::optional<std::size_t> closest(const Scene& s, std::size_t leaf, std::size_t neighbour, const Params& params = {}) {
   const LeafSearch search(params, s.set.points);
   const PointKdTree index(s.set.points);
@@ -67,13 +77,7 @@ TEST_CASE("Step 2: the closest cone point wins, ties go to the smaller canonical
 }
 
 TEST_CASE("Step 2: the two leaves of an open circle arc are joined across the gap", "[step2]") {
-  // 23 of the 24 points of a circle: the EMST is the arc; the leaves see each other.
-  std::vector<Point3> arc;
-  for (int k = 0; k < 23; ++k) {
-    const double t = k * 3.14159265358979323846 / 12;
-    arc.push_back(testing::RandomPoints::point(std::cos(t), std::sin(t), 0));
-  }
-  const PointSet set = make_point_set(arc, "arc");
+  const PointSet set = open_arc();
   const Params params;
   Trace trace(true);
   const Context context{set, params, false};
@@ -203,12 +207,7 @@ TEST_CASE("Step 2: no leaf of SDG(2) on a 2,000-point torus has a valid cone can
 }
 
 TEST_CASE("Step 2: the note of an insertion names the rules in force only", "[step2]") {
-  std::vector<Point3> arc;
-  for (int k = 0; k < 23; ++k) {
-    const double t = k * 3.14159265358979323846 / 12;
-    arc.push_back(testing::RandomPoints::point(std::cos(t), std::sin(t), 0));
-  }
-  const PointSet set = make_point_set(arc, "arc");
+  const PointSet set = open_arc();
   const Params params;
   auto inserted_notes = [&](const RuleSet& rules) {
     Trace trace(true);

@@ -7,6 +7,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <set>
+#include <string>
+
 using namespace sdg;
 using testing::canonical;
 
@@ -79,11 +82,28 @@ TEST_CASE("Step 5 scenario (Fig. 7): collinear scan line pieces are joined, too 
     for (const Decision& d : trace.decisions()) {
       thin = thin || (d.rule == "rule02_thin_triangle" && !d.accepted &&
                       d.witness == std::vector<std::size_t>{at(Rational(19, 4), Rational(401, 20))});
-      inserted = inserted || (d.rule == "step5_path_connection" && d.accepted);
+      if (d.rule == "step5_path_connection" && d.accepted) {
+        inserted = true;
+        CHECK(d.note == "path ends joined: Rules 5, 1 and 2 hold");
+      }
     }
     CHECK(thin);
     CHECK(inserted);
   }
+  // Without Rule 2 the line y = 20 is joined as well, and the note does not claim Rule 2.
+  RuleSet without02;
+  without02.disable("rule02");
+  const Context context{set, params, false, without02};
+  Trace trace3;
+  Features features;
+  const Sdg sdg3 = step3_features(context, g, features, trace3);
+  Trace trace(true);
+  const Sdg sdg5 = step5_path_connection(context, sdg3, features, trace);
+  CHECK(sdg5.has_edge(at(4, 20), at(Rational(11, 2), 20)));
+  std::set<std::string> notes;
+  for (const Decision& d : trace.decisions())
+    if (d.rule == "step5_path_connection" && d.accepted) notes.insert(d.note);
+  CHECK(notes == std::set<std::string>{"path ends joined: Rules 5 and 1 hold"});
 }
 
 TEST_CASE("Step 5: candidate pairs through the kd-tree equal all pairs", "[step5]") {
