@@ -56,14 +56,18 @@ struct ThickenedBox {
 
 }  // namespace
 
-using Rtree = bgi::rtree<TreeEntry, bgi::quadratic<16>, ThickenedBox>;
+// Nodes of at most 8 entries: the quadratic split's cost grows with the square
+// of the node size, and Step 7 inserts every new edge and face. query() sorts
+// what it reports, so the tree's shape changes no answer.
+using Parameters = bgi::quadratic<8>;
+using Rtree = bgi::rtree<TreeEntry, Parameters, ThickenedBox>;
 
 struct EdgeBoxTree::Tree {
   Rtree rtree;
 };
 
 EdgeBoxTree::EdgeBoxTree(FlatBoxes flat)
-    : tree_(std::make_unique<Tree>(Tree{Rtree(bgi::quadratic<16>(), ThickenedBox{flat == FlatBoxes::kThicken})})) {}
+    : tree_(std::make_unique<Tree>(Tree{Rtree(Parameters(), ThickenedBox{flat == FlatBoxes::kThicken})})) {}
 
 EdgeBoxTree::EdgeBoxTree(const std::vector<std::pair<EdgeKey, Box>>& entries) {
   std::vector<TreeEntry> boxes;
@@ -72,7 +76,7 @@ EdgeBoxTree::EdgeBoxTree(const std::vector<std::pair<EdgeKey, Box>>& entries) {
     boxes.push_back({tree_box(box), edges_.size()});
     edges_.push_back(edge);
   }
-  tree_ = std::make_unique<Tree>(Tree{Rtree(boxes.begin(), boxes.end(), bgi::quadratic<16>(), ThickenedBox())});
+  tree_ = std::make_unique<Tree>(Tree{Rtree(boxes.begin(), boxes.end(), Parameters(), ThickenedBox())});
 }
 EdgeBoxTree::~EdgeBoxTree() = default;
 EdgeBoxTree::EdgeBoxTree(EdgeBoxTree&&) noexcept = default;
