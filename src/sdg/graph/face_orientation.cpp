@@ -36,19 +36,24 @@ using Cover = boost::compressed_sparse_row_graph<boost::directedS>;
 
 Cover orientation_cover(const std::vector<Face>& faces, const FacesAtEdges& at_edge) {
   std::vector<std::pair<std::size_t, std::size_t>> edges;
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    for (int s = 0; s < 2; ++s) {
-      const Face o = s ? turned(faces[f]) : faces[f];
-      for (int k = 0; k < 3; ++k) {
-        const std::size_t u = o[k], v = o[(k + 1) % 3];
-        const std::vector<std::size_t>& ids = at_edge.at(edge_key(u, v));
+  edges.reserve(12 * faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const Face& c = faces[f];
+    // Edge k runs c[k] -> c[k + 1] in f as given; turned (c[1], c[0], c[2]),
+    // f runs its edges 0, 2, 1, each the other way.
+    std::array<const std::vector<std::size_t>*, 3> at;
+    for (int k = 0; k < 3; ++k) at[std::size_t(k)] = &at_edge.at(edge_key(c[k], c[(k + 1) % 3]));
+    for (int s = 0; s < 2; ++s)
+      for (int k : s ? std::array{0, 2, 1} : std::array{0, 1, 2}) {
+        const std::size_t u = s ? c[(k + 1) % 3] : c[k], v = s ? c[k] : c[(k + 1) % 3];
+        const std::vector<std::size_t>& ids = *at[std::size_t(k)];
         for (std::size_t g : ids) {
           if (g == f) continue;
           const bool turn = ids.size() == 2 && runs(faces[g], u, v);
           edges.emplace_back(2 * f + std::size_t(s), 2 * g + (turn ? 1 : 0));
         }
       }
-    }
+  }
   return Cover(boost::edges_are_sorted, edges.begin(), edges.end(), 2 * faces.size());
 }
 
