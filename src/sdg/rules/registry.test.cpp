@@ -5,8 +5,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 using namespace sdg;
 
@@ -41,6 +44,19 @@ TEST_CASE("Registry: every entry is in the evaluation order of each step that ap
     }
   for (int step = 1; step <= 7; ++step)
     for (const std::string& name : rules_of_step(step)) CHECK((find_rule_info(name) || name == "degenerate"));
+}
+
+TEST_CASE("Registry: an entry's forms fit the candidates of the steps that apply it", "[registry]") {
+  // The entries a step decides within its own search have no form.
+  const std::set<std::string> searched = {"rule05", "rule07", "def1", "def2", "def3", "def4", "def5"};
+  for (const RuleInfo& r : rule_registry()) {
+    INFO(r.name);
+    CHECK((r.edge_form == nullptr && r.triangle_form == nullptr) == (searched.count(r.name) == 1));
+    if (r.triangle_form && !r.edge_form) CHECK(r.steps == std::vector<int>{7});  // only Step 7's triangle
+    if (r.triangle_form) CHECK(std::count(r.steps.begin(), r.steps.end(), 7) == 1);
+    if (r.edge_form)
+      for (int step : r.steps) CHECK(std::set<int>{2, 4, 5, 6, 7}.count(step) == 1);  // edges; Step 7's closing edge
+  }
 }
 
 TEST_CASE("Registry: the parameters an entry reads are those that name it in the parameter table", "[registry]") {
