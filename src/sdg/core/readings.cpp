@@ -32,8 +32,11 @@ const std::vector<ReadingInfo>& reading_registry() {
         {"beside_except_needle",
          "every point beside ab, except one that makes ab thin at one end only, shares a graph edge with the other end "
          "and lies within |ab|*sin(thin_triangle_anglemin) of it: the thin triangle is a needle on a short edge, not a "
-         "cap over the middle of ab"}},
-       in_profiles("all_beside", "beside_except_needle", "beside_except_short_edge"), false, "docs/spec/readings.md#rule02_point_range"},
+         "cap over the middle of ab"},
+        {"beside_except_forced_or_needle",
+         "every point beside ab, except one that beside_unforced or beside_except_needle exempts: its thin triangle is "
+         "forced on that side, or it is a needle on a short edge"}},
+       in_profiles("all_beside", "beside_except_forced_or_needle", "beside_except_short_edge"), false, "docs/spec/readings.md#rule02_point_range"},
       {"rule02_in_step7", "Rule 2, Step 7",
        "IF the edge pair ee, the point p and the induced triangle fulfill ... Thin Triangle Rule 2",
        {{"closing_edge", "the closing edge ab, when new, is judged as any edge to be inserted (rule02_point_range)"},

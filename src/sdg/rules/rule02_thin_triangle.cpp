@@ -58,6 +58,7 @@ Rule02::PointRange point_range_of(const ReadingSet& readings) {
   if (v == "beside_unforced") return Rule02::PointRange::beside_unforced;
   if (v == "beside_except_short_edge") return Rule02::PointRange::beside_except_short_edge;
   if (v == "beside_except_needle") return Rule02::PointRange::beside_except_needle;
+  if (v == "beside_except_forced_or_needle") return Rule02::PointRange::beside_except_forced_or_needle;
   return Rule02::PointRange::all_beside;
 }
 
@@ -136,7 +137,9 @@ bool forced_by_short_edge(const std::vector<Point3>& points, const Sdg& graph, c
   const std::size_t near_end = thin_at_b ? a : b;  // the end p is close to: the short side is near_end p
   const std::size_t far_end = thin_at_b ? b : a;
   if (!graph.has_edge(near_end, p)) return false;
-  if (rule.range == Rule02::PointRange::beside_except_needle) return short_at_scale_of(points[near_end], pp, pa, pb, rule);
+  const bool needle = short_at_scale_of(points[near_end], pp, pa, pb, rule);
+  if (rule.range == Rule02::PointRange::beside_except_needle) return needle;
+  if (rule.range == Rule02::PointRange::beside_except_forced_or_needle && needle) return true;
   return rule.range == Rule02::PointRange::beside_except_short_edge ||
          every_triangle_on_is_thin(points, near_end, p, far_end, rule, index);
 }

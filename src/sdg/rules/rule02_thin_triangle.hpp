@@ -31,7 +31,8 @@ namespace sdg {
 // Rule 2 prepared once per step.
 struct Rule02 {
   // Which points count (reading rule02_point_range, docs/spec/readings.md).
-  enum class PointRange { all_beside, neighbours_beside, beside_unforced, beside_except_short_edge, beside_except_needle };
+  enum class PointRange { all_beside, neighbours_beside, beside_unforced, beside_except_short_edge, beside_except_needle,
+                          beside_except_forced_or_needle };
   explicit Rule02(const Params& params, PointRange range = PointRange::all_beside);
   Rule02(const Params& params, const ReadingSet& readings);
   PointRange range;
@@ -83,7 +84,8 @@ bool forced_by_short_edge(const std::vector<Point3>& points, const Sdg& graph, c
 // last condition: any point that makes ab thin at one end only and shares a
 // graph edge with the other end is exempt) and beside_except_needle (that
 // exemption when the short edge is short at the scale of ab, see
-// short_at_scale_of), by rule.range.
+// short_at_scale_of) and beside_except_forced_or_needle (either exemption), by
+// rule.range.
 Verdict rule02_thin_triangle_unforced(const RuleContext& context, const Sdg& graph, const EdgeKey& candidate,
                                       const Rule02& rule, const PointKdTree* index);
 

@@ -174,6 +174,25 @@ TEST_CASE("Rule 2, reading beside_except_needle: exempt on a short edge, not on 
   CHECK_FALSE(short_at_scale_of({1, 0, 0}, {1, q(501, 1000), 0}, {0, 0, 0}, {1, 0, 0}, rule30));
 }
 
+TEST_CASE("Rule 2, reading beside_except_forced_or_needle: either exemption, and neither on a cap with a fair side",
+          "[rule02][readings]") {
+  const auto fon = Rule02::PointRange::beside_except_forced_or_needle;
+  const std::vector<Point3> pts = {{0, 0, 0}, {1, 0, 0}, {q(3, 5), q(1, 10), 0}};
+  ClosePair cap{pts, Sdg(3), edge_key(0, 1), 1};
+  cap.graph.add_edge(1, 2, 1);
+  ClosePair fair_side{{pts[0], pts[1], pts[2], {q(7, 10), q(-3, 10), 0}}, Sdg(4), edge_key(0, 1), 1};
+  fair_side.graph.add_edge(1, 2, 1);
+  for (bool brute : {true, false}) {
+    CHECK(judge(close_pair(true), fon, brute).accepted);   // a needle, not forced
+    CHECK(judge(cap, fon, brute).accepted);                // forced, not a needle
+    CHECK_FALSE(judge(close_pair(false, false), fon, brute).accepted);  // the short edge is no graph edge
+    const Verdict v = judge(fair_side, fon, brute);         // neither
+    CHECK_FALSE(v.accepted);
+    CHECK(v.witness == std::vector<std::size_t>{2});
+    CHECK(judge(fair_side, Rule02::PointRange::beside_except_short_edge, brute).accepted);
+  }
+}
+
 TEST_CASE("Rule 2, reading neighbours_beside: only graph neighbours of a or b count", "[rule02][readings]") {
   for (bool brute : {true, false}) {
     CHECK_FALSE(judge(close_pair(false), Rule02::PointRange::neighbours_beside, brute).accepted);
