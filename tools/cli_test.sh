@@ -122,5 +122,15 @@ if [ -s "$work/stages/sdg1.obj" ] &&
   else fail "permuted input gives a different (or an empty) mesh"; fi
 fi
 
+# The closing pass's note names the rules that hold when one is disabled.
+if run_ok "sample for the closing pass" "$sample" sphere 1000 --seed 1 -o "$work/closing.xyz" &&
+   run_ok "closing pass, Rule 12 disabled" "$sdg" reconstruct "$work/closing.xyz" -o "$work/closing.obj" \
+     --profile closed-surface --disable rule12 --trace "$work/closing.jsonl" --quiet; then
+  if grep -q 'closing pass (beyond the paper): Rule 13 lifted, Rule 3 on its new edges, Rules 1, 2, 9, 10, 11 and 14 hold' "$work/closing.jsonl" &&
+     ! grep -q 'every other rule holds' "$work/closing.jsonl"; then
+    echo "ok: the closing pass's note names the rules in force"; passed=$((passed + 1))
+  else fail "the closing pass's note claims a disabled rule or lacks the rules in force"; fi
+fi
+
 echo "$passed passed, $failures failed"
 [ $failures -eq 0 ]

@@ -21,6 +21,7 @@
 #include "sdg/steps/step7_filler.hpp"
 
 #include "sdg/graph/partition.hpp"
+#include "sdg/rules/registry.hpp"
 
 #include <algorithm>
 #include <array>
@@ -32,13 +33,32 @@
 namespace sdg::step7 {
 
 // The closing pass's attempts: Rule 13 lifted; then Rule 2 as well; then Rule 12; then Rule 11.
+// Each attempt's note names the rules it lifts among those in force, and the
+// rules that still hold when some of Step 7's rules are disabled.
 void Filler::bind_closing_attempts() {
-  const std::vector<std::set<std::string>> lifted = {{"rule13"}, {"rule13", "rule02"}, {"rule13", "rule02", "rule12"}, {"rule13", "rule02", "rule12", "rule11"}};
-  closing_lifted_ = {"Rule 13", "Rules 13 and 2", "Rules 13, 2 and 12", "Rules 13, 2, 12 and 11"};
+  const std::vector<std::vector<std::string>> lifted = {
+      {"rule13"}, {"rule13", "rule02"}, {"rule13", "rule02", "rule12"}, {"rule13", "rule02", "rule12", "rule11"}};
+  std::set<std::string> in_force;
+  for (const auto& r : rules_) in_force.insert(r.name);
+  const std::vector<std::string> step_rules = paper_rules_by_number(rules_of_step(7));
+  const bool all_in_force =
+      std::all_of(step_rules.begin(), step_rules.end(), [&](const std::string& n) { return in_force.count(n) > 0; });
   for (const auto& names : lifted) {
     closing_attempts_.emplace_back();
+    std::vector<std::string> off, held;
+    for (const std::string& n : names)
+      if (in_force.count(n)) off.push_back(n);
     for (const auto& r : rules_)
-      if (!names.count(r.name)) closing_attempts_.back().push_back(r);
+      if (std::find(names.begin(), names.end(), r.name) == names.end()) {
+        closing_attempts_.back().push_back(r);
+        held.push_back(r.name);
+      }
+    const std::string held_words = rules_in_words(paper_rules_by_number(held));
+    const std::string holds = all_in_force     ? "every other rule holds"
+                              : held_words.empty() ? "no other rule in force"
+                                                   : held_words + (held_words.rfind("Rules ", 0) == 0 ? " hold" : " holds");
+    closing_notes_.push_back((off.empty() ? std::string("no rule") : rules_in_words(off)) +
+                             " lifted, Rule 3 on its new edges, " + holds);
   }
 }
 
@@ -339,7 +359,7 @@ bool Filler::fill_by_attempts(const std::vector<std::size_t>& points,
                               const std::function<bool(const std::vector<EdgeKey>&)>& test, const FillScope& scope) {
   for (std::size_t k = 0; k < closing_attempts_.size(); ++k) {
     closing_rules_ = &closing_attempts_[k];
-    lifted_text_ = closing_lifted_[k];
+    closing_note_ = closing_notes_[k];
     if (close_component(points, test, scope)) return true;
   }
   return false;
@@ -455,7 +475,7 @@ bool Filler::close_component(std::vector<std::size_t> points,
       d.rule = "close_holes";
       d.candidate = {e.p, e.a, e.b};
       d.accepted = true;
-      d.note = "closing pass (beyond the paper): " + lifted_text_ + " lifted, Rule 3 on its new edges, every other rule holds";
+      d.note = "closing pass (beyond the paper): " + closing_note_;
       decisions.push_back(std::move(d));
     }
   }

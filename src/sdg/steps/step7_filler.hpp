@@ -129,8 +129,8 @@ class Filler {
   StepRules<TriangleCandidate> rules_;
   std::vector<StepRules<TriangleCandidate>> closing_attempts_;  // rules_ with bounds lifted (close_holes)
   const StepRules<TriangleCandidate>* closing_rules_ = nullptr;  // the current attempt's
-  std::vector<std::string> closing_lifted_;  // per attempt: the rules it lifts, in words
-  std::string lifted_text_;                  // the current attempt's
+  std::vector<std::string> closing_notes_;  // per attempt: the rules it lifts and those that hold, in words
+  std::string closing_note_;                // the current attempt's
   std::size_t closed_components_ = 0;
   const bool revisit_;  // reading step7_pair_revisit = until_no_insertion
   std::vector<EdgePair> refused_;  // the pairs refused since the last round (revisit_)
