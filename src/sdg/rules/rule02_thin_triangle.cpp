@@ -138,11 +138,14 @@ bool forced_by_short_edge(const std::vector<Point3>& points, const Sdg& graph, c
   const std::size_t near_end = thin_at_b ? a : b;  // the end p is close to: the short side is near_end p
   const std::size_t far_end = thin_at_b ? b : a;
   if (!graph.has_edge(near_end, p)) return false;
-  const bool needle = short_at_scale_of(points[near_end], pp, pa, pb, rule);
-  if (rule.range == Rule02::PointRange::beside_except_needle) return needle;
-  if (rule.range == Rule02::PointRange::beside_except_forced_or_needle && needle) return true;
-  return rule.range == Rule02::PointRange::beside_except_short_edge ||
-         every_triangle_on_is_thin(points, near_end, p, far_end, rule, index);
+  auto forced = [&] { return every_triangle_on_is_thin(points, near_end, p, far_end, rule, index); };
+  auto needle = [&] { return short_at_scale_of(points[near_end], pp, pa, pb, rule); };
+  switch (rule.range) {
+    case Rule02::PointRange::beside_except_short_edge: return true;
+    case Rule02::PointRange::beside_except_needle: return needle();
+    case Rule02::PointRange::beside_except_forced_or_needle: return needle() || forced();
+    default: return forced();  // beside_unforced
+  }
 }
 
 Verdict rule02_thin_triangle_unforced(const RuleContext& context, const Sdg& graph, const EdgeKey& candidate,

@@ -81,12 +81,10 @@ bool every_triangle_on_is_thin(const std::vector<Point3>& points, std::size_t a,
 bool short_at_scale_of(const Point3& n, const Point3& p, const Point3& a, const Point3& b, const Rule02& rule);
 bool forced_by_short_edge(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
                           std::size_t p, const Rule02& rule, const PointKdTree* index);
-// beside_unforced, beside_except_short_edge (the same exemption without its
-// last condition: any point that makes ab thin at one end only and shares a
-// graph edge with the other end is exempt) and beside_except_needle (that
-// exemption when the short edge is short at the scale of ab, see
-// short_at_scale_of) and beside_except_forced_or_needle (either exemption), by
-// rule.range.
+// The readings that exempt a point thin at one end only and joined to the
+// other end, by rule.range: beside_unforced (when forced_by_short_edge's last
+// test holds), beside_except_short_edge (always), beside_except_needle (when
+// short_at_scale_of holds) and beside_except_forced_or_needle (either).
 Verdict rule02_thin_triangle_unforced(const RuleContext& context, const Sdg& graph, const EdgeKey& candidate,
                                       const Rule02& rule, const PointKdTree* index);
 
