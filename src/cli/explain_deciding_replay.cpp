@@ -264,7 +264,8 @@ std::optional<nlohmann::json> rule14(const TraceEvent& e, const TraceIndex& inde
     kept.push_back(edge_key(o[0], o[1]));
   }
   const std::vector<std::size_t> n(neighbours.begin(), neighbours.end());
-  TriangulationAroundPoint fan(p, w, n, test);
+  const EnclosedPoints enclosed(p);
+  TriangulationAroundPoint fan(enclosed, w, n, test);
   fan.set_kept(kept);
   const std::vector<const ExactAngle*> optimum = fan.optimum();
   nlohmann::json d = {{"quantity", "def5_sum_with_candidate"},
@@ -299,7 +300,7 @@ std::optional<nlohmann::json> rule14(const TraceEvent& e, const TraceIndex& inde
   }
   std::vector<EdgeKey> with = kept;
   with.push_back(xy);
-  TriangulationAroundPoint fan_with(p, w, n, test);
+  TriangulationAroundPoint fan_with(enclosed, w, n, test);
   fan_with.set_kept(with);
   const std::vector<const ExactAngle*> best_with = fan_with.optimum();
   d["admissible"] = true;

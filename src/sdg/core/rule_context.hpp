@@ -8,12 +8,26 @@
 #include "sdg/core/params.hpp"
 #include "sdg/core/point_set.hpp"
 
+#include <memory>
+
 namespace sdg {
 
+class EnclosedPoints;
+
 struct RuleContext {
+  RuleContext(const PointSet& points, const Params& params, bool brute = false);
+
   const PointSet& points;
   const Params& params;
   bool brute = false;
+
+  // The points beside their enclosures (exact/enclosed_points.hpp): built at
+  // the first call (from any thread) and shared by the copies of this context.
+  const EnclosedPoints& enclosed() const;
+
+ private:
+  struct Enclosures;
+  std::shared_ptr<Enclosures> enclosures_;
 };
 
 }  // namespace sdg

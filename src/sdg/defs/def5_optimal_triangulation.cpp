@@ -10,7 +10,7 @@
 
 namespace sdg {
 
-TriangulationAroundPoint::TriangulationAroundPoint(const std::vector<Point3>& points, std::size_t p,
+TriangulationAroundPoint::TriangulationAroundPoint(const EnclosedPoints& points, std::size_t p,
                                                    std::vector<std::size_t> neighbours,
                                                    const TriangleIntersection& test)
     : points_(points), p_(p), neighbours_(std::move(neighbours)), test_(test) {
@@ -52,7 +52,7 @@ const ExactAngle& TriangulationAroundPoint::weight(int v, int a, int b) const {
   auto it = weights_.find(key);
   if (it == weights_.end())
     it = weights_.emplace(std::piecewise_construct, std::forward_as_tuple(key),
-                          std::forward_as_tuple(points_[p_], points_[key[0]], points_[key[1]], points_[key[2]]))
+                          std::forward_as_tuple(points_, p_, key[0], key[1], key[2]))
              .first;
   return it->second;
 }
@@ -74,7 +74,7 @@ void TriangulationAroundPoint::set_kept(const std::vector<EdgeKey>& kept) {
     for (int j = i + 1; j < int(d); ++j) {
       if (degree[std::size_t(i)] >= 2 || degree[std::size_t(j)] >= 2) continue;
       if (std::binary_search(kept_.begin(), kept_.end(), std::pair<int, int>{i, j})) continue;
-      if (collinear(points_[p_], points_[neighbours_[std::size_t(i)]], points_[neighbours_[std::size_t(j)]])) continue;
+      if (collinear(points_, p_, neighbours_[std::size_t(i)], neighbours_[std::size_t(j)])) continue;
       const Face f = canonical_face(p_, neighbours_[std::size_t(i)], neighbours_[std::size_t(j)]);
       bool ok = true;
       for (const auto& [a, b] : kept_)

@@ -37,6 +37,7 @@
 
 #include "sdg/core/face.hpp"
 #include "sdg/exact/angle_sum.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/exact/triangle_intersection.hpp"
 #include "sdg/graph/sdg.hpp"
 
@@ -51,7 +52,7 @@ namespace sdg {
 class TriangulationAroundPoint {
  public:
   // neighbours: N(p), sorted. `test` must outlive this object.
-  TriangulationAroundPoint(const std::vector<Point3>& points, std::size_t p, std::vector<std::size_t> neighbours,
+  TriangulationAroundPoint(const EnclosedPoints& points, std::size_t p, std::vector<std::size_t> neighbours,
                            const TriangleIntersection& test);
 
   std::size_t point() const { return p_; }
@@ -90,7 +91,7 @@ class TriangulationAroundPoint {
   bool compatible(int pair1, int pair2) const;  // indices into admissible_
   const ExactAngle& weight(int v, int a, int b) const;  // dihedral at p x_v between p x_v x_a, p x_v x_b
 
-  const std::vector<Point3>& points_;
+  const EnclosedPoints& points_;
   std::size_t p_;
   std::vector<std::size_t> neighbours_;
   const TriangleIntersection& test_;

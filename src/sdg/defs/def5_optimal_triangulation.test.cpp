@@ -105,7 +105,8 @@ TEST_CASE("Definition 5: the paper's Fig. 12 (a, b, c collinear, a sharp edge)",
   // a = 0 with b, c on the x axis (the sharp edge b a c), d in the plane z = 0, e in y = 0.
   const std::vector<Point3> pts = {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   const TriangleIntersection test(pts);
-  TriangulationAroundPoint fan(pts, 0, {1, 2, 3, 4}, test);
+  const EnclosedPoints enclosed(pts);
+  TriangulationAroundPoint fan(enclosed, 0, {1, 2, 3, 4}, test);
   // The optimal triangulation: abd, acd (flat at ad), abe, ace (flat at ae), 90° at ab and ac.
   for (const auto& [x, y] : {EdgeKey{1, 3}, EdgeKey{2, 3}, EdgeKey{1, 4}, EdgeKey{2, 4}}) {
     CHECK(fan.in_optimal_triangulation(x, y));
@@ -129,7 +130,8 @@ TEST_CASE("Definition 5: a flat fan ties exactly, every closing triangle is opti
   // A square fan in z = 0: p = 0 and its four neighbours; the optimum closes the fan (4 × 180°).
   const std::vector<Point3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
   const TriangleIntersection test(pts);
-  TriangulationAroundPoint fan(pts, 0, {1, 2, 3, 4}, test);
+  const EnclosedPoints enclosed(pts);
+  TriangulationAroundPoint fan(enclosed, 0, {1, 2, 3, 4}, test);
   CHECK(fan.in_optimal_triangulation(1, 2));
   CHECK(fan.in_optimal_triangulation(2, 3));
   CHECK(fan.in_optimal_triangulation(1, 4));
@@ -147,7 +149,8 @@ TEST_CASE("Definition 5: branch and bound equals exhaustive enumeration, degrees
       const bool cloud = d <= 6 && round % 2 == 1;
       const std::vector<Point3> pts = neighbourhood(random, d, cloud);
       const TriangleIntersection test(pts);
-      TriangulationAroundPoint fan(pts, 0, range(1, d + 1), test);
+      const EnclosedPoints enclosed(pts);
+      TriangulationAroundPoint fan(enclosed, 0, range(1, d + 1), test);
       std::vector<EdgeKey> kept;
       if (round >= 2) kept.push_back({1, 2});  // an inserted triangle to preserve
       fan.set_kept(kept);

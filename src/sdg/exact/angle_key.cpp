@@ -17,8 +17,11 @@ Rational angle_key(const Vector3& u, const Vector3& v) {
 Rational angle_key_at(const Point3& p, const Point3& a, const Point3& b) { return angle_key(a - p, b - p); }
 
 AngleKeyBounds angle_key_bounds_at(const Point3& p, const Point3& a, const Point3& b) {
-  const FastIntervalVector3 ip = unprotected_interval_of(p), ia = unprotected_interval_of(a),
-                            ib = unprotected_interval_of(b);
+  return angle_key_bounds_at(point_box(p), point_box(a), point_box(b));
+}
+
+AngleKeyBounds angle_key_bounds_at(const Box& p, const Box& a, const Box& b) {
+  const FastIntervalVector3 ip = unprotected(p), ia = unprotected(a), ib = unprotected(b);
   Interval key;
   {
     const FastInterval::Protector upward;

@@ -12,6 +12,7 @@
 // otherwise.
 #pragma once
 
+#include "sdg/exact/box.hpp"
 #include "sdg/exact/rational.hpp"
 
 #include <optional>
@@ -34,6 +35,8 @@ struct AngleKeyBounds {
 // A certified enclosure of angle_key_at(p, a, b), from interval arithmetic on
 // the points (outward rounding). Precondition: a != p, b != p.
 AngleKeyBounds angle_key_bounds_at(const Point3& p, const Point3& a, const Point3& b);
+// The same from enclosures of p, a, b (point_box, or a stored table).
+AngleKeyBounds angle_key_bounds_at(const Box& p, const Box& a, const Box& b);
 
 // The sign of key x − key y when the enclosures decide it (−1 or 1), nullopt
 // when they overlap (then compare the exact keys).

@@ -1,6 +1,8 @@
 // Certified angle predicates; see angle_predicates.hpp for the mathematics.
 #include "sdg/exact/angle_predicates.hpp"
 
+#include "sdg/exact/enclosed_points.hpp"
+
 #include "sdg/exact/interval.hpp"
 
 #include <mpfr.h>
@@ -218,14 +220,27 @@ int sign_dot(const Point3& a, const Point3& b, const Point3& c, const Point3& d)
   return sgn(dot(b - a, d - c));
 }
 
-bool collinear(const Point3& p, const Point3& a, const Point3& b) {
+namespace {
+
+// Precondition: ip, ia, ib enclose p, a, b, converted before the protector.
+bool collinear_given(const Point3& p, const Point3& a, const Point3& b, const FastIntervalVector3& ip,
+                     const FastIntervalVector3& ia, const FastIntervalVector3& ib) {
   {
-    const FastIntervalVector3 ip = unprotected_interval_of(p), ia = unprotected_interval_of(a),
-                              ib = unprotected_interval_of(b);
     const FastInterval::Protector upward;
     if (certainly_nonzero(cross(ia - ip, ib - ip))) return false;
   }
   return is_zero(cross(a - p, b - p));
+}
+
+}  // namespace
+
+bool collinear(const Point3& p, const Point3& a, const Point3& b) {
+  return collinear_given(p, a, b, unprotected_interval_of(p), unprotected_interval_of(a), unprotected_interval_of(b));
+}
+
+bool collinear(const EnclosedPoints& points, std::size_t p, std::size_t a, std::size_t b) {
+  return collinear_given(points[p], points[a], points[b], unprotected(points.box(p)), unprotected(points.box(a)),
+                         unprotected(points.box(b)));
 }
 
 Comparison compare_angles(const Vector3& u1, const Vector3& v1, const Vector3& u2, const Vector3& v2) {

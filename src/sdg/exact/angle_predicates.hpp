@@ -17,6 +17,7 @@
 
 #include <CGAL/enum.h>
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 
@@ -26,6 +27,8 @@ class Interval_nt;
 }  // namespace CGAL
 
 namespace sdg {
+
+class EnclosedPoints;
 
 using Comparison = CGAL::Comparison_result;
 
@@ -89,6 +92,8 @@ int sign_dot(const Point3& a, const Point3& b, const Point3& c, const Point3& d)
 
 // p, a, b collinear (a == p or b == p included): (a − p) × (b − p) = 0 exactly.
 bool collinear(const Point3& p, const Point3& a, const Point3& b);
+// The same for points[p], points[a], points[b], filtered on their stored enclosures.
+bool collinear(const EnclosedPoints& points, std::size_t p, std::size_t a, std::size_t b);
 
 // angle(u1, v1) compared with angle(u2, v2). Precondition: all non-zero.
 Comparison compare_angles(const Vector3& u1, const Vector3& v1,

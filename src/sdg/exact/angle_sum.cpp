@@ -130,16 +130,24 @@ ExactAngle::ExactAngle(const Vector3& u, const Vector3& v) {
 
 ExactAngle::ExactAngle(const Point3& p, const Point3& x, const Point3& a, const Point3& b)
     : corners_{&p, &x, &a, &b} {
+  enclose_dihedral(point_box(p), point_box(x), point_box(a), point_box(b));
+}
+
+ExactAngle::ExactAngle(const EnclosedPoints& points, std::size_t p, std::size_t x, std::size_t a, std::size_t b)
+    : corners_{&points[p], &points[x], &points[a], &points[b]} {
+  enclose_dihedral(points.box(p), points.box(x), points.box(a), points.box(b));
+}
+
+void ExactAngle::enclose_dihedral(const Box& p, const Box& x, const Box& a, const Box& b) {
   // cos ∈ (na·nb)/√(|na|²|nb|²) in interval arithmetic on the coordinates'
   // enclosures: every operation rounds outward, so c contains the exact cosine
   // (FastInterval under one rounding guard, as in cos_enclosure).
-  const IntervalVector3 ip = interval_of(p), ix = interval_of(x), ia = interval_of(a), ib = interval_of(b);
   Interval c;
   bool positive = false;
   {
     const FastInterval::Protector upward;
-    const FastIntervalVector3 fp = unprotected(ip), px = unprotected(ix) - fp;
-    const FastIntervalVector3 na = cross(px, unprotected(ia) - fp), nb = cross(px, unprotected(ib) - fp);
+    const FastIntervalVector3 fp = unprotected(p), px = unprotected(x) - fp;
+    const FastIntervalVector3 na = cross(px, unprotected(a) - fp), nb = cross(px, unprotected(b) - fp);
     auto squared = [](const FastIntervalVector3& n) { return CGAL::square(n.x) + CGAL::square(n.y) + CGAL::square(n.z); };
     const FastInterval norms = squared(na) * squared(nb);
     positive = norms.inf() > 0;

@@ -27,6 +27,7 @@
 
 #include "sdg/exact/angle_predicates.hpp"
 #include "sdg/exact/angle_key.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 
 #include <memory>
 #include <vector>
@@ -42,6 +43,8 @@ class ExactAngle {
   // exact on demand. The points must outlive the angle. Precondition: neither
   // face is degenerate.
   ExactAngle(const Point3& p, const Point3& x, const Point3& a, const Point3& b);
+  // The same for points[p], points[x], points[a], points[b], enclosed from their stored boxes.
+  ExactAngle(const EnclosedPoints& points, std::size_t p, std::size_t x, std::size_t a, std::size_t b);
 
   double lo = 0, hi = 0;  // certified enclosure of the angle in radians
 
@@ -57,6 +60,7 @@ class ExactAngle {
   };
   const Exact& exact() const;
   void enclose_from_exact();
+  void enclose_dihedral(const Box& p, const Box& x, const Box& a, const Box& b);  // from the corners' enclosures
   const Point3* corners_[4] = {nullptr, nullptr, nullptr, nullptr};  // p, x, a, b of a dihedral angle
   mutable std::unique_ptr<const Exact> exact_;
 };

@@ -4,8 +4,11 @@
 
 namespace sdg {
 bool closest_points_may_be_interior(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b),
-                            ic = unprotected_interval_of(c), id = unprotected_interval_of(d);
+  return closest_points_may_be_interior(point_box(a), point_box(b), point_box(c), point_box(d));
+}
+
+bool closest_points_may_be_interior(const Box& a, const Box& b, const Box& c, const Box& d) {
+  const FastIntervalVector3 ia = unprotected(a), ib = unprotected(b), ic = unprotected(c), id = unprotected(d);
   const FastInterval::Protector upward;
   const FastIntervalVector3 u = ib - ia, v = id - ic, w = ia - ic;
   const FastInterval uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);
@@ -23,9 +26,11 @@ BesideSegmentFilter beside_segment_filter(const Point3& a, const Point3& b, cons
   return {at_a.sup() > 0 && at_b.sup() > 0, at_a.inf() > 0, at_b.inf() > 0};
 }
 
-TriangleProjectionFilter::TriangleProjectionFilter(const Point3& a, const Point3& b, const Point3& c) {
-  const FastIntervalVector3 corner[3] = {unprotected_interval_of(a), unprotected_interval_of(b),
-                                         unprotected_interval_of(c)};
+TriangleProjectionFilter::TriangleProjectionFilter(const Point3& a, const Point3& b, const Point3& c)
+    : TriangleProjectionFilter(point_box(a), point_box(b), point_box(c)) {}
+
+TriangleProjectionFilter::TriangleProjectionFilter(const Box& a, const Box& b, const Box& c) {
+  const FastIntervalVector3 corner[3] = {unprotected(a), unprotected(b), unprotected(c)};
   const FastInterval::Protector upward;
   n_ = box_of(cross(corner[1] - corner[0], corner[2] - corner[0]));
   for (int k = 0; k < 3; ++k) {
@@ -34,8 +39,10 @@ TriangleProjectionFilter::TriangleProjectionFilter(const Point3& a, const Point3
   }
 }
 
-bool TriangleProjectionFilter::certainly_outside(const Point3& p) const {
-  const FastIntervalVector3 q = unprotected_interval_of(p);
+bool TriangleProjectionFilter::certainly_outside(const Point3& p) const { return certainly_outside(point_box(p)); }
+
+bool TriangleProjectionFilter::certainly_outside(const Box& p) const {
+  const FastIntervalVector3 q = unprotected(p);
   const FastInterval::Protector upward;
   const FastIntervalVector3 n = unprotected(n_);
   for (int k = 0; k < 3; ++k)

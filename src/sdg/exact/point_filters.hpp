@@ -2,7 +2,9 @@
 // Rules 1, 2 and 11: each answers "certainly not" from interval arithmetic on
 // enclosures of the coordinates (no exact subtraction), and "maybe" otherwise,
 // so that the caller runs its exact test only then (docs/spec/exact.md,
-// "Filters").
+// "Filters"). The forms on boxes take the points' enclosures (point_box, or
+// a stored table: exact/enclosed_points.hpp) and answer as the forms on the
+// points do.
 #pragma once
 
 #include "sdg/exact/box.hpp"
@@ -14,6 +16,7 @@ namespace sdg {
 // and cd certainly do not both lie strictly inside their segments (0 < s < 1,
 // 0 < t < 1), the lines being certainly not parallel; true otherwise (Rule 1).
 bool closest_points_may_be_interior(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+bool closest_points_may_be_interior(const Box& a, const Box& b, const Box& c, const Box& d);
 
 // Whether p may be beside the segment ab (Rule 2): possible is false only when
 // an angle at a or b of the triangle abp is certainly >= 90°; certain_at_a
@@ -29,7 +32,9 @@ BesideSegmentFilter beside_segment_filter(const Point3& a, const Point3& b, cons
 class TriangleProjectionFilter {
  public:
   TriangleProjectionFilter(const Point3& a, const Point3& b, const Point3& c);
+  TriangleProjectionFilter(const Box& a, const Box& b, const Box& c);
   bool certainly_outside(const Point3& p) const;
+  bool certainly_outside(const Box& p) const;
 
  private:
   Box corner_[3], edge_[3], n_;  // enclosures of the corners, the edge vectors and the normal

@@ -1,5 +1,6 @@
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/exact/point_filters.hpp"
 #include "sdg/rules/rule_set.hpp"
 
@@ -12,8 +13,10 @@ Rule01::Rule01(const Params& params)
       bounded(params.edge_overlay_anglemin < 90),
       reach(bounded ? Rational(tan_upper_bound(params.edge_overlay_anglemin) / 2) : Rational(0)) {}
 
-bool edges_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d, const Rule01& rule) {
-  if (!closest_points_may_be_interior(a, b, c, d)) return false;
+namespace {
+
+// edges_overlay once closest_points_may_be_interior has said "maybe".
+bool overlay_after_filter(const Point3& a, const Point3& b, const Point3& c, const Point3& d, const Rule01& rule) {
   const Vector3 u = b - a, v = d - c, w = a - c;
   const Vector3 n = cross(u, v);
   if (is_zero(n)) {
@@ -34,6 +37,12 @@ bool edges_overlay(const Point3& a, const Point3& b, const Point3& c, const Poin
   // They overlay; no face of abcd is degenerate (the lines meet no end point).
   return compare_dihedral_angle(a, b, c, d, rule.flat) == CGAL::LARGER ||
          compare_dihedral_angle(c, d, a, b, rule.flat) == CGAL::LARGER;
+}
+
+}  // namespace
+
+bool edges_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d, const Rule01& rule) {
+  return closest_points_may_be_interior(a, b, c, d) && overlay_after_filter(a, b, c, d, rule);
 }
 
 Box rule01_reach_box(const std::vector<Point3>& points, const EdgeKey& e, const Rule01& rule) {
@@ -57,22 +66,24 @@ void Rule01Index::edge_added(const EdgeKey& e) {
 
 namespace {
 
-bool violates(const std::vector<Point3>& points, const EdgeKey& ab, const EdgeKey& cd, const Rule01& rule) {
+bool violates(const EnclosedPoints& points, const EdgeKey& ab, const EdgeKey& cd, const Rule01& rule) {
   if (cd.first == ab.first || cd.first == ab.second || cd.second == ab.first || cd.second == ab.second)
     return false;  // the rule quantifies over a, b, c, d pairwise distinct
-  return edges_overlay(points[ab.first], points[ab.second], points[cd.first], points[cd.second], rule);
+  return closest_points_may_be_interior(points.box(ab.first), points.box(ab.second), points.box(cd.first),
+                                        points.box(cd.second)) &&
+         overlay_after_filter(points[ab.first], points[ab.second], points[cd.first], points[cd.second], rule);
 }
 
 }  // namespace
 
-Verdict rule01_overlaying_edges_brute(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
+Verdict rule01_overlaying_edges_brute(const EnclosedPoints& points, const Sdg& graph, const EdgeKey& candidate,
                                       const Rule01& rule) {
   for (const EdgeKey& cd : graph.edges())
     if (violates(points, candidate, cd, rule)) return Verdict::rejected_by_edge(cd.first, cd.second);
   return Verdict::accept();
 }
 
-Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const Sdg& graph,
+Verdict rule01_overlaying_edges_indexed(const EnclosedPoints& points, const Sdg& graph,
                                         const EdgeKey& candidate, const Rule01& rule, const EdgeBoxTree& index) {
   if (!rule.bounded) return rule01_overlaying_edges_brute(points, graph, candidate, rule);
   std::vector<EdgeKey> near;
@@ -85,7 +96,7 @@ Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const
 
 Verdict rule01_overlaying_edges(const RuleContext& context, const Sdg& graph, const EdgeKey& candidate,
                                 const Rule01& rule, const EdgeBoxTree* index) {
-  const auto& points = context.points.points;
+  const EnclosedPoints& points = context.enclosed();
   return context.brute || index == nullptr ? rule01_overlaying_edges_brute(points, graph, candidate, rule)
                                            : rule01_overlaying_edges_indexed(points, graph, candidate, rule, *index);
 }

@@ -26,6 +26,7 @@
 #include "sdg/core/rule_context.hpp"
 #include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/rules/rule_inputs.hpp"
 #include "sdg/spatial/edge_box_tree.hpp"
@@ -71,13 +72,13 @@ class Rule01Index {
 };
 
 // The candidate ab against every edge of the graph (the rule's words).
-Verdict rule01_overlaying_edges_brute(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
+Verdict rule01_overlaying_edges_brute(const EnclosedPoints& points, const Sdg& graph, const EdgeKey& candidate,
                                       const Rule01& rule);
 
 // The same answer through the index. Precondition: every edge of `graph` has been
 // inserted into `index` with rule01_reach_box (the index may hold more edges,
 // e.g. removed ones; those are ignored).
-Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const Sdg& graph,
+Verdict rule01_overlaying_edges_indexed(const EnclosedPoints& points, const Sdg& graph,
                                         const EdgeKey& candidate, const Rule01& rule, const EdgeBoxTree& index);
 
 // Brute when context.brute or index == nullptr, indexed otherwise.

@@ -41,8 +41,9 @@ TEST_CASE("Rule 1: parallel edges side by side and a flat fan do not violate", "
   for (std::size_t i = 2; i < 5; ++i) graph.add_edge(centre, set.canonical_of_input[i], 1);
   const Rule01 rule(Params{});
   const EdgeKey candidate = edge_key(centre, set.canonical_of_input[1]);
-  CHECK(rule01_overlaying_edges_brute(set.points, graph, candidate, rule).accepted);
-  CHECK(rule01_overlaying_edges_indexed(set.points, graph, candidate, rule, rule01_index(set.points, graph, rule))
+  const EnclosedPoints enclosed(set.points);
+  CHECK(rule01_overlaying_edges_brute(enclosed, graph, candidate, rule).accepted);
+  CHECK(rule01_overlaying_edges_indexed(enclosed, graph, candidate, rule, rule01_index(set.points, graph, rule))
             .accepted);
 }
 
@@ -100,11 +101,12 @@ TEST_CASE("Rule 1: the indexed form returns the brute form's witness", "[rule01]
     params.edge_overlay_anglemin = theta;
     const Rule01 rule(params);
     const EdgeBoxTree index = rule01_index(set.points, graph, rule);
+    const EnclosedPoints enclosed(set.points);
     int rejected = 0;
     for (int i = 0; i < 400; ++i) {
       const EdgeKey e = near_pair();
-      const Verdict brute = rule01_overlaying_edges_brute(set.points, graph, e, rule);
-      const Verdict indexed = rule01_overlaying_edges_indexed(set.points, graph, e, rule, index);
+      const Verdict brute = rule01_overlaying_edges_brute(enclosed, graph, e, rule);
+      const Verdict indexed = rule01_overlaying_edges_indexed(enclosed, graph, e, rule, index);
       REQUIRE(brute.accepted == indexed.accepted);
       REQUIRE(brute.witness == indexed.witness);
       rejected += brute.accepted ? 0 : 1;

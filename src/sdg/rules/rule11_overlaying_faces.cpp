@@ -19,9 +19,8 @@ namespace {
 
 // The exact test (the header's overlays_face) after the filter.
 // Precondition: p is none of a, b, c.
-bool overlays_face_filtered(const TriangleProjectionFilter& filter, const Point3& a, const Point3& b, const Point3& c,
-                            const Point3& p, const Rule11& rule) {
-  if (filter.certainly_outside(p)) return false;
+// Precondition: the filter has said "maybe" for p.
+bool overlays_face_after_filter(const Point3& a, const Point3& b, const Point3& c, const Point3& p, const Rule11& rule) {
   const Vector3 n = cross(b - a, c - a);
   const Point3* corner[3] = {&a, &b, &c};
   // The projection of p lies in the closed triangle iff p is on the inner side
@@ -41,12 +40,13 @@ bool overlays_face_filtered(const TriangleProjectionFilter& filter, const Point3
   return false;
 }
 
-Verdict first_violator(const std::vector<Point3>& points, const Face& f, const Rule11& rule,
+Verdict first_violator(const EnclosedPoints& points, const Face& f, const Rule11& rule,
                        const std::vector<std::size_t>& order) {
   const Point3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
-  const TriangleProjectionFilter filter(a, b, c);
+  const TriangleProjectionFilter filter(points.box(f[0]), points.box(f[1]), points.box(f[2]));
   for (std::size_t i : order)  // the points are distinct: a corner is one of the indices of f
-    if (i != f[0] && i != f[1] && i != f[2] && overlays_face_filtered(filter, a, b, c, points[i], rule))
+    if (i != f[0] && i != f[1] && i != f[2] && !filter.certainly_outside(points.box(i)) &&
+        overlays_face_after_filter(a, b, c, points[i], rule))
       return Verdict::rejected_by_point(i);
   return Verdict::accept();
 }
@@ -55,16 +55,16 @@ Verdict first_violator(const std::vector<Point3>& points, const Face& f, const R
 
 bool overlays_face(const Point3& a, const Point3& b, const Point3& c, const Point3& p, const Rule11& rule) {
   if (p == a || p == b || p == c) return false;
-  return overlays_face_filtered(TriangleProjectionFilter(a, b, c), a, b, c, p, rule);
+  return !TriangleProjectionFilter(a, b, c).certainly_outside(p) && overlays_face_after_filter(a, b, c, p, rule);
 }
 
-Verdict rule11_overlaying_faces_brute(const std::vector<Point3>& points, const Face& candidate, const Rule11& rule) {
+Verdict rule11_overlaying_faces_brute(const EnclosedPoints& points, const Face& candidate, const Rule11& rule) {
   std::vector<std::size_t> all(points.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   return first_violator(points, candidate, rule, all);
 }
 
-Verdict rule11_overlaying_faces_indexed(const std::vector<Point3>& points, const Face& candidate,
+Verdict rule11_overlaying_faces_indexed(const EnclosedPoints& points, const Face& candidate,
                                         const Rule11& rule, const PointKdTree& index) {
   if (!rule.bounded) return rule11_overlaying_faces_brute(points, candidate, rule);
   // The longest edge xy of the candidate (the first of equally long ones).
@@ -85,7 +85,7 @@ Verdict rule11_overlaying_faces_indexed(const std::vector<Point3>& points, const
 }
 
 TriangleTest rule11_triangle_form(const StepInputs& inputs) {
-  const std::vector<Point3>& points = inputs.context.points.points;
+  const EnclosedPoints& points = inputs.context.enclosed();
   const PointKdTree* index = inputs.points_index;
   return [&points, index, rule = Rule11(inputs.context.params)](const TriangleCandidate& t) {
     return index ? rule11_overlaying_faces_indexed(points, t.face, rule, *index)

@@ -23,6 +23,7 @@
 #include "sdg/core/params.hpp"
 #include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/rules/rule_inputs.hpp"
 #include "sdg/spatial/point_kd_tree.hpp"
 
@@ -40,10 +41,10 @@ struct Rule11 {
 // True when p violates Rule 11 for the triangle abc (exact). Precondition: abc non-degenerate.
 bool overlays_face(const Point3& a, const Point3& b, const Point3& c, const Point3& p, const Rule11& rule);
 
-Verdict rule11_overlaying_faces_brute(const std::vector<Point3>& points, const Face& candidate, const Rule11& rule);
+Verdict rule11_overlaying_faces_brute(const EnclosedPoints& points, const Face& candidate, const Rule11& rule);
 
 // Falls back to the brute form when the rule is unbounded (overlay_anglemin >= 90°).
-Verdict rule11_overlaying_faces_indexed(const std::vector<Point3>& points, const Face& candidate,
+Verdict rule11_overlaying_faces_indexed(const EnclosedPoints& points, const Face& candidate,
                                         const Rule11& rule, const PointKdTree& index);
 
 // The rule as Step 7 applies it to its triangle (registry.cpp): indexed over

@@ -29,14 +29,15 @@ TEST_CASE("Rule 11: indexed equals brute", "[rule11]") {
   std::vector<Point3> pts;
   for (int i = 0; i < 300; ++i) pts.push_back(random.point(random.uniform(0, 1), random.uniform(0, 1), random.uniform(0, 0.2)));
   const PointKdTree kd(pts);
+  const EnclosedPoints enclosed(pts);
   const Params params;
   const Rule11 rule(params);
   int refused = 0;
   for (std::size_t i = 0; i + 2 < 150; i += 3) {
     const Face f = canonical_face(i, i + 1, i + 2);
     if (is_zero(cross(pts[f[1]] - pts[f[0]], pts[f[2]] - pts[f[0]]))) continue;
-    const Verdict b = rule11_overlaying_faces_brute(pts, f, rule);
-    const Verdict x = rule11_overlaying_faces_indexed(pts, f, rule, kd);
+    const Verdict b = rule11_overlaying_faces_brute(enclosed, f, rule);
+    const Verdict x = rule11_overlaying_faces_indexed(enclosed, f, rule, kd);
     CHECK(b.accepted == x.accepted);
     CHECK(b.witness == x.witness);
     refused += b.accepted ? 0 : 1;

@@ -198,7 +198,7 @@ TEST_CASE("Step 2: no leaf of SDG(2) on a 2,000-point torus has a valid cone can
     const auto p = closest_in_search_cone(set.points, v, sdg2.neighbours(v).front(), search, &index);
     if (!p) continue;
     const EdgeKey e = edge_key(v, *p);
-    const bool valid = rule01_overlaying_edges_brute(set.points, sdg2, e, rule01).accepted &&
+    const bool valid = rule01_overlaying_edges_brute(EnclosedPoints(set.points), sdg2, e, rule01).accepted &&
                        rule02_thin_triangle_brute(set.points, e, rule02).accepted;
     CHECK_FALSE(valid);
   }

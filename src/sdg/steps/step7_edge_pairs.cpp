@@ -19,10 +19,10 @@ const Rational& ExactKeys::key(const EdgePair& e) const {
   return it->second;
 }
 
-EdgePair make_pair_at(const std::vector<Point3>& points, ExactKeys& keys, std::size_t p, std::size_t a,
+EdgePair make_pair_at(const EnclosedPoints& points, ExactKeys& keys, std::size_t p, std::size_t a,
                       std::size_t b) {
   if (a > b) std::swap(a, b);
-  return {angle_key_bounds_at(points[p], points[a], points[b]), keys.add(), std::uint32_t(p), std::uint32_t(a),
+  return {angle_key_bounds_at(points.box(p), points.box(a), points.box(b)), keys.add(), std::uint32_t(p), std::uint32_t(a),
           std::uint32_t(b)};
 }
 

@@ -13,6 +13,7 @@
 
 #include "sdg/core/edge_key.hpp"
 #include "sdg/exact/angle_key.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/exact/rational.hpp"
 
 #include <cstddef>
@@ -63,7 +64,7 @@ struct LaterPair {
 using EdgePairQueue = std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair>;
 
 // The pair (p; a, b) with its key's enclosure; a and b in either order.
-EdgePair make_pair_at(const std::vector<Point3>& points, ExactKeys& keys, std::size_t p, std::size_t a,
+EdgePair make_pair_at(const EnclosedPoints& points, ExactKeys& keys, std::size_t p, std::size_t a,
                       std::size_t b);
 
 // The edge pairs (a, b), a < b, pushed at each point p: a flat list per point

@@ -19,7 +19,7 @@ namespace sdg::step7 {
 class FanCache final : public FansAroundPoints {
  public:
   // graph and faces are read at each call: they are Step 7's G and FT as they grow.
-  FanCache(const std::vector<Point3>& points, const Sdg& graph, const FaceSet& faces,
+  FanCache(const EnclosedPoints& points, const Sdg& graph, const FaceSet& faces,
            const TriangleIntersection& intersection)
       : points_(points), graph_(graph), faces_(faces), intersection_(intersection), fans_(points.size()),
         fan_faces_(points.size(), std::size_t(-1)) {}
@@ -46,7 +46,7 @@ class FanCache final : public FansAroundPoints {
   void release_closed_fan(std::size_t x);
 
  private:
-  const std::vector<Point3>& points_;
+  const EnclosedPoints& points_;
   const Sdg& graph_;
   const FaceSet& faces_;
   const TriangleIntersection& intersection_;

@@ -14,7 +14,7 @@ namespace step7 {
 
 Filler::Filler(const Context& context, Sdg graph, Trace& trace)
     : context_(context),
-      points_(context.points.points),
+      points_(context.enclosed()),
       trace_(trace),
       graph_(std::move(graph)),
       faces_(points_.size()),

@@ -13,6 +13,7 @@
 
 #include "sdg/core/face_set.hpp"
 #include "sdg/exact/angle_predicates.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/exact/triangle_intersection.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/rule03_graph_clustering.hpp"
@@ -112,7 +113,7 @@ class Filler {
   bool join_widened(std::size_t x);
 
   const Context& context_;
-  const std::vector<Point3>& points_;
+  const EnclosedPoints& points_;
   Trace& trace_;
   Sdg graph_;
   FaceSet faces_;

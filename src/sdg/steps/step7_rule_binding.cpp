@@ -24,7 +24,7 @@ void Filler::bind_rules() {
   const std::vector<StepRule<TriangleCandidate>> own = {
       {"degenerate",
        [this](const TriangleCandidate& t) {
-         return collinear(points_[t.p], points_[t.a], points_[t.b]) ? Verdict::reject() : Verdict::accept();
+         return collinear(points_, t.p, t.a, t.b) ? Verdict::reject() : Verdict::accept();
        },
        nullptr}};
   rules_ = triangle_rules_of_step(inputs, own);
