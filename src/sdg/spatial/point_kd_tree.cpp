@@ -29,15 +29,23 @@ Box merged(const Box& a, const Box& b) {
   return m;
 }
 
+std::vector<Box> boxes_of(const std::vector<Point3>& points) {
+  std::vector<Box> boxes;
+  boxes.reserve(points.size());
+  for (const Point3& p : points) boxes.push_back(point_box(p));
+  return boxes;
+}
+
 }  // namespace
 
-PointKdTree::PointKdTree(const std::vector<Point3>& points) {
-  boxes_.reserve(points.size());
-  for (const Point3& p : points) boxes_.push_back(point_box(p));
-  order_.resize(points.size());
-  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
-  nodes_.reserve(2 * points.size() / kLeafSize + 2);
-  if (!points.empty()) build(0, points.size());
+PointKdTree::PointKdTree(const std::vector<Point3>& points) : PointKdTree(boxes_of(points)) {}
+
+PointKdTree::PointKdTree(std::vector<Box> boxes) : boxes_(std::move(boxes)) {
+  const std::size_t n = boxes_.size();
+  order_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order_[i] = i;
+  nodes_.reserve(2 * n / kLeafSize + 2);
+  if (n > 0) build(0, n);
   // From here on boxes_[i] is the box of point order_[i]: a leaf's boxes lie side by side.
   std::vector<Box> ordered;
   ordered.reserve(order_.size());

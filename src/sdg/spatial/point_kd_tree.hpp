@@ -26,6 +26,8 @@ namespace sdg {
 class PointKdTree {
  public:
   explicit PointKdTree(const std::vector<Point3>& points);
+  // The same tree from the points' boxes (boxes[i] = point_box(points[i])).
+  explicit PointKdTree(std::vector<Box> boxes);
 
   // Appends to out every point index whose box meets `query`, in increasing order.
   void points_in_box(const Box& query, std::vector<std::size_t>& out) const;

@@ -8,18 +8,16 @@
 #include "sdg/core/rule_context.hpp"
 #include "sdg/rules/rule_set.hpp"
 
+#include <memory>
 #include <utility>
 
 namespace sdg {
 
+class PointKdTree;
+
 struct Context : RuleContext {
   Context(const PointSet& points, const Params& params, bool brute = false, RuleSet rules = {},
-          unsigned threads = 1, ReadingSet readings = {}, bool rescale = true)
-      : RuleContext{points, params, brute},
-        rules(std::move(rules)),
-        threads(threads),
-        readings(std::move(readings)),
-        rescale(rescale) {}
+          unsigned threads = 1, ReadingSet readings = {}, bool rescale = true);
 
   RuleSet rules;
   // Worker threads for the parallel candidate evaluations (steps/parallel.hpp);
@@ -31,6 +29,15 @@ struct Context : RuleContext {
   // (io/point_extent.hpp) when their coordinates are huge or tiny; the
   // results are the same either way (canonical indices), only faster.
   bool rescale;
+
+  // The kd-tree of the points (spatial/point_kd_tree.hpp), null in the brute
+  // form: built at the first call (from any thread) from the points'
+  // enclosures, and shared by every step and every copy of this context.
+  const PointKdTree* point_index() const;
+
+ private:
+  struct SharedPointIndex;
+  std::shared_ptr<SharedPointIndex> point_index_;
 };
 
 }  // namespace sdg

@@ -103,10 +103,8 @@ Decision leaf_decision(std::size_t leaf) {
 Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
   const auto& points = context.points.points;
   const LeafSearch search(context.params, points);
-  std::optional<PointKdTree> kd_tree;
-  if (!context.brute) kd_tree.emplace(points);
   Rule01Index overlay_index(context, graph);
-  const PointKdTree* points_index = kd_tree ? &*kd_tree : nullptr;
+  const PointKdTree* points_index = context.point_index();
   StepInputs inputs{2, context, context.rules, context.readings, graph};
   inputs.points_index = points_index;
   inputs.rule01_index = &overlay_index;

@@ -51,10 +51,8 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
   const FeatureIndex feature_index(features, graph.vertex_count());
   const Rule03 rule03(context.params);
   const Rule04 rule04(context.params);
-  std::optional<PointKdTree> kd_tree;
-  if (!context.brute) kd_tree.emplace(points);
   StepInputs inputs{4, context, context.rules, context.readings, graph};
-  inputs.points_index = kd_tree ? &*kd_tree : nullptr;
+  inputs.points_index = context.point_index();
   inputs.features = &feature_index;
   const StepRules<EdgeCandidate> rules = edge_rules_of_step(inputs);
 
@@ -101,7 +99,7 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
     if (verdict.accepted) continue;  // only deletions are recorded per edge
     d.accepted = false;
     if (trace.enabled() && d.rule == rule03_name)
-      add_rule03_values(points, graph, e, verdict.witness.front(), rule03, kd_tree ? &*kd_tree : nullptr, d);
+      add_rule03_values(points, graph, e, verdict.witness.front(), rule03, context.point_index(), d);
     d.witness_kind = verdict.witness_kind;
     d.witness = verdict.witness;
     trace.record(std::move(d));

@@ -116,11 +116,9 @@ std::vector<std::pair<PathEnd, PathEnd>> path_connection_candidates(const Contex
 Sdg step5_path_connection(const Context& context, Sdg graph, const Features& features, Trace& trace) {
   const auto& points = context.points.points;
   const Rule05 rule05(context.params);
-  std::optional<PointKdTree> kd_tree;
-  if (!context.brute) kd_tree.emplace(points);
   Rule01Index overlay_index(context, graph);
   StepInputs inputs{5, context, context.rules, context.readings, graph};
-  inputs.points_index = kd_tree ? &*kd_tree : nullptr;
+  inputs.points_index = context.point_index();
   inputs.rule01_index = &overlay_index;
   const StepRules<EdgeCandidate> rules = edge_rules_of_step(inputs);
   // The note of a join: Rule 5, decided first, and the rules in force.

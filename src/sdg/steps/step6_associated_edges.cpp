@@ -137,8 +137,6 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
   const AssociatedEdgeSearch search(context.params, context.rules.enabled("rule07"),
                                     context.readings.is("step6_partner", "nearest_in_search_space"));
   const FeatureIndex feature_index(features, graph.vertex_count());
-  std::optional<PointKdTree> kd_tree;
-  if (!context.brute) kd_tree.emplace(points);
   Rule01Index overlay_index(context, graph);
   const MidpointIndex partners(points, graph.edges());
   // The nearest associated edge of every e reads only the fixed SDG(5) index:
@@ -148,7 +146,7 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
     nearest[k] = nearest_associated_edge(points, partners, partners.edges[k], search, context.brute);
   });
   StepInputs inputs{6, context, context.rules, context.readings, graph};
-  inputs.points_index = kd_tree ? &*kd_tree : nullptr;
+  inputs.points_index = context.point_index();
   inputs.rule01_index = &overlay_index;
   inputs.features = &feature_index;
   inputs.separated_rings = &clustering.separated_rings;

@@ -21,13 +21,13 @@ Filler::Filler(const Context& context, Sdg graph, Trace& trace)
       rule03_(context.params),
       intersection_(points_),
       overlay_index_(context, graph_),
+      kd_(context.point_index()),
       pushed_(points_.size()),
       fans_(points_, graph_, faces_, intersection_),
       refused14_(points_.size()),
       keys_(points_),
       queue_(LaterPair{&keys_}),
       revisit_(context.readings.is("step7_pair_revisit", "until_no_insertion")) {
-  if (!context.brute) kd_.emplace(points_);
   bind_rules();
 }
 

@@ -120,7 +120,7 @@ class Filler {
   Rule03 rule03_;  // the closing pass's new edges (close_holes)
   TriangleIntersection intersection_;
   Rule01Index overlay_index_;  // Rule 1's index over graph_; told of each edge the main loop adds
-  std::optional<PointKdTree> kd_;
+  const PointKdTree* kd_;  // the context's kd-tree of the points, null in the brute form
   FaceBoxTree face_boxes_;
   PushedPairs pushed_;
   FanCache fans_;
