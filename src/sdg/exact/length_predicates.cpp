@@ -1,5 +1,6 @@
 #include "sdg/exact/length_predicates.hpp"
 
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/exact/interval.hpp"
 
 #include <CGAL/CORE_Expr.h>
@@ -44,10 +45,12 @@ bool ClosedBall::contains(const Point3& q) const {
   return squared_distance(q, centre_) <= *radius_squared_;
 }
 
-bool longer(const Point3& u, const Point3& v, const Point3& x, const Point3& y) {
+namespace {
+
+// Precondition: iu, iv, ix, iy enclose u, v, x, y, converted before the protector.
+bool longer_given(const Point3& u, const Point3& v, const Point3& x, const Point3& y, const FastIntervalVector3& iu,
+                  const FastIntervalVector3& iv, const FastIntervalVector3& ix, const FastIntervalVector3& iy) {
   {  // the squared lengths' enclosures decide when they are apart
-    const FastIntervalVector3 iu = unprotected_interval_of(u), iv = unprotected_interval_of(v),
-                              ix = unprotected_interval_of(x), iy = unprotected_interval_of(y);
     const FastInterval::Protector upward;
     const FastIntervalVector3 uv = iv - iu, xy = iy - ix;
     const FastInterval l_uv = dot(uv, uv), l_xy = dot(xy, xy);
@@ -55,6 +58,18 @@ bool longer(const Point3& u, const Point3& v, const Point3& x, const Point3& y) 
     if (l_uv.sup() <= l_xy.inf()) return false;
   }
   return squared_distance(u, v) > squared_distance(x, y);
+}
+
+}  // namespace
+
+bool longer(const Point3& u, const Point3& v, const Point3& x, const Point3& y) {
+  return longer_given(u, v, x, y, unprotected_interval_of(u), unprotected_interval_of(v), unprotected_interval_of(x),
+                      unprotected_interval_of(y));
+}
+
+bool longer(const EnclosedPoints& points, std::size_t u, std::size_t v, std::size_t x, std::size_t y) {
+  return longer_given(points[u], points[v], points[x], points[y], unprotected(points.box(u)),
+                      unprotected(points.box(v)), unprotected(points.box(x)), unprotected(points.box(y)));
 }
 
 bool within_scaled_longer(const Point3& a, const Point3& b, const Rational& factor, const Point3& c, const Point3& d,

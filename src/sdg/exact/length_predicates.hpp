@@ -33,6 +33,8 @@ class ClosedBall {
 
 // |uv| > |xy|, exactly.
 bool longer(const Point3& u, const Point3& v, const Point3& x, const Point3& y);
+// The same for points[u], points[v], points[x], points[y], filtered on their stored enclosures.
+bool longer(const EnclosedPoints& points, std::size_t u, std::size_t v, std::size_t x, std::size_t y);
 
 // |ab| <= factor · max(|cd|, |ef|), exactly (compared squared). Precondition: factor >= 0.
 bool within_scaled_longer(const Point3& a, const Point3& b, const Rational& factor, const Point3& c, const Point3& d,

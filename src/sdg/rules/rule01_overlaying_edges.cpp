@@ -45,18 +45,18 @@ bool edges_overlay(const Point3& a, const Point3& b, const Point3& c, const Poin
   return closest_points_may_be_interior(a, b, c, d) && overlay_after_filter(a, b, c, d, rule);
 }
 
-Box rule01_reach_box(const std::vector<Point3>& points, const EdgeKey& e, const Rule01& rule) {
-  return segment_reach_box(points[e.first], points[e.second], rule.reach);
+Box rule01_reach_box(const EnclosedPoints& points, const EdgeKey& e, const Rule01& rule) {
+  return segment_reach_box(points.box(e.first), points.box(e.second), rule.reach);
 }
 
-EdgeBoxTree rule01_index(const std::vector<Point3>& points, const Sdg& graph, const Rule01& rule) {
+EdgeBoxTree rule01_index(const EnclosedPoints& points, const Sdg& graph, const Rule01& rule) {
   std::vector<std::pair<EdgeKey, Box>> entries;
   for (const EdgeKey& e : graph.edges()) entries.push_back({e, rule01_reach_box(points, e, rule)});
   return EdgeBoxTree(entries);
 }
 
 Rule01Index::Rule01Index(const RuleContext& context, const Sdg& graph)
-    : points_(context.points.points), rule_(context.params) {
+    : points_(context.enclosed()), rule_(context.params) {
   if (!context.brute) tree_.emplace(rule01_index(points_, graph, rule_));
 }
 

@@ -48,10 +48,10 @@ struct Rule01 {
 bool edges_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d, const Rule01& rule);
 
 // The box to register edge e under in the EdgeBoxTree of Rule 1 (also the query box).
-Box rule01_reach_box(const std::vector<Point3>& points, const EdgeKey& e, const Rule01& rule);
+Box rule01_reach_box(const EnclosedPoints& points, const EdgeKey& e, const Rule01& rule);
 
 // A EdgeBoxTree with every edge of `graph`.
-EdgeBoxTree rule01_index(const std::vector<Point3>& points, const Sdg& graph, const Rule01& rule);
+EdgeBoxTree rule01_index(const EnclosedPoints& points, const Sdg& graph, const Rule01& rule);
 
 // Rule 1's index over a step's graph as the step adds edges: built from the
 // graph when the run is indexed, absent when it is brute (get() is null, and
@@ -66,7 +66,7 @@ class Rule01Index {
   void edge_added(const EdgeKey& e);
 
  private:
-  const std::vector<Point3>& points_;
+  const EnclosedPoints& points_;
   Rule01 rule_;
   std::optional<EdgeBoxTree> tree_;
 };

@@ -43,7 +43,7 @@ TEST_CASE("Rule 1: parallel edges side by side and a flat fan do not violate", "
   const EdgeKey candidate = edge_key(centre, set.canonical_of_input[1]);
   const EnclosedPoints enclosed(set.points);
   CHECK(rule01_overlaying_edges_brute(enclosed, graph, candidate, rule).accepted);
-  CHECK(rule01_overlaying_edges_indexed(enclosed, graph, candidate, rule, rule01_index(set.points, graph, rule))
+  CHECK(rule01_overlaying_edges_indexed(enclosed, graph, candidate, rule, rule01_index(enclosed, graph, rule))
             .accepted);
 }
 
@@ -100,8 +100,8 @@ TEST_CASE("Rule 1: the indexed form returns the brute form's witness", "[rule01]
     Params params;
     params.edge_overlay_anglemin = theta;
     const Rule01 rule(params);
-    const EdgeBoxTree index = rule01_index(set.points, graph, rule);
     const EnclosedPoints enclosed(set.points);
+    const EdgeBoxTree index = rule01_index(enclosed, graph, rule);
     int rejected = 0;
     for (int i = 0; i < 400; ++i) {
       const EdgeKey e = near_pair();

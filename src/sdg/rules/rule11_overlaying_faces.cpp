@@ -70,11 +70,11 @@ Verdict rule11_overlaying_faces_indexed(const EnclosedPoints& points, const Face
   // The longest edge xy of the candidate (the first of equally long ones).
   std::size_t x = candidate[0], y = candidate[1];
   for (const auto& [u, v] : {EdgeKey{candidate[0], candidate[2]}, EdgeKey{candidate[1], candidate[2]}})
-    if (longer(points[u], points[v], points[x], points[y])) x = u, y = v;
+    if (longer(points, u, v, x, y)) x = u, y = v;
   // box(abc) grown by reach·L = box(xy grown by reach·L) ∪ box(z grown by reach·L).
   const std::size_t z = candidate[0] + candidate[1] + candidate[2] - x - y;
-  Box box = segment_reach_box(points[x], points[y], rule.reach);
-  const Box corner = ball_box(points[z], points[x], points[y], rule.reach);
+  Box box = segment_reach_box(points.box(x), points.box(y), rule.reach);
+  const Box corner = ball_box(points.box(z), points.box(x), points.box(y), rule.reach);
   for (int k = 0; k < 3; ++k) {
     box.lo[k] = std::min(box.lo[k], corner.lo[k]);
     box.hi[k] = std::max(box.hi[k], corner.hi[k]);

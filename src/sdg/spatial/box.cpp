@@ -42,15 +42,22 @@ Box inflate(const FastIntervalVector3& a, const FastIntervalVector3& b, const Fa
 }  // namespace
 
 Box segment_reach_box(const Point3& a, const Point3& b, const Rational& factor) {
-  const FastIntervalVector3 ia = unprotected_interval_of(a), ib = unprotected_interval_of(b);
+  return segment_reach_box(point_box(a), point_box(b), factor);
+}
+
+Box segment_reach_box(const Box& a, const Box& b, const Rational& factor) {
+  const FastIntervalVector3 ia = unprotected(a), ib = unprotected(b);
   const FastInterval f = factor_enclosure(factor);
   const FastInterval::Protector upward;
   return inflate(ia, ib, f * length(ia, ib));
 }
 
 Box ball_box(const Point3& c, const Point3& a, const Point3& b, const Rational& factor) {
-  const FastIntervalVector3 ic = unprotected_interval_of(c), ia = unprotected_interval_of(a),
-                            ib = unprotected_interval_of(b);
+  return ball_box(point_box(c), point_box(a), point_box(b), factor);
+}
+
+Box ball_box(const Box& c, const Box& a, const Box& b, const Rational& factor) {
+  const FastIntervalVector3 ic = unprotected(c), ia = unprotected(a), ib = unprotected(b);
   const FastInterval f = factor_enclosure(factor);
   const FastInterval::Protector upward;
   return inflate(ic, ic, f * length(ia, ib));

@@ -23,9 +23,13 @@ inline bool boxes_intersect(const Box& a, const Box& b) {
 // A box containing every point within distance factor·|ab| of the segment ab
 // (factor >= 0; a == b gives the point itself).
 Box segment_reach_box(const Point3& a, const Point3& b, const Rational& factor);
+// The same from enclosures of a and b (point_box, or a stored table).
+Box segment_reach_box(const Box& a, const Box& b, const Rational& factor);
 
 // A box containing the closed ball of radius factor·|ab| around c.
 Box ball_box(const Point3& c, const Point3& a, const Point3& b, const Rational& factor);
+// The same from enclosures of c, a and b.
+Box ball_box(const Box& c, const Box& a, const Box& b, const Rational& factor);
 
 // A box containing the closed ball of radius factor·|ab| around the midpoint
 // of ab (the midpoint enclosed from the points, never computed exactly).

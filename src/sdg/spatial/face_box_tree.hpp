@@ -5,6 +5,7 @@
 #pragma once
 
 #include "sdg/core/face.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/exact/rational.hpp"
 #include "sdg/spatial/edge_box_tree.hpp"
 
@@ -14,6 +15,8 @@ namespace sdg {
 
 // The box of the closed triangle f (the union of its corners' boxes).
 Box triangle_box(const std::vector<Point3>& points, const Face& f);
+// The same from the points' stored enclosures.
+Box triangle_box(const EnclosedPoints& points, const Face& f);
 
 class FaceBoxTree {
  public:
