@@ -14,7 +14,7 @@ Verdict rule10_triangle_intersection_brute(const FaceSet& faces, const Face& can
   return Verdict::accept();
 }
 
-Verdict rule10_triangle_intersection_indexed(const std::vector<Point3>& points, const FaceSet& faces,
+Verdict rule10_triangle_intersection_indexed(const EnclosedPoints& points, const FaceSet& faces,
                                              const Face& candidate, const TriangleIntersection& test,
                                              const FaceBoxTree& index) {
   std::vector<std::size_t> near;
@@ -29,7 +29,7 @@ Verdict rule10_triangle_intersection_indexed(const std::vector<Point3>& points, 
 
 TriangleTest rule10_triangle_form(const StepInputs& inputs) {
   if (!inputs.intersection) throw std::logic_error("Rule 10 needs the step's triangle intersection test");
-  const std::vector<Point3>& points = inputs.context.points.points;
+  const EnclosedPoints& points = inputs.context.enclosed();
   const TriangleIntersection* test = inputs.intersection;
   const FaceBoxTree* index = inputs.face_boxes;
   return [&points, test, index](const TriangleCandidate& t) {

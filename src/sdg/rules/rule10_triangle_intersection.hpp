@@ -33,7 +33,7 @@ Verdict rule10_triangle_intersection_brute(const FaceSet& faces, const Face& can
                                            const TriangleIntersection& test);
 
 // Precondition: every face of `faces` is in `index` under its triangle_box.
-Verdict rule10_triangle_intersection_indexed(const std::vector<Point3>& points, const FaceSet& faces,
+Verdict rule10_triangle_intersection_indexed(const EnclosedPoints& points, const FaceSet& faces,
                                              const Face& candidate, const TriangleIntersection& test,
                                              const FaceBoxTree& index);
 

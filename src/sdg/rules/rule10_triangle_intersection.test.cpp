@@ -33,11 +33,12 @@ TEST_CASE("Rule 10: intersections not counting common vertices and edges", "[rul
     FaceBoxTree tree;
     for (const Face& f : {Face{0, 6, 7}, Face{3, 4, 5}, Face{0, 1, 3}}) tree.insert(faces.add(f), triangle_box(pts, f));
     const Verdict brute = rule10_triangle_intersection_brute(faces, {0, 1, 2}, test);
-    const Verdict indexed = rule10_triangle_intersection_indexed(pts, faces, {0, 1, 2}, test, tree);
+    const EnclosedPoints enclosed(pts);
+    const Verdict indexed = rule10_triangle_intersection_indexed(enclosed, faces, {0, 1, 2}, test, tree);
     CHECK_FALSE(brute.accepted);
     CHECK(brute.witness == std::vector<std::size_t>{3, 4, 5});
     CHECK(indexed.witness == brute.witness);
-    CHECK(rule10_triangle_intersection_indexed(pts, faces, {2, 10, 11}, test, tree).accepted ==
+    CHECK(rule10_triangle_intersection_indexed(enclosed, faces, {2, 10, 11}, test, tree).accepted ==
           rule10_triangle_intersection_brute(faces, {2, 10, 11}, test).accepted);
   }
 }
@@ -50,11 +51,12 @@ TEST_CASE("Rule 10: indexed equals brute on random triangles", "[rule10]") {
   FaceSet faces(pts.size());
   FaceBoxTree tree;
   for (std::size_t i = 0; i + 2 < 30; i += 3) tree.insert(faces.add(canonical_face(i, i + 1, i + 2)), triangle_box(pts, canonical_face(i, i + 1, i + 2)));
+  const EnclosedPoints enclosed(pts);
   int refused = 0;
   for (std::size_t i = 30; i + 2 < pts.size(); ++i) {
     const Face f = canonical_face(i, i + 1, i + 2);
     const Verdict b = rule10_triangle_intersection_brute(faces, f, test);
-    const Verdict x = rule10_triangle_intersection_indexed(pts, faces, f, test, tree);
+    const Verdict x = rule10_triangle_intersection_indexed(enclosed, faces, f, test, tree);
     CHECK(b.accepted == x.accepted);
     CHECK(b.witness == x.witness);
     refused += b.accepted ? 0 : 1;

@@ -56,7 +56,8 @@ std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& poi
     for (std::size_t p = 0; p < points.size(); ++p) consider(p);
   } else {
     std::vector<std::size_t> near;
-    index->points_in_box(ball_box(l, points[bound_edge.first], points[bound_edge.second], search.length_factor), near);
+    index->points_in_box(
+        ball_box(lb, search.boxes[bound_edge.first], search.boxes[bound_edge.second], search.length_factor), near);
     for (std::size_t p : near) consider(p);
   }
   return best;
