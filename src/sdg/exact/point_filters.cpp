@@ -32,10 +32,10 @@ TriangleProjectionFilter::TriangleProjectionFilter(const Point3& a, const Point3
 TriangleProjectionFilter::TriangleProjectionFilter(const Box& a, const Box& b, const Box& c) {
   const FastIntervalVector3 corner[3] = {unprotected(a), unprotected(b), unprotected(c)};
   const FastInterval::Protector upward;
-  n_ = box_of(cross(corner[1] - corner[0], corner[2] - corner[0]));
+  const FastIntervalVector3 n = cross(corner[1] - corner[0], corner[2] - corner[0]);
   for (int k = 0; k < 3; ++k) {
     corner_[k] = box_of(corner[k]);
-    edge_[k] = box_of(corner[(k + 1) % 3] - corner[k]);
+    inward_[k] = box_of(cross(n, corner[(k + 1) % 3] - corner[k]));
   }
 }
 
@@ -44,9 +44,8 @@ bool TriangleProjectionFilter::certainly_outside(const Point3& p) const { return
 bool TriangleProjectionFilter::certainly_outside(const Box& p) const {
   const FastIntervalVector3 q = unprotected(p);
   const FastInterval::Protector upward;
-  const FastIntervalVector3 n = unprotected(n_);
   for (int k = 0; k < 3; ++k)
-    if (dot(cross(unprotected(edge_[k]), q - unprotected(corner_[k])), n).sup() < 0) return true;
+    if (dot(q - unprotected(corner_[k]), unprotected(inward_[k])).sup() < 0) return true;
   return false;
 }
 

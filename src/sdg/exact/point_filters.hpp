@@ -28,7 +28,9 @@ BesideSegmentFilter beside_segment_filter(const Point3& a, const Point3& b, cons
 
 // Prepared once per triangle abc (Rule 11): certainly_outside(p) is true only
 // when the projection of p onto the plane of abc certainly falls outside the
-// triangle (p strictly on the outer side of an edge).
+// triangle (p strictly on the outer side of an edge): (e × (p − c))·n < 0 for
+// an edge e from corner c and the normal n, evaluated as (p − c)·(n × e), with
+// n × e enclosed once per triangle.
 class TriangleProjectionFilter {
  public:
   TriangleProjectionFilter(const Point3& a, const Point3& b, const Point3& c);
@@ -37,7 +39,7 @@ class TriangleProjectionFilter {
   bool certainly_outside(const Box& p) const;
 
  private:
-  Box corner_[3], edge_[3], n_;  // enclosures of the corners, the edge vectors and the normal
+  Box corner_[3], inward_[3];  // enclosures of the corners and of n × (each edge vector)
 };
 
 }  // namespace sdg
