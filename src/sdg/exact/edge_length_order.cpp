@@ -1,5 +1,6 @@
 #include "sdg/exact/edge_length_order.hpp"
 
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/exact/interval.hpp"
 
 #include <algorithm>
@@ -20,10 +21,14 @@ bool shorter_edge(const std::vector<Point3>& points, const EdgeKey& a, const Edg
   return c != 0 ? c < 0 : a < b;
 }
 
-void sort_by_length(const std::vector<Point3>& points, std::vector<EdgeKey>& edges) {
+namespace {
+
+// enclosure(i) encloses points[i].
+template <class Enclosure>
+void sort_by_length(const std::vector<Point3>& points, std::vector<EdgeKey>& edges, Enclosure enclosure) {
   std::vector<Interval> length(edges.size());
   for (std::size_t k = 0; k < edges.size(); ++k) {
-    const IntervalVector3 d = interval_of(points[edges[k].first]) - interval_of(points[edges[k].second]);
+    const IntervalVector3 d = enclosure(edges[k].first) - enclosure(edges[k].second);
     length[k] = squared(d.x) + squared(d.y) + squared(d.z);
   }
   std::vector<std::size_t> order(edges.size());
@@ -36,6 +41,16 @@ void sort_by_length(const std::vector<Point3>& points, std::vector<EdgeKey>& edg
   std::vector<EdgeKey> sorted(edges.size());
   for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = edges[order[k]];
   edges = std::move(sorted);
+}
+
+}  // namespace
+
+void sort_by_length(const std::vector<Point3>& points, std::vector<EdgeKey>& edges) {
+  sort_by_length(points, edges, [&](std::size_t i) { return interval_of(points[i]); });
+}
+
+void sort_by_length(const EnclosedPoints& points, std::vector<EdgeKey>& edges) {
+  sort_by_length(points.exact(), edges, [&](std::size_t i) { return interval_of(points.box(i)); });
 }
 
 }  // namespace sdg

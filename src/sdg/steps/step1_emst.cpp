@@ -3,6 +3,7 @@
 #include "sdg/graph/partition.hpp"
 #include "sdg/spatial/delaunay_edges.hpp"
 #include "sdg/exact/edge_length_order.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 
 #include <vector>
 
@@ -25,7 +26,7 @@ Sdg step1_emst(const Context& context, Trace& trace) {
   if (context.brute) return step1_emst_brute(context, trace);
   const auto& points = context.points.points;
   std::vector<EdgeKey> candidates = delaunay_edges(points);
-  sort_by_length(points, candidates);
+  sort_by_length(context.enclosed(), candidates);
   Sdg tree(points.size());
   // Kruskal: an edge joins the tree when its end points lie in different components so far.
   Partition components(points.size());

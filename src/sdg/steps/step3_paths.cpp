@@ -5,6 +5,7 @@
 
 #include "sdg/defs/def2_path.hpp"
 #include "sdg/exact/angle_filter.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/exact/edge_length_order.hpp"
 #include "sdg/rules/registry.hpp"
 #include "sdg/steps/step3_continuations.hpp"
@@ -73,7 +74,7 @@ using step3::feature_decision;
 std::vector<Path> find_paths(const Context& context, const Sdg& graph, std::size_t& truncated, Trace& trace) {
   const auto& points = context.points.points;
   const Def2 def(context.params);
-  const std::vector<Box> boxes = point_boxes(points);
+  const std::vector<Box>& boxes = context.enclosed().boxes();
   const Continuations straight = continuations_with_angle_at_least(graph, points, boxes, def.angle_min);  // path_angle_holds
   const std::size_t n = graph.vertex_count();
   std::set<std::vector<std::size_t>> open, closed;
@@ -119,7 +120,7 @@ std::vector<Path> find_paths(const Context& context, const Sdg& graph, std::size
     for (std::size_t b : straight.nb[a])
       if (straight.after(b, a).empty() && !straight.after(a, b).empty()) grow(a, b);
   std::vector<EdgeKey> seeds = graph.edges();
-  sort_by_length(points, seeds);
+  sort_by_length(context.enclosed(), seeds);
   for (const EdgeKey& e : seeds)
     if (is_path_edge(e.first, e.second) && !covered.count(e)) grow(e.first, e.second);
 

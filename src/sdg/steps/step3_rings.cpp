@@ -6,6 +6,7 @@
 
 #include "sdg/defs/def1_ring.hpp"
 #include "sdg/exact/angle_filter.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/exact/turn_predicate.hpp"
 #include "sdg/rules/registry.hpp"
 #include "sdg/steps/step3_continuations.hpp"
@@ -23,7 +24,7 @@ using step3::feature_decision;
 std::vector<Ring> find_rings(const Context& context, const Sdg& graph, std::size_t& truncated, Trace& trace) {
   const auto& points = context.points.points;
   const Def1 def(context.params);
-  const std::vector<Box> boxes = point_boxes(points);
+  const std::vector<Box>& boxes = context.enclosed().boxes();
   const Continuations turn = continuations_with_angle_at_least(graph, points, boxes, def.angle_min);  // ring_angle_holds
   const ContinuationComponents components(turn);
   const std::size_t n = graph.vertex_count();

@@ -1,6 +1,7 @@
 #include "sdg/steps/step6_associated_edges.hpp"
 
 #include "sdg/exact/edge_length_order.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/rules/feature_connection.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/step_rules.hpp"
@@ -159,7 +160,7 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
   // e in increasing exact squared length, ties by (smaller, larger) index: an
   // order that rotations keep (step6.md). partners.edges is sorted by key.
   std::vector<EdgeKey> visiting_order = partners.edges;
-  sort_by_length(points, visiting_order);
+  sort_by_length(context.enclosed(), visiting_order);
   for (const EdgeKey& e : visiting_order) {
     const std::size_t k = std::size_t(
         std::lower_bound(partners.edges.begin(), partners.edges.end(), e) - partners.edges.begin());
