@@ -92,12 +92,14 @@ template <class I>
 BasicIntervalVector3<I> operator-(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
+// dot and cross are always inlined: GCC otherwise emits a call per use, and
+// the filters spend more on passing six intervals than on the products.
 template <class I>
-I dot(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {
+[[gnu::always_inline]] inline I dot(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 template <class I>
-BasicIntervalVector3<I> cross(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {
+[[gnu::always_inline]] inline BasicIntervalVector3<I> cross(const BasicIntervalVector3<I>& a, const BasicIntervalVector3<I>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 // True when some component certainly differs from 0 (then the exact vector is non-zero).
