@@ -44,6 +44,15 @@ SegmentEnclosure enclosure_of(const std::vector<Point3>& points, const EdgeKey& 
   return SegmentEnclosure(points[e.first], points[e.second]);
 }
 
+// Definition 4 for the edges e and f: decided on their enclosures when the
+// filter can, exactly otherwise.
+bool edges_almost_parallel(const std::vector<Point3>& points, const EdgeKey& e, const SegmentEnclosure& ie,
+                           const EdgeKey& f, const SegmentEnclosure& if_, const Def4& def) {
+  const std::optional<bool> parallel = almost_parallel_filtered(ie, if_, def);
+  return parallel ? *parallel
+                  : almost_parallel(points[e.second] - points[e.first], points[f.second] - points[f.first], def);
+}
+
 // is_associated, with Definition 4 and Rule 7 first decided on the enclosures
 // of the two edges; the exact predicates run only when a filter is undecided.
 bool associated(const std::vector<Point3>& points, const EdgeKey& e, const SegmentEnclosure& ie, const EdgeKey& e1,
@@ -54,10 +63,7 @@ bool associated(const std::vector<Point3>& points, const EdgeKey& e, const Segme
     const std::optional<bool> beside = in_search_space_filtered(ie, ie1, search.rule07);
     return beside ? *beside : in_search_space(points, e, e1, search.rule07);
   }
-  const std::optional<bool> parallel = almost_parallel_filtered(ie, ie1, search.def4);
-  if (parallel ? !*parallel
-               : !almost_parallel(points[e.second] - points[e.first], points[e1.second] - points[e1.first], search.def4))
-    return false;
+  if (!edges_almost_parallel(points, e, ie, e1, ie1, search.def4)) return false;
   if (!search.search_space) return true;
   const std::optional<bool> beside = in_search_space_filtered(ie, ie1, search.rule07);
   return beside ? *beside : in_search_space(points, e, e1, search.rule07);
@@ -74,7 +80,7 @@ MidpointIndex::MidpointIndex(const std::vector<Point3>& points, std::vector<Edge
     : edges(std::move(edge_list)),
       midpoints(midpoints_of(points, edges)),
       boxes(boxes_of(midpoints)),
-      tree(midpoints) {
+      tree(boxes) {
   enclosures.reserve(edges.size());
   for (const EdgeKey& e : edges) enclosures.push_back(enclosure_of(points, e));
 }
@@ -174,8 +180,8 @@ Sdg step6_associated_edges(const Context& context, Sdg graph, const Features& fe
       trace.record(std::move(d));
       continue;
     }
-    if (search.parallel_after_nearest &&
-        !almost_parallel(points[e.second] - points[e.first], points[e1->second] - points[e1->first], search.def4)) {
+    if (search.parallel_after_nearest && !edges_almost_parallel(points, e, partners.enclosures[k], *e1,
+                                                                enclosure_of(points, *e1), search.def4)) {
       d.rule = trace_name("def4", 6);
       d.witness_kind = WitnessKind::kEdge;
       d.witness = {e1->first, e1->second};
