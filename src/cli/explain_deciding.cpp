@@ -316,6 +316,9 @@ std::string deciding_text(const nlohmann::json& d) {
            " contains the candidate (" + d["reason"].get<std::string>() + "); " + d["threshold"].get<std::string>() +
            " = " + degrees_text(d["threshold_value"].get<double>(), 0) + "°";
   std::string s = comparison_text(d);
+  if (d.contains("excluded_triangles"))
+    s += " (completions without the " + std::to_string(d["excluded_triangles"].get<std::size_t>()) +
+         " triangle(s) the rules before Rule 14 refused then)";
   if (d.contains("midpoint_distance"))
     s += " (" + d["nearest_edge_kind"].get<std::string>() + " without a common point, midpoint distance " +
          length_text(d["midpoint_distance"].get<double>()) + ")";

@@ -264,7 +264,13 @@ std::optional<nlohmann::json> rule14(const TraceEvent& e, const TraceIndex& inde
     kept.push_back(edge_key(o[0], o[1]));
   }
   const std::vector<std::size_t> n(neighbours.begin(), neighbours.end());
+  // Under def5_completion = admitted_triangles the trace names the triangles
+  // the completions left out (those Step 7's rules before Rule 14 refused then).
+  std::vector<EdgeKey> excluded;
+  for (const std::vector<std::size_t>& xy : e.def5_excluded)
+    if (xy.size() == 2) excluded.push_back(edge_key(xy[0], xy[1]));
   TriangulationAroundPoint fan(p, w, n, test);
+  fan.set_excluded(excluded);
   fan.set_kept(kept);
   const std::vector<const ExactAngle*> optimum = fan.optimum();
   nlohmann::json d = {{"quantity", "def5_sum_with_candidate"},
@@ -275,6 +281,7 @@ std::optional<nlohmann::json> rule14(const TraceEvent& e, const TraceIndex& inde
                       {"threshold_is_parameter", false},
                       {"kept_faces", kept.size()},
                       {"neighbours", n.size()}};
+  if (!excluded.empty()) d["excluded_triangles"] = excluded.size();
   // Is the candidate admissible (def5_optimal_triangulation.hpp)?
   const EdgeKey xy = edge_key(others[0], others[1]);
   std::string reason;
@@ -300,6 +307,7 @@ std::optional<nlohmann::json> rule14(const TraceEvent& e, const TraceIndex& inde
   std::vector<EdgeKey> with = kept;
   with.push_back(xy);
   TriangulationAroundPoint fan_with(p, w, n, test);
+  fan_with.set_excluded(excluded);
   fan_with.set_kept(with);
   const std::vector<const ExactAngle*> best_with = fan_with.optimum();
   d["admissible"] = true;

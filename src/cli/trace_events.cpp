@@ -31,6 +31,7 @@ std::vector<TraceEvent> read_trace_file(const std::string& path) {
       if (j.contains("witness")) e.witness = j["witness"].get<std::vector<std::size_t>>();
       if (j.contains("note")) e.note = j["note"].get<std::string>();
       if (j.contains("values")) e.values = j["values"];
+      if (j.contains("def5_excluded")) e.def5_excluded = j["def5_excluded"].get<std::vector<std::vector<std::size_t>>>();
       if (j.contains("profile")) e.profile = j["profile"].get<std::string>();
       if (j.contains("readings")) e.readings = j["readings"];
       out.push_back(std::move(e));
@@ -59,6 +60,7 @@ std::vector<TraceEvent> trace_events(const Trace& trace, const PointSet& points)
     e.witness = to_input(d.witness);
     e.note = d.note;
     for (const auto& [name, value] : d.values) e.values[name] = value;
+    for (const auto& [x, y] : d.def5_excluded) e.def5_excluded.push_back(to_input({x, y}));
     e.profile = d.profile;
     for (const auto& [name, value] : d.readings) e.readings[name] = value;
     out.push_back(std::move(e));
@@ -87,6 +89,7 @@ nlohmann::json to_json(const TraceEvent& e) {
   if (!e.witness_kind.empty()) j["witness_kind"] = e.witness_kind, j["witness"] = e.witness;
   if (!e.note.empty()) j["note"] = e.note;
   if (!e.values.empty()) j["values"] = e.values;
+  if (!e.def5_excluded.empty()) j["def5_excluded"] = e.def5_excluded;
   return j;
 }
 

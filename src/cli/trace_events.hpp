@@ -24,6 +24,9 @@ struct TraceEvent {
   std::vector<std::size_t> witness;
   std::string note;
   nlohmann::json values = nlohmann::json::object();
+  // A Rule 14 refusal under def5_completion = admitted_triangles: the pairs
+  // (x, y) of the triangles p x y its completions left out (input indices).
+  std::vector<std::vector<std::size_t>> def5_excluded;
   // The rule_set line of a format-2 trace: "profile" and "readings" (docs/spec/readings.md);
   // empty for a legacy (format 1) trace.
   std::string profile;

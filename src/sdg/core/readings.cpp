@@ -80,6 +80,18 @@ const std::vector<ReadingInfo>& reading_registry() {
        {{"pair_point", "the triangulation around the edge pair's point p stays optimal"},
         {"all_corners", "the triangulations around all three corners of the triangle stay optimal"}},
        in_profiles("pair_point", "pair_point", "pair_point"), false, "docs/spec/readings.md#rule14_scope"},
+      {"def5_completion", "Definition 5, Rule 14",
+       "Consider the situation around a point where the triangulation is not yet closed ... The optimal "
+       "triangulation is then computed by preserving the already inserted triangles and by taking the remaining "
+       "edges to complete the triangulation around a point by maximizing the above mentioned sum",
+       {{"every_triangle",
+         "a completion may use every non-degenerate triangle p x y on two edges px, py of the graph that fits the "
+         "kept triangles (at most two at an edge, no intersection)"},
+        {"admitted_triangles",
+         "a completion uses only the triangles p x y that Step 7's other rules (1, 2, 9-13) admit at that moment: a "
+         "triangle the filling can no longer insert is no way to complete the triangulation"}},
+       in_profiles("every_triangle", "admitted_triangles", "every_triangle"), false,
+       "docs/spec/readings.md#def5_completion"},
       {"step7_pair_revisit", "Step 7",
        "Among all pairs of incident edges not yet inducing a triangle, one with the smallest enclosing angle is "
        "chosen ... This process is continued as long as suitable pairs of edges exist (Section 3); WHILE there is an "

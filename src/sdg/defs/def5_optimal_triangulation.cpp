@@ -57,8 +57,16 @@ const ExactAngle& TriangulationAroundPoint::weight(int v, int a, int b) const {
   return it->second;
 }
 
+void TriangulationAroundPoint::set_excluded(std::vector<EdgeKey> excluded) {
+  std::sort(excluded.begin(), excluded.end());
+  if (excluded == excluded_) return;
+  excluded_ = std::move(excluded);
+  set_kept(std::vector<EdgeKey>(kept_input_));
+}
+
 void TriangulationAroundPoint::set_kept(const std::vector<EdgeKey>& kept) {
   const std::size_t d = neighbours_.size();
+  kept_input_ = kept;
   kept_.clear();
   std::vector<int> degree(d, 0);
   for (const auto& [x, y] : kept) {
@@ -75,6 +83,10 @@ void TriangulationAroundPoint::set_kept(const std::vector<EdgeKey>& kept) {
       if (degree[std::size_t(i)] >= 2 || degree[std::size_t(j)] >= 2) continue;
       if (std::binary_search(kept_.begin(), kept_.end(), std::pair<int, int>{i, j})) continue;
       if (collinear(points_[p_], points_[neighbours_[std::size_t(i)]], points_[neighbours_[std::size_t(j)]])) continue;
+      if (!excluded_.empty() &&
+          std::binary_search(excluded_.begin(), excluded_.end(),
+                             EdgeKey{neighbours_[std::size_t(i)], neighbours_[std::size_t(j)]}))
+        continue;
       const Face f = canonical_face(p_, neighbours_[std::size_t(i)], neighbours_[std::size_t(j)]);
       bool ok = true;
       for (const auto& [a, b] : kept_)

@@ -66,6 +66,13 @@ class TriangulationAroundPoint {
   // indices, both in N(p)). Precondition: they form a triangulation around p.
   void set_kept(const std::vector<EdgeKey>& kept);
 
+  // Triangles p x y (as x < y) no completion may use (reading
+  // def5_completion = admitted_triangles: those Step 7's other rules refuse
+  // now). Rebuilds the admissible triangles and forgets the optimum only when
+  // the set changes.
+  void set_excluded(std::vector<EdgeKey> excluded);
+  const std::vector<EdgeKey>& excluded() const { return excluded_; }
+
   // Rule 14's question: does some optimal completion contain the triangle p x y?
   // False when p x y is not admissible (degenerate, a third triangle at px or
   // py, intersecting a kept triangle, or already kept).
@@ -95,6 +102,8 @@ class TriangulationAroundPoint {
   std::vector<std::size_t> neighbours_;
   const TriangleIntersection& test_;
   std::vector<std::pair<int, int>> kept_;          // local pairs
+  std::vector<EdgeKey> kept_input_;                // as set_kept was given it
+  std::vector<EdgeKey> excluded_;                  // sorted (set_excluded)
   std::vector<std::pair<int, int>> admissible_;    // local pairs (i < j), lexicographic
   std::vector<std::vector<int>> admissible_at_;    // per local vertex: positions in admissible_
   // Memos keyed by point indices (they survive set_neighbours), in 32 bits

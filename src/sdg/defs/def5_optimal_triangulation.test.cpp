@@ -125,6 +125,29 @@ TEST_CASE("Definition 5: the paper's Fig. 12 (a, b, c collinear, a sharp edge)",
   CHECK_FALSE(fan.in_optimal_triangulation(3, 4));
 }
 
+TEST_CASE("Definition 5: excluded triangles are no way to complete (reading def5_completion)", "[def5][readings]") {
+  // Fig. 12 again. Without abe, ace and acd, the best completion is abd, ade
+  // (90° at ad) and dae, across the sharp edge, becomes optimal.
+  const std::vector<Point3> pts = {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const TriangleIntersection test(pts);
+  TriangulationAroundPoint fan(pts, 0, {1, 2, 3, 4}, test);
+  fan.set_excluded({{1, 4}, {2, 4}, {2, 3}});
+  CHECK(fan.in_optimal_triangulation(3, 4));
+  CHECK(fan.in_optimal_triangulation_exhaustive(3, 4));
+  CHECK_FALSE(fan.in_optimal_triangulation(1, 4));  // excluded: not admissible
+  CHECK_FALSE(fan.in_optimal_triangulation_exhaustive(1, 4));
+  // Without abe and ace only, abd and acd (flat at ad, 180°) still beat abd, ade (90°).
+  fan.set_excluded({{1, 4}, {2, 4}});
+  CHECK_FALSE(fan.in_optimal_triangulation(3, 4));
+  CHECK_FALSE(fan.in_optimal_triangulation_exhaustive(3, 4));
+  // The exclusions survive a new kept set, and an empty set restores the paper's Fig. 12.
+  fan.set_kept({{1, 3}});
+  CHECK_FALSE(fan.in_optimal_triangulation(1, 4));
+  fan.set_excluded({});
+  CHECK(fan.in_optimal_triangulation(1, 4));
+  CHECK_FALSE(fan.in_optimal_triangulation(3, 4));
+}
+
 TEST_CASE("Definition 5: a flat fan ties exactly, every closing triangle is optimal", "[def5]") {
   // A square fan in z = 0: p = 0 and its four neighbours; the optimum closes the fan (4 × 180°).
   const std::vector<Point3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};

@@ -27,6 +27,10 @@ struct Decision {
   std::vector<std::size_t> witness;
   std::string note;
   std::vector<std::pair<std::string, double>> values;  // e.g. {"length", 0.12}; written as a JSON object
+  // A Rule 14 refusal under def5_completion = admitted_triangles: the
+  // triangles p x y its completions left out, as the pairs (x, y) (canonical
+  // indices); written as "def5_excluded" when not empty.
+  std::vector<std::pair<std::size_t, std::size_t>> def5_excluded;
   // The rule_set line only: the reading profile and every reading's value
   // (docs/spec/readings.md); written with "trace_format": 2 when set. Empty for
   // the legacy reading set, whose traces keep their first format.

@@ -24,6 +24,7 @@ void write_trace(const std::string& path, const Trace& trace, const PointSet& po
         j["witness"] = to_input(d.witness);
       }
       if (!d.note.empty()) j["note"] = d.note;
+      for (const auto& [x, y] : d.def5_excluded) j["def5_excluded"].push_back(to_input({x, y}));
       if (!d.profile.empty()) {
         j["trace_format"] = 2;
         j["profile"] = d.profile;

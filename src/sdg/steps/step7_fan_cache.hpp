@@ -11,6 +11,7 @@
 #include "sdg/rules/rule_inputs.hpp"
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -36,6 +37,17 @@ class FanCache final : public FansAroundPoints {
   TriangulationAroundPoint& fan_with(std::size_t x, std::size_t y);
   TriangulationAroundPoint& around_with(std::size_t x, std::size_t y) override { return fan_with(x, y); }
 
+  // Reading def5_completion = admitted_triangles: the completions at p use
+  // only the triangles p x y that `admits` accepts (Step 7's rules other than
+  // Rule 14, asked at every use of the fan).
+  void set_admits(std::function<bool(std::size_t p, std::size_t x, std::size_t y)> admits) {
+    admits_ = std::move(admits);
+  }
+
+  // The triangles the fan at x left out when it was last used (none when it
+  // was never built or has been released).
+  std::vector<EdgeKey> excluded_at(std::size_t x) const { return fans_[x] ? fans_[x]->excluded() : std::vector<EdgeKey>{}; }
+
   // Forget the fan at x (its faces changed other than by insertion).
   void reset(std::size_t x) { fans_[x].reset(); }
 
@@ -52,6 +64,8 @@ class FanCache final : public FansAroundPoints {
   const TriangleIntersection& intersection_;
   std::vector<std::unique_ptr<TriangulationAroundPoint>> fans_;
   std::vector<std::size_t> fan_faces_;  // faces at p when fans_[p] was last given its kept set
+  std::function<bool(std::size_t, std::size_t, std::size_t)> admits_;
+  void exclude_refused(std::size_t p, TriangulationAroundPoint& f, std::vector<EdgeKey> kept) const;
 };
 
 }  // namespace sdg::step7

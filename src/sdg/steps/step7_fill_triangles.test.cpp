@@ -29,15 +29,15 @@ struct Run {
   Trace trace{true};
 
   Run(const std::vector<Point3>& pts, const std::vector<EdgeKey>& input_edges, const Params& p = Params(),
-      bool brute = false)
+      bool brute = false, const ReadingSet& readings = {})
       : set(make_point_set(pts, "test")), params(p), result{Sdg(0), {}, 0, {}} {
     Sdg graph(set.size());
     for (const auto& [a, b] : input_edges) graph.add_edge(idx(a), idx(b), 6);
-    result = step7_fill_triangles({set, params, brute}, graph, trace);
+    result = step7_fill_triangles({set, params, brute, {}, 1, readings}, graph, trace);
     topology = mesh_topology(set.size(), result.faces);
     // Every scenario also runs in the other form and must give the same mesh and graph.
     Trace other_trace;
-    const Step7Result other = step7_fill_triangles({set, params, !brute}, graph, other_trace);
+    const Step7Result other = step7_fill_triangles({set, params, !brute, {}, 1, readings}, graph, other_trace);
     CHECK(other.faces == result.faces);
     CHECK(other.graph.edges() == result.graph.edges());
   }
@@ -202,7 +202,9 @@ TEST_CASE("Step 7: a pair refused by Rule 14 is considered again when a face is 
   // 2 and 13. (26; 6, 31) is first refused by Rule 14: the optimum at 26 then
   // holds a triangle that Rule 1 refuses later; after the next face at 26 the
   // pair is in an optimal triangulation and accepted, and (6; 22, 31) closes
-  // the quadrilateral. Considered once only, the hole stayed open.
+  // the quadrilateral. Considered once only, the hole stayed open. Under
+  // def5_completion = admitted_triangles the optimum at 26 leaves out the
+  // triangle Rule 1 refuses, and the pair is accepted at once.
   const std::vector<std::array<long, 3>> nano = {
       {3445845635, 514816883, -732246712}, {2776409024, 72958174, -971948651}, {3165147383, 432139824, -886555985},
       {2726067822, 514071619, -812829338}, {3080321385, 785366487, -613797977}, {2902445063, 397197858, -912533230},
@@ -228,14 +230,22 @@ TEST_CASE("Step 7: a pair refused by Rule 14 is considered again when a face is 
   std::vector<Point3> pts;
   for (const auto& c : nano)
     pts.push_back({ratio(c[0], 1000000000), ratio(c[1], 1000000000), ratio(c[2], 1000000000)});
-  const Run run(pts, edges);
-  CHECK(run.has_face(26, 6, 31));
-  CHECK(run.has_face(6, 22, 31));
-  std::vector<std::string> verdicts;
-  const std::vector<std::size_t> pair = {run.idx(26), std::min(run.idx(6), run.idx(31)), std::max(run.idx(6), run.idx(31))};
-  for (const Decision& d : run.trace.decisions())
-    if (d.candidate == pair) verdicts.push_back(d.accepted ? "accepted" : d.rule);
-  CHECK(verdicts == std::vector<std::string>{"rule14", "accepted"});
+  for (const char* completion : {"every_triangle", "admitted_triangles"}) {
+    ReadingSet readings;
+    readings.set("def5_completion", completion);
+    const Run run(pts, edges, Params(), false, readings);
+    CHECK(run.has_face(26, 6, 31));
+    CHECK(run.has_face(6, 22, 31));
+    std::vector<std::string> verdicts;
+    const std::vector<std::size_t> pair = {run.idx(26), std::min(run.idx(6), run.idx(31)),
+                                           std::max(run.idx(6), run.idx(31))};
+    for (const Decision& d : run.trace.decisions())
+      if (d.candidate == pair) verdicts.push_back(d.accepted ? "accepted" : d.rule);
+    if (readings.is("def5_completion", "every_triangle"))
+      CHECK(verdicts == std::vector<std::string>{"rule14", "accepted"});
+    else
+      CHECK(verdicts == std::vector<std::string>{"accepted"});
+  }
 }
 
 TEST_CASE("Step 7 under step7_pair_revisit = until_no_insertion: revisiting refused pairs inserts no further face on uniform samples",

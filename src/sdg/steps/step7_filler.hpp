@@ -58,6 +58,9 @@ class Filler {
 
   // --- the rules and the trace (step7_rule_binding.cpp)
   void bind_rules();
+  // Do the step's rules before Rule 14 accept the triangle of the pair
+  // (p; x, y) now? (reading def5_completion = admitted_triangles)
+  bool admitted_before_rule14(std::size_t p, std::size_t x, std::size_t y) const;
   // The trace line of a decision, built only when the trace is on.
   void record(const EdgePair& e, std::size_t rank, const std::string& rule, const Verdict* refusal, const char* note,
               bool accepted = false);

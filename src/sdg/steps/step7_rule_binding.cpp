@@ -30,6 +30,21 @@ void Filler::bind_rules() {
   rules_ = triangle_rules_of_step(inputs, own);
   refusals_.assign(rules_.size(), 0);
   bind_closing_attempts();
+  if (context_.readings.is("def5_completion", "admitted_triangles"))
+    fans_.set_admits([this](std::size_t p, std::size_t x, std::size_t y) { return admitted_before_rule14(p, x, y); });
+}
+
+// The rules before Rule 14 in the step's order (the paper's Rules 1, 2, 9-13,
+// the degeneracy test, user-defined edge rules on the closing edge): the
+// candidate that Rule 14 judges has just passed them, so it is admitted.
+bool Filler::admitted_before_rule14(std::size_t p, std::size_t x, std::size_t y) const {
+  const StepRules<TriangleCandidate>& rules = closing_rules_ ? *closing_rules_ : rules_;
+  const TriangleCandidate t{graph_, faces_, p, x, y, canonical_face(p, x, y)};
+  for (const StepRule<TriangleCandidate>& r : rules) {
+    if (r.name == "rule14") return true;
+    if (!r.test(t).accepted) return false;
+  }
+  return true;
 }
 
 void Filler::record(const EdgePair& e, std::size_t rank, const std::string& rule, const Verdict* refusal,
@@ -46,6 +61,8 @@ void Filler::record(const EdgePair& e, std::size_t rank, const std::string& rule
   if (refusal) {
     d.witness_kind = refusal->witness_kind;
     d.witness = refusal->witness;
+    if (rule == "rule14" && refusal->witness_kind == WitnessKind::kPoint)
+      d.def5_excluded = fans_.excluded_at(refusal->witness[0]);
   }
   if (accepted) d.values.push_back({"face", double(faces_.faces().size())});
   trace_.record(std::move(d));
