@@ -16,8 +16,11 @@
 //   Equivalently a subgraph of maximum degree 2 on the link N(p).
 // - Its value is Σ over neighbours x with exactly two triangles p x y, p x z of
 //   the interior dihedral angle at px between them (0° folded, 180° flat).
-// - Completions keep the inserted triangles (the faces of FT at p). Nothing
-//   else (Rules 11–13) restricts them: Definition 5 names only the above.
+// - Completions keep the inserted triangles (the faces of FT at p). Under
+//   the reading def5_completion = every_triangle nothing else (Rules 11–13)
+//   restricts them: Definition 5 names only the above; under
+//   admitted_triangles Step 7 also leaves out the triangles its rules before
+//   Rule 14 refuse at that moment (set_excluded).
 // - Ties are real (a flat fan): the value is compared exactly
 //   (exact/angle_sum.hpp), and a triangle is "in an optimal triangulation" when
 //   SOME optimal completion contains it — no tie order is needed.
