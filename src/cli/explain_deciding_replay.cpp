@@ -269,7 +269,8 @@ std::optional<nlohmann::json> rule14(const TraceEvent& e, const TraceIndex& inde
   std::vector<EdgeKey> excluded;
   for (const std::vector<std::size_t>& xy : e.def5_excluded)
     if (xy.size() == 2) excluded.push_back(edge_key(xy[0], xy[1]));
-  TriangulationAroundPoint fan(p, w, n, test);
+  const EnclosedPoints enclosed(p);
+  TriangulationAroundPoint fan(enclosed, w, n, test);
   fan.set_excluded(excluded);
   fan.set_kept(kept);
   const std::vector<const ExactAngle*> optimum = fan.optimum();
@@ -306,7 +307,7 @@ std::optional<nlohmann::json> rule14(const TraceEvent& e, const TraceIndex& inde
   }
   std::vector<EdgeKey> with = kept;
   with.push_back(xy);
-  TriangulationAroundPoint fan_with(p, w, n, test);
+  TriangulationAroundPoint fan_with(enclosed, w, n, test);
   fan_with.set_excluded(excluded);
   fan_with.set_kept(with);
   const std::vector<const ExactAngle*> best_with = fan_with.optimum();

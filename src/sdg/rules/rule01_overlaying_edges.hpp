@@ -26,6 +26,7 @@
 #include "sdg/core/rule_context.hpp"
 #include "sdg/core/verdict.hpp"
 #include "sdg/exact/angle_predicates.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/graph/sdg.hpp"
 #include "sdg/rules/rule_inputs.hpp"
 #include "sdg/spatial/edge_box_tree.hpp"
@@ -47,10 +48,10 @@ struct Rule01 {
 bool edges_overlay(const Point3& a, const Point3& b, const Point3& c, const Point3& d, const Rule01& rule);
 
 // The box to register edge e under in the EdgeBoxTree of Rule 1 (also the query box).
-Box rule01_reach_box(const std::vector<Point3>& points, const EdgeKey& e, const Rule01& rule);
+Box rule01_reach_box(const EnclosedPoints& points, const EdgeKey& e, const Rule01& rule);
 
 // A EdgeBoxTree with every edge of `graph`.
-EdgeBoxTree rule01_index(const std::vector<Point3>& points, const Sdg& graph, const Rule01& rule);
+EdgeBoxTree rule01_index(const EnclosedPoints& points, const Sdg& graph, const Rule01& rule);
 
 // Rule 1's index over a step's graph as the step adds edges: built from the
 // graph when the run is indexed, absent when it is brute (get() is null, and
@@ -65,19 +66,19 @@ class Rule01Index {
   void edge_added(const EdgeKey& e);
 
  private:
-  const std::vector<Point3>& points_;
+  const EnclosedPoints& points_;
   Rule01 rule_;
   std::optional<EdgeBoxTree> tree_;
 };
 
 // The candidate ab against every edge of the graph (the rule's words).
-Verdict rule01_overlaying_edges_brute(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& candidate,
+Verdict rule01_overlaying_edges_brute(const EnclosedPoints& points, const Sdg& graph, const EdgeKey& candidate,
                                       const Rule01& rule);
 
 // The same answer through the index. Precondition: every edge of `graph` has been
 // inserted into `index` with rule01_reach_box (the index may hold more edges,
 // e.g. removed ones; those are ignored).
-Verdict rule01_overlaying_edges_indexed(const std::vector<Point3>& points, const Sdg& graph,
+Verdict rule01_overlaying_edges_indexed(const EnclosedPoints& points, const Sdg& graph,
                                         const EdgeKey& candidate, const Rule01& rule, const EdgeBoxTree& index);
 
 // Brute when context.brute or index == nullptr, indexed otherwise.

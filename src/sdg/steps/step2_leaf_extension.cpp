@@ -56,7 +56,8 @@ std::optional<std::size_t> closest_in_search_cone(const std::vector<Point3>& poi
     for (std::size_t p = 0; p < points.size(); ++p) consider(p);
   } else {
     std::vector<std::size_t> near;
-    index->points_in_box(ball_box(l, points[bound_edge.first], points[bound_edge.second], search.length_factor), near);
+    index->points_in_box(
+        ball_box(lb, search.boxes[bound_edge.first], search.boxes[bound_edge.second], search.length_factor), near);
     for (std::size_t p : near) consider(p);
   }
   return best;
@@ -103,10 +104,8 @@ Decision leaf_decision(std::size_t leaf) {
 Sdg step2_leaf_extension(const Context& context, Sdg graph, Trace& trace) {
   const auto& points = context.points.points;
   const LeafSearch search(context.params, points);
-  std::optional<PointKdTree> kd_tree;
-  if (!context.brute) kd_tree.emplace(points);
   Rule01Index overlay_index(context, graph);
-  const PointKdTree* points_index = kd_tree ? &*kd_tree : nullptr;
+  const PointKdTree* points_index = context.point_index();
   StepInputs inputs{2, context, context.rules, context.readings, graph};
   inputs.points_index = points_index;
   inputs.rule01_index = &overlay_index;

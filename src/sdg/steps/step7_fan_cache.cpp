@@ -47,7 +47,7 @@ void FanCache::exclude_refused(std::size_t p, TriangulationAroundPoint& f, std::
       if (degree[j] >= 2) continue;
       const EdgeKey xy{n[i], n[j]};
       if (std::binary_search(kept.begin(), kept.end(), xy)) continue;
-      if (collinear(points_[p], points_[n[i]], points_[n[j]])) continue;  // never admissible (Definition 5)
+      if (collinear(points_, p, n[i], n[j])) continue;  // never admissible (Definition 5)
       if (!admits_(p, n[i], n[j])) refused.push_back(xy);
     }
   }

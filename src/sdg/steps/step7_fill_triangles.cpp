@@ -14,20 +14,20 @@ namespace step7 {
 
 Filler::Filler(const Context& context, Sdg graph, Trace& trace)
     : context_(context),
-      points_(context.points.points),
+      points_(context.enclosed()),
       trace_(trace),
       graph_(std::move(graph)),
       faces_(points_.size()),
       rule03_(context.params),
       intersection_(points_),
       overlay_index_(context, graph_),
+      kd_(context.point_index()),
       pushed_(points_.size()),
       fans_(points_, graph_, faces_, intersection_),
       refused14_(points_.size()),
       keys_(points_),
       queue_(LaterPair{&keys_}),
       revisit_(context.readings.is("step7_pair_revisit", "until_no_insertion")) {
-  if (!context.brute) kd_.emplace(points_);
   bind_rules();
 }
 

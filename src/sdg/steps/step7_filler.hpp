@@ -13,6 +13,7 @@
 
 #include "sdg/core/face_set.hpp"
 #include "sdg/exact/angle_predicates.hpp"
+#include "sdg/exact/enclosed_points.hpp"
 #include "sdg/exact/triangle_intersection.hpp"
 #include "sdg/rules/rule01_overlaying_edges.hpp"
 #include "sdg/rules/rule03_graph_clustering.hpp"
@@ -115,14 +116,14 @@ class Filler {
   bool join_widened(std::size_t x);
 
   const Context& context_;
-  const std::vector<Point3>& points_;
+  const EnclosedPoints& points_;
   Trace& trace_;
   Sdg graph_;
   FaceSet faces_;
   Rule03 rule03_;  // the closing pass's new edges (close_holes)
   TriangleIntersection intersection_;
   Rule01Index overlay_index_;  // Rule 1's index over graph_; told of each edge the main loop adds
-  std::optional<PointKdTree> kd_;
+  const PointKdTree* kd_;  // the context's kd-tree of the points, null in the brute form
   FaceBoxTree face_boxes_;
   PushedPairs pushed_;
   FanCache fans_;
