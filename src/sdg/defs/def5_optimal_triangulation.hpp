@@ -16,8 +16,11 @@
 //   Equivalently a subgraph of maximum degree 2 on the link N(p).
 // - Its value is Σ over neighbours x with exactly two triangles p x y, p x z of
 //   the interior dihedral angle at px between them (0° folded, 180° flat).
-// - Completions keep the inserted triangles (the faces of FT at p). Nothing
-//   else (Rules 11–13) restricts them: Definition 5 names only the above.
+// - Completions keep the inserted triangles (the faces of FT at p). Under
+//   the reading def5_completion = every_triangle nothing else (Rules 11–13)
+//   restricts them: Definition 5 names only the above; under
+//   admitted_triangles Step 7 also leaves out the triangles its rules before
+//   Rule 14 refuse at that moment (set_excluded).
 // - Ties are real (a flat fan): the value is compared exactly
 //   (exact/angle_sum.hpp), and a triangle is "in an optimal triangulation" when
 //   SOME optimal completion contains it — no tie order is needed.
@@ -67,6 +70,13 @@ class TriangulationAroundPoint {
   // indices, both in N(p)). Precondition: they form a triangulation around p.
   void set_kept(const std::vector<EdgeKey>& kept);
 
+  // Triangles p x y (as x < y) no completion may use (reading
+  // def5_completion = admitted_triangles: those Step 7's other rules refuse
+  // now). Rebuilds the admissible triangles and forgets the optimum only when
+  // the set changes.
+  void set_excluded(std::vector<EdgeKey> excluded);
+  const std::vector<EdgeKey>& excluded() const { return excluded_; }
+
   // Rule 14's question: does some optimal completion contain the triangle p x y?
   // False when p x y is not admissible (degenerate, a third triangle at px or
   // py, intersecting a kept triangle, or already kept).
@@ -96,6 +106,8 @@ class TriangulationAroundPoint {
   std::vector<std::size_t> neighbours_;
   const TriangleIntersection& test_;
   std::vector<std::pair<int, int>> kept_;          // local pairs
+  std::vector<EdgeKey> kept_input_;                // as set_kept was given it
+  std::vector<EdgeKey> excluded_;                  // sorted (set_excluded)
   std::vector<std::pair<int, int>> admissible_;    // local pairs (i < j), lexicographic
   std::vector<std::vector<int>> admissible_at_;    // per local vertex: positions in admissible_
   // Memos keyed by point indices (they survive set_neighbours), in 32 bits
