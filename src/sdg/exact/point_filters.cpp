@@ -8,14 +8,22 @@ bool closest_points_may_be_interior(const Point3& a, const Point3& b, const Poin
 }
 
 bool closest_points_may_be_interior(const Box& a, const Box& b, const Box& c, const Box& d) {
+  return closest_points_interior(a, b, c, d) != ClosestPoints::kNotInterior;
+}
+
+ClosestPoints closest_points_interior(const Box& a, const Box& b, const Box& c, const Box& d) {
   const FastIntervalVector3 ia = unprotected(a), ib = unprotected(b), ic = unprotected(c), id = unprotected(d);
   const FastInterval::Protector upward;
   const FastIntervalVector3 u = ib - ia, v = id - ic, w = ia - ic;
   const FastInterval uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);
+  // denom encloses uu·vv − uv² = |u × v|², s_num/denom and t_num/denom are s and t.
   const FastInterval denom = uu * vv - CGAL::square(uv);
-  if (denom.inf() <= 0) return true;  // possibly parallel: let the exact test decide
+  if (denom.inf() <= 0) return ClosestPoints::kUndecided;  // possibly parallel: let the exact test decide
   const FastInterval s_num = uv * vw - vv * uw, t_num = uu * vw - uv * uw;
-  return !(s_num.sup() <= 0 || (s_num - denom).inf() >= 0 || t_num.sup() <= 0 || (t_num - denom).inf() >= 0);
+  const FastInterval s_rest = s_num - denom, t_rest = t_num - denom;
+  if (s_num.sup() <= 0 || s_rest.inf() >= 0 || t_num.sup() <= 0 || t_rest.inf() >= 0) return ClosestPoints::kNotInterior;
+  if (s_num.inf() > 0 && s_rest.sup() < 0 && t_num.inf() > 0 && t_rest.sup() < 0) return ClosestPoints::kInterior;
+  return ClosestPoints::kUndecided;
 }
 
 BesideSegmentFilter beside_segment_filter(const Point3& a, const Point3& b, const Point3& p) {

@@ -18,6 +18,13 @@ namespace sdg {
 bool closest_points_may_be_interior(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
 bool closest_points_may_be_interior(const Box& a, const Box& b, const Box& c, const Box& d);
 
+// The same question with its certain yes: kInterior when the lines are
+// certainly not parallel and both closest points certainly lie strictly
+// inside their segments, kNotInterior when closest_points_may_be_interior is
+// false, kUndecided otherwise.
+enum class ClosestPoints { kNotInterior, kInterior, kUndecided };
+ClosestPoints closest_points_interior(const Box& a, const Box& b, const Box& c, const Box& d);
+
 // Whether p may be beside the segment ab (Rule 2): possible is false only when
 // an angle at a or b of the triangle abp is certainly >= 90°; certain_at_a
 // (certain_at_b) when the angle at a (at b) is certainly below 90°.

@@ -25,6 +25,7 @@ TEST_CASE("the point filters say 'certainly not' only when the plain rational te
   testing::RandomPoints random(43);
   auto pick = [&] { return std::size_t(random.integer(0, long(points.size()) - 1)); };
   std::size_t ruled_out[3] = {0, 0, 0}, kept[3] = {0, 0, 0};
+  std::size_t certainly_interior = 0;
   for (int i = 0; i < 5000; ++i) {
     const Point3 &a = points[pick()], &b = points[pick()], &c = points[pick()], &d = points[pick()];
     // Rule 1: the closest points strictly inside both segments (non-parallel lines).
@@ -36,6 +37,13 @@ TEST_CASE("the point filters say 'certainly not' only when the plain rational te
       const bool may = closest_points_may_be_interior(a, b, c, d);
       if (!may) CHECK_FALSE(interior);
       (may ? kept : ruled_out)[0]++;
+      const ClosestPoints known = closest_points_interior(point_box(a), point_box(b), point_box(c), point_box(d));
+      CHECK((known == ClosestPoints::kNotInterior) == !may);
+      if (known == ClosestPoints::kInterior) {
+        CHECK(denom > 0);
+        CHECK((s_num > 0 && s_num < denom && t_num > 0 && t_num < denom));
+        ++certainly_interior;
+      }
     }
     // Rule 2: p = c beside the segment ab (both angles at a and b below 90°).
     {
@@ -65,4 +73,5 @@ TEST_CASE("the point filters say 'certainly not' only when the plain rational te
     CHECK(ruled_out[k] > 500);  // the filters do rule out
     CHECK(kept[k] > 100);
   }
+  CHECK(certainly_interior > 50);  // the certain yes of Rule 1's filter happens
 }

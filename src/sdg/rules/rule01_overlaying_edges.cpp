@@ -15,6 +15,14 @@ Rule01::Rule01(const Params& params)
 
 namespace {
 
+// Once the lines' closest points lie strictly inside ab and cd: whether the
+// faces abc, abd or cda, cdb fold nearly flat. No face of abcd is degenerate
+// (the lines meet no end point).
+bool nearly_flat(const Point3& a, const Point3& b, const Point3& c, const Point3& d, const Rule01& rule) {
+  return compare_dihedral_angle(a, b, c, d, rule.flat) == CGAL::LARGER ||
+         compare_dihedral_angle(c, d, a, b, rule.flat) == CGAL::LARGER;
+}
+
 // edges_overlay once closest_points_may_be_interior has said "maybe".
 bool overlay_after_filter(const Point3& a, const Point3& b, const Point3& c, const Point3& d, const Rule01& rule) {
   const Vector3 u = b - a, v = d - c, w = a - c;
@@ -34,9 +42,7 @@ bool overlay_after_filter(const Point3& a, const Point3& b, const Point3& c, con
   if (sgn(s_num) <= 0 || s_num >= denom) return false;
   const Rational t_num = uu * vw - uv * uw;
   if (sgn(t_num) <= 0 || t_num >= denom) return false;
-  // They overlay; no face of abcd is degenerate (the lines meet no end point).
-  return compare_dihedral_angle(a, b, c, d, rule.flat) == CGAL::LARGER ||
-         compare_dihedral_angle(c, d, a, b, rule.flat) == CGAL::LARGER;
+  return nearly_flat(a, b, c, d, rule);
 }
 
 }  // namespace
@@ -69,9 +75,14 @@ namespace {
 bool violates(const EnclosedPoints& points, const EdgeKey& ab, const EdgeKey& cd, const Rule01& rule) {
   if (cd.first == ab.first || cd.first == ab.second || cd.second == ab.first || cd.second == ab.second)
     return false;  // the rule quantifies over a, b, c, d pairwise distinct
-  return closest_points_may_be_interior(points.box(ab.first), points.box(ab.second), points.box(cd.first),
-                                        points.box(cd.second)) &&
-         overlay_after_filter(points[ab.first], points[ab.second], points[cd.first], points[cd.second], rule);
+  const Point3 &a = points[ab.first], &b = points[ab.second], &c = points[cd.first], &d = points[cd.second];
+  switch (closest_points_interior(points.box(ab.first), points.box(ab.second), points.box(cd.first),
+                                  points.box(cd.second))) {
+    case ClosestPoints::kNotInterior: return false;
+    case ClosestPoints::kInterior: return nearly_flat(a, b, c, d, rule);
+    case ClosestPoints::kUndecided: break;
+  }
+  return overlay_after_filter(a, b, c, d, rule);
 }
 
 }  // namespace
