@@ -5,6 +5,7 @@
 #include "sdg/rules/rule04_ring_clustering.hpp"
 #include "sdg/rules/step_rules.hpp"
 #include "sdg/steps/parallel.hpp"
+#include "sdg/steps/step4_spike_objects.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -75,6 +76,7 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
   const std::string rule03_name = trace_name("rule03", 4);
   const std::string rule04_name = trace_name("rule04", 4);
   std::vector<EdgeKey> deleted;
+  std::vector<bool> by_rule03;
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const EdgeKey& e = edges[i];
     const auto& [failed, verdict] = judged[i];
@@ -102,10 +104,28 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
       add_rule03_values(points, graph, e, verdict.witness.front(), rule03, context.point_index(), d);
     d.witness_kind = verdict.witness_kind;
     d.witness = verdict.witness;
+    by_rule03.push_back(d.rule == rule03_name);
     trace.record(std::move(d));
     deleted.push_back(e);
   }
-  for (const EdgeKey& e : deleted) graph.remove_edge(e.first, e.second);
+  std::vector<bool> kept(deleted.size(), false);
+  if (context.readings.is("step4_spike_objects", "on")) kept = spike_edges_kept(points, graph, deleted, by_rule03);
+  std::size_t deleted_count = 0;
+  for (std::size_t i = 0; i < deleted.size(); ++i) {
+    if (!kept[i]) {
+      graph.remove_edge(deleted[i].first, deleted[i].second);
+      ++deleted_count;
+      continue;
+    }
+    Decision d;
+    d.step = 4;
+    d.rule = "step4_spike_objects";
+    d.candidate = {deleted[i].first, deleted[i].second};
+    d.accepted = true;
+    d.note = "kept (extension): the part Rule 3 would cut off lies within |ab| of its end point, a density spike, "
+             "not an object";
+    trace.record(std::move(d));
+  }
   std::sort(clustering.separated_rings.begin(), clustering.separated_rings.end());
   clustering.separated_rings.erase(std::unique(clustering.separated_rings.begin(), clustering.separated_rings.end()),
                                    clustering.separated_rings.end());
@@ -118,7 +138,7 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
   summary.note = std::to_string(clustering.objects.objects()) + " objects: " +
                  std::to_string(clustering.objects.with_edges) + " components with edges, " +
                  std::to_string(clustering.objects.isolated_points) + " isolated points; " +
-                 std::to_string(deleted.size()) + " edges deleted";
+                 std::to_string(deleted_count) + " edges deleted";
   trace.record(std::move(summary));
   return graph;
 }

@@ -1,0 +1,44 @@
+#include "sdg/steps/step4_spike_objects.hpp"
+
+#include "sdg/graph/partition.hpp"
+
+#include <algorithm>
+#include <set>
+
+namespace sdg {
+
+std::vector<bool> spike_edges_kept(const std::vector<Point3>& points, const Sdg& graph,
+                                   const std::vector<EdgeKey>& deleted, const std::vector<bool>& by_rule03) {
+  const std::set<EdgeKey> gone(deleted.begin(), deleted.end());
+  Partition parts(points.size());
+  for (const EdgeKey& e : graph.edges())
+    if (!gone.count(e)) parts.unite(e.first, e.second);
+  std::vector<std::vector<std::size_t>> members(points.size());
+  for (std::size_t v = 0; v < points.size(); ++v) members[parts.find(v)].push_back(v);
+
+  auto within_reach = [&](std::size_t a, const Rational& reach2) {
+    for (std::size_t v : members[parts.find(a)])
+      if (squared_distance(points[v], points[a]) > reach2) return false;
+    return true;
+  };
+  std::vector<bool> kept(deleted.size(), false);
+  for (std::size_t i = 0; i < deleted.size(); ++i) {
+    if (!by_rule03[i]) continue;
+    const auto [a, b] = deleted[i];
+    const std::size_t ra = parts.find(a), rb = parts.find(b);
+    if (ra == rb) continue;  // its parts are joined through another edge: deleting it separates nothing
+    const Rational reach2 = squared_distance(points[a], points[b]);
+    if (!within_reach(a, reach2) && !within_reach(b, reach2)) continue;
+    kept[i] = true;
+    std::vector<std::size_t>& big = members[ra].size() >= members[rb].size() ? members[ra] : members[rb];
+    std::vector<std::size_t>& small = &big == &members[ra] ? members[rb] : members[ra];
+    big.insert(big.end(), small.begin(), small.end());
+    small.clear();
+    parts.unite(a, b);
+    const std::size_t root = parts.find(a);
+    if (&members[root] != &big) members[root].swap(big);
+  }
+  return kept;
+}
+
+}  // namespace sdg
