@@ -38,8 +38,8 @@ class FanCache final : public FansAroundPoints {
   TriangulationAroundPoint& around_with(std::size_t x, std::size_t y) override { return fan_with(x, y); }
 
   // Reading def5_completion = admitted_triangles: the completions at p use
-  // only the triangles p x y that `admits` accepts (Step 7's rules other than
-  // Rule 14, asked at every use of the fan).
+  // only the triangles p x y that `admits` accepts (Step 7's rules before
+  // Rule 14, asked again at every use of the fan: no verdict is cached).
   void set_admits(std::function<bool(std::size_t p, std::size_t x, std::size_t y)> admits) {
     admits_ = std::move(admits);
   }
