@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <set>
 #include <stdexcept>
 #include <tuple>
 
@@ -131,6 +132,8 @@ struct Def5Search {
   bool have_best_forced = false;
   bool found = false;                    // kReach: a completion reaches the target
   std::vector<bool> in_optimum;          // kCollect: positions in a completion equal to `best`
+  std::vector<int> best_chosen;          // kMaximize: the triangles of `best`
+  std::vector<int> found_chosen;         // kReach: the triangles of the completion that reached it
   std::size_t nodes = 0;
 
   State initial() const {
@@ -205,9 +208,11 @@ struct Def5Search {
     }
     if (mode == kReach) {
       found = s.value.hi() >= best_value.lo() && compare_angle_sums(s.angles, best) != CGAL::SMALLER;
+      if (found) found_chosen = s.chosen;
       return;
     }
-    if (!have_best || beats(s, best, best_value)) best = s.angles, best_value = s.value, have_best = true;
+    if (!have_best || beats(s, best, best_value))
+      best = s.angles, best_value = s.value, best_chosen = s.chosen, have_best = true;
     if (mode == kExhaustive && s.has_marked &&
         (!have_best_forced || compare_angle_sums(s.angles, best_forced) == CGAL::LARGER))
       best_forced = s.angles, have_best_forced = true;
@@ -248,6 +253,7 @@ void TriangulationAroundPoint::ensure_optimum() const {
   search.run(search.initial(), 0);
   nodes_ += search.nodes;
   optimum_ = search.best;
+  optimum_chosen_ = search.best_chosen;
   optimum_lo_ = search.best_value.lo();
   optimum_hi_ = search.best_value.hi();
   optimum_known_ = true;
@@ -255,8 +261,12 @@ void TriangulationAroundPoint::ensure_optimum() const {
 
 bool TriangulationAroundPoint::in_optimal_triangulation(std::size_t x, std::size_t y) const {
   nodes_ = 0;
+  return reaching_completion(x, y).has_value();
+}
+
+std::optional<std::vector<int>> TriangulationAroundPoint::reaching_completion(std::size_t x, std::size_t y) const {
   const int q = position(admissible_, local(x), local(y));
-  if (local(x) < 0 || local(y) < 0 || q < 0) return false;
+  if (local(x) < 0 || local(y) < 0 || q < 0) return std::nullopt;
   ensure_optimum();
   // Some completion containing p x y reaches the optimum.
   Def5Search reach{*this, Def5Search::kReach, q};
@@ -265,7 +275,63 @@ bool TriangulationAroundPoint::in_optimal_triangulation(std::size_t x, std::size
   reach.include(s, q);
   reach.run(s, 0);
   nodes_ += reach.nodes;
-  return reach.found;
+  if (!reach.found) return std::nullopt;
+  return reach.found_chosen;
+}
+
+// Exact and lazy: only the triangles of the completions found are asked. An
+// optimum made of admitted triangles is the optimum over the admitted ones
+// (leaving out more triangles cannot raise it), and a completion of admitted
+// triangles with p x y that reaches it answers yes; when none reaches it
+// among the triangles not left out, none does among the admitted ones.
+bool TriangulationAroundPoint::in_optimal_admitted_triangulation(std::size_t x, std::size_t y,
+                                                                 const TriangleAdmits& admits) {
+  nodes_ = 0;
+  std::vector<EdgeKey> still;  // an earlier question's refusals, asked again: the state may have changed
+  for (const EdgeKey& e : excluded_)
+    if (!admits(e.first, e.second)) still.push_back(e);
+  set_excluded(still);
+  std::set<EdgeKey> asked(excluded_.begin(), excluded_.end());
+  asked.insert(edge_key(x, y));  // the candidate: it has just passed the rules
+  auto first_refused = [&](const std::vector<int>& chosen) -> std::optional<EdgeKey> {
+    for (int q : chosen) {
+      const auto& [i, j] = admissible_[std::size_t(q)];
+      const EdgeKey e{neighbours_[std::size_t(i)], neighbours_[std::size_t(j)]};
+      if (asked.insert(e).second && !admits(e.first, e.second)) return e;
+    }
+    return std::nullopt;
+  };
+  auto leave_out = [&](const EdgeKey& e) {
+    std::vector<EdgeKey> more = excluded_;
+    more.push_back(e);
+    set_excluded(std::move(more));
+  };
+  for (;;) {
+    ensure_optimum();
+    if (const auto e = first_refused(optimum_chosen_)) {
+      leave_out(*e);
+      continue;
+    }
+    const std::optional<std::vector<int>> reached = reaching_completion(x, y);
+    if (!reached) return false;
+    if (const auto e = first_refused(*reached)) {
+      leave_out(*e);
+      continue;
+    }
+    return true;
+  }
+}
+
+bool TriangulationAroundPoint::in_optimal_admitted_triangulation_exhaustive(std::size_t x, std::size_t y,
+                                                                            const TriangleAdmits& admits) {
+  set_excluded({});
+  std::vector<EdgeKey> refused;
+  for (const auto& [i, j] : admissible_) {
+    const EdgeKey e{neighbours_[std::size_t(i)], neighbours_[std::size_t(j)]};
+    if (e != edge_key(x, y) && !admits(e.first, e.second)) refused.push_back(e);
+  }
+  set_excluded(std::move(refused));
+  return in_optimal_triangulation_exhaustive(x, y);
 }
 
 bool TriangulationAroundPoint::in_optimal_triangulation_exhaustive(std::size_t x, std::size_t y) const {

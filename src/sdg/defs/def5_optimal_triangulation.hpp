@@ -46,6 +46,8 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -82,6 +84,17 @@ class TriangulationAroundPoint {
   // py, intersecting a kept triangle, or already kept).
   bool in_optimal_triangulation(std::size_t x, std::size_t y) const;
   bool in_optimal_triangulation_exhaustive(std::size_t x, std::size_t y) const;
+
+  // The same question when a completion may use only the triangles p a b that
+  // `admits(a, b)` accepts (reading def5_completion = admitted_triangles; p x
+  // y itself counts as admitted). The indexed form asks `admits` only about
+  // the triangles of the completions its searches find and leaves out those
+  // it refuses until the answer holds with them left out; the exhaustive
+  // form asks about every admissible triangle first. Same answer. The
+  // triangles left out are excluded() afterwards.
+  using TriangleAdmits = std::function<bool(std::size_t, std::size_t)>;
+  bool in_optimal_admitted_triangulation(std::size_t x, std::size_t y, const TriangleAdmits& admits);
+  bool in_optimal_admitted_triangulation_exhaustive(std::size_t x, std::size_t y, const TriangleAdmits& admits);
 
   // Every admissible triangle p x y (as x < y) that some optimal completion
   // contains: one Rule 14 question per triangle, or two exhaustive passes.
@@ -129,6 +142,9 @@ class TriangulationAroundPoint {
   mutable std::vector<const ExactAngle*> optimum_;
   mutable double optimum_lo_ = 0, optimum_hi_ = 0;
   void ensure_optimum() const;
+  mutable std::vector<int> optimum_chosen_;  // the triangles (admissible positions) of optimum_
+  // The triangles of a completion with p x y that reaches the optimum, if any.
+  std::optional<std::vector<int>> reaching_completion(std::size_t x, std::size_t y) const;
 };
 
 }  // namespace sdg

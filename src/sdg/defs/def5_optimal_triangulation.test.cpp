@@ -166,6 +166,34 @@ TEST_CASE("Definition 5: a flat fan ties exactly, every closing triangle is opti
   CHECK(4 * kPi <= hi + 1e-15);
 }
 
+TEST_CASE("Definition 5: the lazy admitted search answers as the exhaustive one, degrees 3 to 8", "[def5][readings]") {
+  // def5_completion = admitted_triangles: the indexed form asks only about the
+  // triangles of the completions it finds, the exhaustive form about all;
+  // with refusals that follow no geometry, they must agree on every pair.
+  testing::RandomPoints random(1217);
+  std::size_t refused_somewhere = 0;
+  for (std::size_t d = 3; d <= 8; ++d)
+    for (int round = 0; round < 4; ++round) {
+      const std::vector<Point3> pts = neighbourhood(random, d, round % 2 == 1);
+      const TriangleIntersection test(pts);
+      const EnclosedPoints enclosed(pts);
+      for (int modulus : {2, 3, 5}) {
+        const auto admits = [&](std::size_t x, std::size_t y) { return (x * 7 + y * 13 + std::size_t(round)) % std::size_t(modulus) != 0; };
+        for (std::size_t x = 1; x <= d; ++x)
+          for (std::size_t y = x + 1; y <= d; ++y) {
+            TriangulationAroundPoint lazy(enclosed, 0, range(1, d + 1), test), all(enclosed, 0, range(1, d + 1), test);
+            if (round >= 2) lazy.set_kept({{1, 2}}), all.set_kept({{1, 2}});
+            INFO("degree " << d << " round " << round << " modulus " << modulus << " pair " << x << " " << y);
+            CHECK(lazy.in_optimal_admitted_triangulation(x, y, admits) ==
+                  all.in_optimal_admitted_triangulation_exhaustive(x, y, admits));
+            for (const EdgeKey& e : lazy.excluded()) CHECK_FALSE(admits(e.first, e.second));
+            refused_somewhere += lazy.excluded().empty() ? 0 : 1;
+          }
+      }
+    }
+  CHECK(refused_somewhere > 0);  // the lazy search did leave triangles out
+}
+
 TEST_CASE("Definition 5: branch and bound equals exhaustive enumeration, degrees 3 to 10", "[def5]") {
   testing::RandomPoints random(2026);
   for (std::size_t d = 3; d <= 10; ++d) {

@@ -20,6 +20,10 @@ namespace sdg {
 
 // `around_p` holds N(p) and the faces of FT at p.
 Verdict rule14_smoothness(const TriangulationAroundPoint& around_p, std::size_t a, std::size_t b, bool brute);
+// Under def5_completion = admitted_triangles: the completions use only the
+// triangles p x y that admits(x, y) accepts.
+Verdict rule14_smoothness_admitted(TriangulationAroundPoint& around_p, std::size_t a, std::size_t b, bool brute,
+                                   const TriangulationAroundPoint::TriangleAdmits& admits);
 
 // The rule as Step 7 applies it to its triangle (registry.cpp), on the
 // step's triangulations around the points: at p, and under the reading

@@ -37,6 +37,10 @@ class FansAroundPoints {
   virtual TriangulationAroundPoint& around(std::size_t p) = 0;
   // The same at x, N(x) completed by y while the closing edge xy is not yet in the graph.
   virtual TriangulationAroundPoint& around_with(std::size_t x, std::size_t y) = 0;
+  // Reading def5_completion = admitted_triangles: does the step admit the
+  // triangle of the pair (p; x, y) now, by its rules before Rule 14? Empty
+  // under every_triangle.
+  virtual const std::function<bool(std::size_t p, std::size_t x, std::size_t y)>& admits() const = 0;
 
  protected:
   ~FansAroundPoints() = default;

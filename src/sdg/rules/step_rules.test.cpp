@@ -59,6 +59,8 @@ struct Scene {
 struct NoFans final : FansAroundPoints {
   TriangulationAroundPoint& around(std::size_t) override { throw std::logic_error("no fans"); }
   TriangulationAroundPoint& around_with(std::size_t, std::size_t) override { throw std::logic_error("no fans"); }
+  const std::function<bool(std::size_t, std::size_t, std::size_t)>& admits() const override { return none_; }
+  std::function<bool(std::size_t, std::size_t, std::size_t)> none_;
 };
 
 const auto refuse = [](const RuleContext&, const EdgeCandidate&) { return Verdict::reject(); };

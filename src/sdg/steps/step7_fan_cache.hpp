@@ -39,10 +39,11 @@ class FanCache final : public FansAroundPoints {
 
   // Reading def5_completion = admitted_triangles: the completions at p use
   // only the triangles p x y that `admits` accepts (Step 7's rules before
-  // Rule 14, asked again at every use of the fan: no verdict is cached).
+  // Rule 14, asked by Rule 14 at each question: no verdict is cached).
   void set_admits(std::function<bool(std::size_t p, std::size_t x, std::size_t y)> admits) {
     admits_ = std::move(admits);
   }
+  const std::function<bool(std::size_t, std::size_t, std::size_t)>& admits() const override { return admits_; }
 
   // The triangles the fan at x left out when it was last used (none when it
   // was never built or has been released).
@@ -65,7 +66,6 @@ class FanCache final : public FansAroundPoints {
   std::vector<std::unique_ptr<TriangulationAroundPoint>> fans_;
   std::vector<std::size_t> fan_faces_;  // faces at p when fans_[p] was last given its kept set
   std::function<bool(std::size_t, std::size_t, std::size_t)> admits_;
-  void exclude_refused(std::size_t p, TriangulationAroundPoint& f, std::vector<EdgeKey> kept) const;
 };
 
 }  // namespace sdg::step7
