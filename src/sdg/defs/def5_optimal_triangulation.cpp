@@ -62,12 +62,25 @@ void TriangulationAroundPoint::set_excluded(std::vector<EdgeKey> excluded) {
   std::sort(excluded.begin(), excluded.end());
   if (excluded == excluded_) return;
   excluded_ = std::move(excluded);
-  set_kept(std::vector<EdgeKey>(kept_input_));
+  select_admissible();
+}
+
+void TriangulationAroundPoint::select_admissible() {
+  optimum_known_ = false;
+  admissible_.clear();
+  for (const auto& [i, j] : fitting_)
+    if (!std::binary_search(excluded_.begin(), excluded_.end(),
+                            EdgeKey{neighbours_[std::size_t(i)], neighbours_[std::size_t(j)]}))
+      admissible_.push_back({i, j});
+  admissible_at_.assign(neighbours_.size(), {});
+  for (int q = 0; q < int(admissible_.size()); ++q) {
+    admissible_at_[std::size_t(admissible_[std::size_t(q)].first)].push_back(q);
+    admissible_at_[std::size_t(admissible_[std::size_t(q)].second)].push_back(q);
+  }
 }
 
 void TriangulationAroundPoint::set_kept(const std::vector<EdgeKey>& kept) {
   const std::size_t d = neighbours_.size();
-  kept_input_ = kept;
   kept_.clear();
   std::vector<int> degree(d, 0);
   for (const auto& [x, y] : kept) {
@@ -77,17 +90,12 @@ void TriangulationAroundPoint::set_kept(const std::vector<EdgeKey>& kept) {
     ++degree[std::size_t(i)], ++degree[std::size_t(j)];
   }
   std::sort(kept_.begin(), kept_.end());
-  optimum_known_ = false;
-  admissible_.clear();
+  fitting_.clear();
   for (int i = 0; i < int(d); ++i)
     for (int j = i + 1; j < int(d); ++j) {
       if (degree[std::size_t(i)] >= 2 || degree[std::size_t(j)] >= 2) continue;
       if (std::binary_search(kept_.begin(), kept_.end(), std::pair<int, int>{i, j})) continue;
       if (collinear(points_, p_, neighbours_[std::size_t(i)], neighbours_[std::size_t(j)])) continue;
-      if (!excluded_.empty() &&
-          std::binary_search(excluded_.begin(), excluded_.end(),
-                             EdgeKey{neighbours_[std::size_t(i)], neighbours_[std::size_t(j)]}))
-        continue;
       const Face f = canonical_face(p_, neighbours_[std::size_t(i)], neighbours_[std::size_t(j)]);
       bool ok = true;
       for (const auto& [a, b] : kept_)
@@ -95,13 +103,9 @@ void TriangulationAroundPoint::set_kept(const std::vector<EdgeKey>& kept) {
           ok = false;
           break;
         }
-      if (ok) admissible_.push_back({i, j});
+      if (ok) fitting_.push_back({i, j});
     }
-  admissible_at_.assign(d, {});
-  for (int q = 0; q < int(admissible_.size()); ++q) {
-    admissible_at_[std::size_t(admissible_[std::size_t(q)].first)].push_back(q);
-    admissible_at_[std::size_t(admissible_[std::size_t(q)].second)].push_back(q);
-  }
+  select_admissible();
 }
 
 // One depth-first search over the admissible triangles (see the header).

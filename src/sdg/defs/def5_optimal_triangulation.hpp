@@ -47,8 +47,8 @@
 #include <array>
 #include <cstdint>
 #include <functional>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -73,9 +73,9 @@ class TriangulationAroundPoint {
   void set_kept(const std::vector<EdgeKey>& kept);
 
   // Triangles p x y (as x < y) no completion may use (reading
-  // def5_completion = admitted_triangles: those Step 7's other rules refuse
-  // now). Rebuilds the admissible triangles and forgets the optimum only when
-  // the set changes.
+  // def5_completion = admitted_triangles: those Step 7's rules before Rule 14
+  // refuse now). Selects the admissible triangles again and forgets the
+  // optimum only when the set changes; it holds across set_kept.
   void set_excluded(std::vector<EdgeKey> excluded);
   const std::vector<EdgeKey>& excluded() const { return excluded_; }
 
@@ -111,6 +111,7 @@ class TriangulationAroundPoint {
  private:
   friend struct Def5Search;
   int local(std::size_t x) const;  // index in neighbours_, -1 if absent
+  void select_admissible();        // admissible_ from fitting_ and excluded_
   bool compatible(int pair1, int pair2) const;  // indices into admissible_
   const ExactAngle& weight(int v, int a, int b) const;  // dihedral at p x_v between p x_v x_a, p x_v x_b
 
@@ -119,9 +120,12 @@ class TriangulationAroundPoint {
   std::vector<std::size_t> neighbours_;
   const TriangleIntersection& test_;
   std::vector<std::pair<int, int>> kept_;          // local pairs
-  std::vector<EdgeKey> kept_input_;                // as set_kept was given it
   std::vector<EdgeKey> excluded_;                  // sorted (set_excluded)
-  std::vector<std::pair<int, int>> admissible_;    // local pairs (i < j), lexicographic
+  // Local pairs (i < j), lexicographic: the triangles that fit the kept set
+  // (non-degenerate, not kept, at most two at an edge, no intersection with a
+  // kept one), and of these the admissible ones, not excluded.
+  std::vector<std::pair<int, int>> fitting_;
+  std::vector<std::pair<int, int>> admissible_;
   std::vector<std::vector<int>> admissible_at_;    // per local vertex: positions in admissible_
   // Memos keyed by point indices (they survive set_neighbours), in 32 bits
   // (checked by the constructor); the hash is noexcept, so the tables do not
