@@ -30,13 +30,11 @@ std::vector<bool> spike_edges_kept(const std::vector<Point3>& points, const Sdg&
     const Rational reach2 = squared_distance(points[a], points[b]);
     if (!within_reach(a, reach2) && !within_reach(b, reach2)) continue;
     kept[i] = true;
-    std::vector<std::size_t>& big = members[ra].size() >= members[rb].size() ? members[ra] : members[rb];
-    std::vector<std::size_t>& small = &big == &members[ra] ? members[rb] : members[ra];
-    big.insert(big.end(), small.begin(), small.end());
-    small.clear();
     parts.unite(a, b);
-    const std::size_t root = parts.find(a);
-    if (&members[root] != &big) members[root].swap(big);
+    const std::size_t root = parts.find(a), other = root == ra ? rb : ra;
+    if (members[root].size() < members[other].size()) members[root].swap(members[other]);
+    members[root].insert(members[root].end(), members[other].begin(), members[other].end());
+    members[other].clear();
   }
   return kept;
 }
