@@ -77,6 +77,13 @@ class EdgeFaceTable {
     ++s.count;
   }
 
+  // Room for `edges` edges without growing (the load factor stays at most 1/2).
+  void reserve(std::size_t edges) {
+    std::size_t capacity = slots_.empty() ? 16 : slots_.size();
+    while (capacity < 2 * edges) capacity *= 2;
+    if (capacity > slots_.size()) rehash(capacity);
+  }
+
   void remove_last(std::size_t a, std::size_t b) {
     const std::uint64_t key = key_of(a, b);
     std::size_t i = home(key);
@@ -116,9 +123,10 @@ class EdgeFaceTable {
     return {spill.data(), spill.data() + spill.size()};
   }
 
-  void grow() {
+  void grow() { rehash(slots_.empty() ? 16 : 2 * slots_.size()); }
+
+  void rehash(std::size_t capacity) {  // a power of two above 2 * used_
     std::vector<Slot> old = std::move(slots_);
-    const std::size_t capacity = old.empty() ? 16 : 2 * old.size();
     slots_.assign(capacity, Slot{});
     mask_ = capacity - 1;
     shift_ = 64;

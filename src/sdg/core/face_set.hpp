@@ -31,6 +31,13 @@ class FaceSet {
     }
     return id;
   }
+  // Room for `edges` edges with faces, and `faces` faces, without growing.
+  void reserve(std::size_t edges, std::size_t faces) {
+    at_edge_.reserve(edges);
+    faces_.reserve(faces);
+  }
+  // The faces in order of insertion, moved out of a set that is used no more.
+  std::vector<Face> take_faces() && { return std::move(faces_); }
   // Removes the face added last (undoing add()).
   void pop_back() {
     const Face f = faces_.back();

@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <tuple>
 #include <optional>
 #include <queue>
@@ -42,6 +43,8 @@ class ExactKeys {
  public:
   explicit ExactKeys(const std::vector<Point3>& points) : points_(points) {}
   std::uint32_t add();
+  // The numbers of `count` new pairs: the first of them, the others follow.
+  std::uint32_t add(std::size_t count);
   const Rational& key(const EdgePair& e) const;
 
  private:
@@ -61,11 +64,16 @@ struct LaterPair {
   }
 };
 
-using EdgePairQueue = std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair>;
+// A heap on a deque: the queue grows to about twice its first size while
+// Step 7 runs, and a deque grows by blocks, without a vector's doubling (the
+// old and the new array alive at once, up to half of it unused).
+using EdgePairQueue = std::priority_queue<EdgePair, std::deque<EdgePair>, LaterPair>;
 
 // The pair (p; a, b) with its key's enclosure; a and b in either order.
 EdgePair make_pair_at(const EnclosedPoints& points, ExactKeys& keys, std::size_t p, std::size_t a,
                       std::size_t b);
+// The same with the pair's number given (keys.add(count) reserved it).
+EdgePair make_pair_at(const EnclosedPoints& points, std::uint32_t id, std::size_t p, std::size_t a, std::size_t b);
 
 // The edge pairs (a, b), a < b, pushed at each point p: a flat list per point
 // (a point has a few dozen pairs), used as a set.
@@ -74,6 +82,11 @@ class PushedPairs {
   explicit PushedPairs(std::size_t vertex_count);
   bool insert(std::size_t p, std::size_t a, std::size_t b);
   void erase(std::size_t p, std::size_t a, std::size_t b);
+  // Every pair of the sorted, distinct `neighbours` at p, at a point with no
+  // pair yet; writes only p's list, so distinct points may be filled at once
+  // from several threads. recount() afterwards.
+  void insert_all_at(std::size_t p, const std::vector<std::size_t>& neighbours);
+  void recount();
   std::size_t size() const { return size_; }
 
  private:

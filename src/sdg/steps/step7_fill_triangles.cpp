@@ -4,9 +4,11 @@
 // closing pass is step7_close_holes.cpp.
 #include "sdg/steps/step7_fill_triangles.hpp"
 
+#include "sdg/steps/parallel.hpp"
 #include "sdg/steps/step7_filler.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <utility>
 
 namespace sdg {
@@ -28,15 +30,14 @@ Filler::Filler(const Context& context, Sdg graph, Trace& trace)
       keys_(points_),
       queue_(LaterPair{&keys_}),
       revisit_(context.readings.is("step7_pair_revisit", "until_no_insertion")) {
+  // A closed surface of n points has 3n - 6 edges and 2n - 4 faces: room for
+  // them at once, so the edge -> faces table never doubles while it is large.
+  faces_.reserve(3 * points_.size(), 2 * points_.size());
   bind_rules();
 }
 
 Step7Result Filler::run(const std::function<void(double)>& progress) {
-  for (std::size_t p = 0; p < points_.size(); ++p) {
-    const std::vector<std::size_t> n = graph_.neighbours(p);
-    for (std::size_t i = 0; i < n.size(); ++i)
-      for (std::size_t j = i + 1; j < n.size(); ++j) push(p, n[i], n[j]);
-  }
+  queue_first_pairs();
   Step7Result result{Sdg{}, {}, 0, {}};
   auto drain = [&] {
     while (!queue_.empty()) {
@@ -63,9 +64,35 @@ Step7Result Filler::run(const std::function<void(double)>& progress) {
   }
   if (context_.readings.is("close_holes", "on")) close_holes();
   result.graph = std::move(graph_);
-  result.faces = faces_.faces();
+  result.faces = std::move(faces_).take_faces();
   result.verdicts = verdicts();
   return result;
+}
+
+// Every edge pair of G at every point, as push() would queue them point by
+// point (the same numbers): each point's pairs and their key enclosures are
+// computed on their own (in parallel), the heap is built once. The order in
+// which the queue gives the pairs is the same, as LaterPair is a strict total
+// order on distinct pairs.
+void Filler::queue_first_pairs() {
+  const std::size_t n = points_.size();
+  std::vector<std::size_t> first(n + 1, 0);  // the number of p's first pair
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::size_t d = graph_.degree(p);
+    first[p + 1] = first[p] + d * (d - std::min<std::size_t>(d, 1)) / 2;
+  }
+  const std::uint32_t id0 = keys_.add(first[n]);
+  std::deque<EdgePair> pairs(first[n]);
+  for_each_index(context_.threads, n, [&](std::size_t p) {
+    const std::vector<std::size_t> nb = graph_.neighbours(p);
+    std::size_t k = first[p];
+    for (std::size_t i = 0; i < nb.size(); ++i)
+      for (std::size_t j = i + 1; j < nb.size(); ++j, ++k)
+        pairs[k] = make_pair_at(points_, std::uint32_t(id0 + k), p, nb[i], nb[j]);
+    pushed_.insert_all_at(p, nb);
+  });
+  pushed_.recount();
+  queue_ = EdgePairQueue(LaterPair{&keys_}, std::move(pairs));
 }
 
 void Filler::push(std::size_t p, std::size_t a, std::size_t b) {

@@ -52,6 +52,7 @@ class Filler {
 
  private:
   // --- the main loop (step7_fill_triangles.cpp)
+  void queue_first_pairs();
   void push(std::size_t p, std::size_t a, std::size_t b);
   // rank: the pair's position in the order of the queue (1 = taken first).
   void consider(const EdgePair& e, std::size_t rank);
