@@ -17,11 +17,10 @@
 #include "sdg/exact/rational.hpp"
 
 #include <cstddef>
+#include <algorithm>
 #include <cstdint>
-#include <deque>
 #include <tuple>
 #include <optional>
-#include <queue>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -64,10 +63,39 @@ struct LaterPair {
   }
 };
 
-// A heap on a deque: the queue grows to about twice its first size while
-// Step 7 runs, and a deque grows by blocks, without a vector's doubling (the
-// old and the new array alive at once, up to half of it unused).
-using EdgePairQueue = std::priority_queue<EdgePair, std::deque<EdgePair>, LaterPair>;
+// The sorted list as a binary heap (std::push_heap and std::pop_heap, as
+// std::priority_queue does). The queue grows to about twice its first size
+// while Step 7 runs; its array grows by a quarter when full (not doubled:
+// less unused room, and less alive at once while it moves).
+class EdgePairQueue {
+ public:
+  explicit EdgePairQueue(LaterPair later) : later_(later) {}
+  // The queue of `pairs` (any order).
+  void assign(std::vector<EdgePair> pairs) {
+    heap_ = std::move(pairs);
+    std::make_heap(heap_.begin(), heap_.end(), later_);
+  }
+  bool empty() const { return heap_.empty(); }
+  std::size_t size() const { return heap_.size(); }
+  const EdgePair& top() const { return heap_.front(); }
+  void pop() {
+    std::pop_heap(heap_.begin(), heap_.end(), later_);
+    heap_.pop_back();
+  }
+  void push(const EdgePair& e) {
+    if (heap_.size() == heap_.capacity()) heap_.reserve(heap_.size() + heap_.size() / 4 + 16);
+    heap_.push_back(e);
+    std::push_heap(heap_.begin(), heap_.end(), later_);
+  }
+  // Frees the array of an empty queue.
+  void release() {
+    if (heap_.empty()) std::vector<EdgePair>().swap(heap_);
+  }
+
+ private:
+  LaterPair later_;
+  std::vector<EdgePair> heap_;
+};
 
 // The pair (p; a, b) with its key's enclosure; a and b in either order.
 EdgePair make_pair_at(const EnclosedPoints& points, ExactKeys& keys, std::size_t p, std::size_t a,

@@ -8,7 +8,6 @@
 #include "sdg/steps/step7_filler.hpp"
 
 #include <algorithm>
-#include <deque>
 #include <utility>
 
 namespace sdg {
@@ -62,6 +61,7 @@ Step7Result Filler::run(const std::function<void(double)>& progress) {
     drain();
     if (faces_.size() == faces_before) break;
   }
+  queue_.release();
   if (context_.readings.is("close_holes", "on")) close_holes();
   result.graph = std::move(graph_);
   result.faces = std::move(faces_).take_faces();
@@ -82,7 +82,7 @@ void Filler::queue_first_pairs() {
     first[p + 1] = first[p] + d * (d - std::min<std::size_t>(d, 1)) / 2;
   }
   const std::uint32_t id0 = keys_.add(first[n]);
-  std::deque<EdgePair> pairs(first[n]);
+  std::vector<EdgePair> pairs(first[n]);
   for_each_index(context_.threads, n, [&](std::size_t p) {
     const std::vector<std::size_t> nb = graph_.neighbours(p);
     std::size_t k = first[p];
@@ -92,7 +92,7 @@ void Filler::queue_first_pairs() {
     pushed_.insert_all_at(p, nb);
   });
   pushed_.recount();
-  queue_ = EdgePairQueue(LaterPair{&keys_}, std::move(pairs));
+  queue_.assign(std::move(pairs));
 }
 
 void Filler::push(std::size_t p, std::size_t a, std::size_t b) {
