@@ -79,7 +79,11 @@ std::size_t PointKdTree::build(std::size_t begin, std::size_t end) {
 
 void PointKdTree::points_in_box(const Box& query, std::vector<std::size_t>& out) const {
   if (nodes_.empty()) return;
-  const std::size_t first = out.size();
+  // Collected in a buffer kept per thread, then appended at once: one
+  // allocation of `out` instead of one per doubling (the callers' vectors are
+  // short-lived).
+  thread_local std::vector<std::size_t> found;
+  found.clear();
   // Depth-first on a fixed stack: the tree is balanced (median splits), so
   // its depth is below 64 and the stack never holds more than depth + 1 nodes.
   std::size_t stack[kMaxStack];
@@ -89,16 +93,17 @@ void PointKdTree::points_in_box(const Box& query, std::vector<std::size_t>& out)
     const Node& node = nodes_[stack[--top]];
     if (!boxes_intersect(node.bounds, query)) continue;
     if (box_inside(node.bounds, query)) {  // every point box below the node meets the query
-      out.insert(out.end(), order_.begin() + std::ptrdiff_t(node.begin), order_.begin() + std::ptrdiff_t(node.end));
+      found.insert(found.end(), order_.begin() + std::ptrdiff_t(node.begin), order_.begin() + std::ptrdiff_t(node.end));
     } else if (node.left == 0) {
       for (std::size_t i = node.begin; i < node.end; ++i)
-        if (boxes_intersect(boxes_[i], query)) out.push_back(order_[i]);
+        if (boxes_intersect(boxes_[i], query)) found.push_back(order_[i]);
     } else {
       stack[top++] = node.left;
       stack[top++] = node.right;
     }
   }
-  std::sort(out.begin() + std::ptrdiff_t(first), out.end());
+  std::sort(found.begin(), found.end());
+  out.insert(out.end(), found.begin(), found.end());
 }
 
 void PointKdTree::visit_nearest_first(const Box& query, const std::function<double(std::size_t)>& visit) const {

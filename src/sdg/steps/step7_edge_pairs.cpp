@@ -7,6 +7,11 @@
 
 namespace sdg::step7 {
 
+ExactKeys::ExactKeys(const std::vector<Point3>& points) : points_(points) {
+  if (points.size() > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("Step 7: more than 2^32 - 1 points");
+}
+
 std::uint32_t ExactKeys::add() {
   if (next_ == std::numeric_limits<std::uint32_t>::max())
     throw std::length_error("Step 7: more than 2^32 - 1 edge pairs");
@@ -36,43 +41,6 @@ EdgePair make_pair_at(const EnclosedPoints& points, std::uint32_t id, std::size_
   if (a > b) std::swap(a, b);
   return {angle_key_bounds_at(points.box(p), points.box(a), points.box(b)), id, std::uint32_t(p), std::uint32_t(a),
           std::uint32_t(b)};
-}
-
-PushedPairs::PushedPairs(std::size_t vertex_count) : at_(vertex_count) {
-  if (vertex_count > std::numeric_limits<std::uint32_t>::max())
-    throw std::length_error("Step 7: more than 2^32 - 1 points");
-}
-
-bool PushedPairs::insert(std::size_t p, std::size_t a, std::size_t b) {
-  auto& here = at_[p];
-  const std::pair<std::uint32_t, std::uint32_t> ab(a, b);
-  if (std::find(here.begin(), here.end(), ab) != here.end()) return false;
-  here.push_back(ab);
-  ++size_;
-  return true;
-}
-
-void PushedPairs::insert_all_at(std::size_t p, const std::vector<std::size_t>& neighbours) {
-  auto& here = at_[p];
-  if (!here.empty()) throw std::logic_error("PushedPairs::insert_all_at: the point has pairs");
-  here.reserve(neighbours.size() * (neighbours.size() - std::min<std::size_t>(neighbours.size(), 1)) / 2);
-  for (std::size_t i = 0; i < neighbours.size(); ++i)
-    for (std::size_t j = i + 1; j < neighbours.size(); ++j)
-      here.emplace_back(std::uint32_t(neighbours[i]), std::uint32_t(neighbours[j]));
-}
-
-void PushedPairs::recount() {
-  size_ = 0;
-  for (const auto& here : at_) size_ += here.size();
-}
-
-void PushedPairs::erase(std::size_t p, std::size_t a, std::size_t b) {
-  auto& here = at_[p];
-  const auto it = std::find(here.begin(), here.end(), std::pair<std::uint32_t, std::uint32_t>(a, b));
-  if (it == here.end()) return;
-  *it = here.back();
-  here.pop_back();
-  --size_;
 }
 
 }  // namespace sdg::step7

@@ -28,7 +28,7 @@
 namespace sdg::step7 {
 
 // Point indices in 32 bits (Step 7 holds millions of pairs; a point set has
-// fewer than 2^32 points, checked by PushedPairs).
+// fewer than 2^32 points, checked by ExactKeys).
 struct EdgePair {
   AngleKeyBounds key;
   std::uint32_t id;  // the pair's number, the key of its exact key in ExactKeys
@@ -40,7 +40,7 @@ struct EdgePair {
 // comparison).
 class ExactKeys {
  public:
-  explicit ExactKeys(const std::vector<Point3>& points) : points_(points) {}
+  explicit ExactKeys(const std::vector<Point3>& points);
   std::uint32_t add();
   // The numbers of `count` new pairs: the first of them, the others follow.
   std::uint32_t add(std::size_t count);
@@ -102,24 +102,5 @@ EdgePair make_pair_at(const EnclosedPoints& points, ExactKeys& keys, std::size_t
                       std::size_t b);
 // The same with the pair's number given (keys.add(count) reserved it).
 EdgePair make_pair_at(const EnclosedPoints& points, std::uint32_t id, std::size_t p, std::size_t a, std::size_t b);
-
-// The edge pairs (a, b), a < b, pushed at each point p: a flat list per point
-// (a point has a few dozen pairs), used as a set.
-class PushedPairs {
- public:
-  explicit PushedPairs(std::size_t vertex_count);
-  bool insert(std::size_t p, std::size_t a, std::size_t b);
-  void erase(std::size_t p, std::size_t a, std::size_t b);
-  // Every pair of the sorted, distinct `neighbours` at p, at a point with no
-  // pair yet; writes only p's list, so distinct points may be filled at once
-  // from several threads. recount() afterwards.
-  void insert_all_at(std::size_t p, const std::vector<std::size_t>& neighbours);
-  void recount();
-  std::size_t size() const { return size_; }
-
- private:
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> at_;
-  std::size_t size_ = 0;
-};
 
 }  // namespace sdg::step7

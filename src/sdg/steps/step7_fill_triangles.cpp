@@ -23,7 +23,6 @@ Filler::Filler(const Context& context, Sdg graph, Trace& trace)
       intersection_(points_),
       overlay_index_(context, graph_),
       kd_(context.point_index()),
-      pushed_(points_.size()),
       fans_(points_, graph_, faces_, intersection_),
       refused14_(points_.size()),
       keys_(points_),
@@ -45,7 +44,7 @@ Step7Result Filler::run(const std::function<void(double)>& progress) {
       ++result.pairs_considered;
       consider(pair, result.pairs_considered);
       if (progress && result.pairs_considered % 1000 == 0)
-        progress(double(result.pairs_considered) / double(pushed_.size()));
+        progress(double(result.pairs_considered) / double(pairs_queued_));
     }
   };
   drain();
@@ -54,10 +53,7 @@ Step7Result Filler::run(const std::function<void(double)>& progress) {
     std::vector<EdgePair> again;
     again.swap(refused_);
     for (const EdgePair& e : again)
-      if (!faces_.contains(canonical_face(e.p, e.a, e.b))) {
-        pushed_.erase(e.p, std::min(e.a, e.b), std::max(e.a, e.b));
-        push(e.p, e.a, e.b);
-      }
+      if (!faces_.contains(canonical_face(e.p, e.a, e.b))) push_again(e.p, e.a, e.b);
     drain();
     if (faces_.size() == faces_before) break;
   }
@@ -89,15 +85,21 @@ void Filler::queue_first_pairs() {
     for (std::size_t i = 0; i < nb.size(); ++i)
       for (std::size_t j = i + 1; j < nb.size(); ++j, ++k)
         pairs[k] = make_pair_at(points_, std::uint32_t(id0 + k), p, nb[i], nb[j]);
-    pushed_.insert_all_at(p, nb);
   });
-  pushed_.recount();
+  pairs_queued_ = first[n];
   queue_.assign(std::move(pairs));
 }
 
+// A pair enters the queue once when it is new (the start, or a new edge of
+// G made it: the main loop never removes an edge, so a pair with a new edge
+// was never queued before), and again only after it was considered
+// (push_again).
 void Filler::push(std::size_t p, std::size_t a, std::size_t b) {
-  if (a > b) std::swap(a, b);
-  if (!pushed_.insert(p, a, b)) return;
+  ++pairs_queued_;
+  push_again(p, a, b);
+}
+
+void Filler::push_again(std::size_t p, std::size_t a, std::size_t b) {
   queue_.push(make_pair_at(points_, keys_, p, a, b));
 }
 
@@ -129,10 +131,7 @@ void Filler::insert(const EdgePair& e, const Face& t) {
   for (std::size_t x : t) {
     std::vector<std::pair<std::size_t, std::size_t>> again;
     again.swap(refused14_[x]);
-    for (const auto& [a, b] : again) {
-      pushed_.erase(x, a, b);
-      push(x, a, b);
-    }
+    for (const auto& [a, b] : again) push_again(x, a, b);
   }
   if (graph_.add_edge(e.a, e.b, 7)) {
     overlay_index_.edge_added(edge_key(e.a, e.b));

@@ -54,6 +54,7 @@ class Filler {
   // --- the main loop (step7_fill_triangles.cpp)
   void queue_first_pairs();
   void push(std::size_t p, std::size_t a, std::size_t b);
+  void push_again(std::size_t p, std::size_t a, std::size_t b);
   // rank: the pair's position in the order of the queue (1 = taken first).
   void consider(const EdgePair& e, std::size_t rank);
   void insert(const EdgePair& e, const Face& t);
@@ -126,7 +127,6 @@ class Filler {
   Rule01Index overlay_index_;  // Rule 1's index over graph_; told of each edge the main loop adds
   const PointKdTree* kd_;  // the context's kd-tree of the points, null in the brute form
   FaceBoxTree face_boxes_;
-  PushedPairs pushed_;
   FanCache fans_;
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> refused14_;  // per point: (a, b) refused by Rule 14
   ExactKeys keys_;
@@ -141,6 +141,7 @@ class Filler {
   std::vector<EdgePair> refused_;  // the pairs refused since the last round (revisit_)
   std::vector<std::size_t> refusals_;  // per position in rules_
   std::size_t accepted_ = 0, face_exists_ = 0;
+  std::size_t pairs_queued_ = 0;  // the pairs queued as new (the progress's denominator)
 };
 
 }  // namespace sdg::step7
