@@ -17,8 +17,8 @@
 #include "sdg/exact/rational.hpp"
 
 #include <cstddef>
-#include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <tuple>
 #include <optional>
 #include <unordered_map>
@@ -63,38 +63,73 @@ struct LaterPair {
   }
 };
 
-// The sorted list as a binary heap (std::push_heap and std::pop_heap, as
-// std::priority_queue does). The queue grows to about twice its first size
-// while Step 7 runs; its array grows by a quarter when full (not doubled:
-// less unused room, and less alive at once while it moves).
+// The sorted list as a binary heap of pairs, stored in blocks of 2^15 pairs
+// (1 MiB): the queue grows to about twice its first size while Step 7 runs,
+// and a block array grows without a vector's reallocation (old and new array
+// alive at once) or its unused room. The queue's order is LaterPair's, a
+// strict total order on the pairs it holds (each pair is held once), so which
+// pair top() gives never depends on the heap's layout.
 class EdgePairQueue {
  public:
   explicit EdgePairQueue(LaterPair later) : later_(later) {}
-  // The queue of `pairs` (any order).
-  void assign(std::vector<EdgePair> pairs) {
-    heap_ = std::move(pairs);
-    std::make_heap(heap_.begin(), heap_.end(), later_);
+  // The queue of n pairs: fill(n), then write each slot (distinct slots may be
+  // written from several threads), then heapify().
+  void fill(std::size_t n) {
+    release();
+    grow_to(n);
+    size_ = n;
   }
-  bool empty() const { return heap_.empty(); }
-  std::size_t size() const { return heap_.size(); }
-  const EdgePair& top() const { return heap_.front(); }
+  EdgePair& slot(std::size_t i) { return at(i); }
+  void heapify() {
+    for (std::size_t i = size_ / 2; i-- > 0;) sift_down(i);
+  }
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  const EdgePair& top() const { return at(0); }
   void pop() {
-    std::pop_heap(heap_.begin(), heap_.end(), later_);
-    heap_.pop_back();
+    at(0) = at(size_ - 1);
+    --size_;
+    if (size_ > 1) sift_down(0);
   }
   void push(const EdgePair& e) {
-    if (heap_.size() == heap_.capacity()) heap_.reserve(heap_.size() + heap_.size() / 4 + 16);
-    heap_.push_back(e);
-    std::push_heap(heap_.begin(), heap_.end(), later_);
+    grow_to(size_ + 1);
+    at(size_) = e;
+    sift_up(size_++);
   }
-  // Frees the array of an empty queue.
+  // Frees the blocks of an empty queue.
   void release() {
-    if (heap_.empty()) std::vector<EdgePair>().swap(heap_);
+    if (size_ == 0) std::vector<std::unique_ptr<EdgePair[]>>().swap(blocks_);
   }
 
  private:
+  static constexpr std::size_t kBlockBits = 15, kBlock = std::size_t(1) << kBlockBits;
+  EdgePair& at(std::size_t i) { return blocks_[i >> kBlockBits][i & (kBlock - 1)]; }
+  const EdgePair& at(std::size_t i) const { return blocks_[i >> kBlockBits][i & (kBlock - 1)]; }
+  void grow_to(std::size_t n) {
+    // Left uninitialised (EdgePair is trivial): a small queue touches only what it uses.
+    while (blocks_.size() * kBlock < n) blocks_.emplace_back(new EdgePair[kBlock]);
+  }
+  void sift_up(std::size_t i) {
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 2;
+      if (!later_(at(parent), at(i))) return;
+      std::swap(at(parent), at(i));
+      i = parent;
+    }
+  }
+  void sift_down(std::size_t i) {
+    for (;;) {
+      std::size_t c = 2 * i + 1;
+      if (c >= size_) return;
+      if (c + 1 < size_ && later_(at(c), at(c + 1))) ++c;
+      if (!later_(at(i), at(c))) return;
+      std::swap(at(i), at(c));
+      i = c;
+    }
+  }
   LaterPair later_;
-  std::vector<EdgePair> heap_;
+  std::vector<std::unique_ptr<EdgePair[]>> blocks_;
+  std::size_t size_ = 0;
 };
 
 // The pair (p; a, b) with its key's enclosure; a and b in either order.

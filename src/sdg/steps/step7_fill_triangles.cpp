@@ -78,16 +78,16 @@ void Filler::queue_first_pairs() {
     first[p + 1] = first[p] + d * (d - std::min<std::size_t>(d, 1)) / 2;
   }
   const std::uint32_t id0 = keys_.add(first[n]);
-  std::vector<EdgePair> pairs(first[n]);
+  queue_.fill(first[n]);
   for_each_index(context_.threads, n, [&](std::size_t p) {
     const std::vector<std::size_t> nb = graph_.neighbours(p);
     std::size_t k = first[p];
     for (std::size_t i = 0; i < nb.size(); ++i)
       for (std::size_t j = i + 1; j < nb.size(); ++j, ++k)
-        pairs[k] = make_pair_at(points_, std::uint32_t(id0 + k), p, nb[i], nb[j]);
+        queue_.slot(k) = make_pair_at(points_, std::uint32_t(id0 + k), p, nb[i], nb[j]);
   });
   pairs_queued_ = first[n];
-  queue_.assign(std::move(pairs));
+  queue_.heapify();
 }
 
 // A pair enters the queue once when it is new (the start, or a new edge of
