@@ -44,6 +44,15 @@ void add_rule04_values(const std::vector<Point3>& points, const Ring& r1, const 
               {"smallest_ring_distance", std::sqrt(approx(smallest_squared_ring_distance(points, r1, r2)))}};
 }
 
+// The end point of ab where only Rule 3's condition 1 fails (`witness`, the
+// first end where it fails: a, then b), or nullopt when it fails at both.
+std::optional<std::size_t> spike_end_of(const std::vector<Point3>& points, const Sdg& graph, const EdgeKey& ab,
+                                        std::size_t witness, const Rule03& rule, const PointKdTree* index) {
+  if (witness == ab.second) return witness;  // condition 1 held at a
+  if (rule03_length_holds_at(points, graph, ab.second, ab, rule, index)) return witness;
+  return std::nullopt;
+}
+
 }  // namespace
 
 Sdg step4_clustering(const Context& context, Sdg graph, const Features& features, Clustering& clustering,
@@ -75,8 +84,9 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
   clustering.separated_rings.clear();
   const std::string rule03_name = trace_name("rule03", 4);
   const std::string rule04_name = trace_name("rule04", 4);
+  const bool spikes = context.readings.is("step4_spike_objects", "on");
   std::vector<EdgeKey> deleted;
-  std::vector<bool> by_rule03;
+  std::vector<std::optional<std::size_t>> spike_end;
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const EdgeKey& e = edges[i];
     const auto& [failed, verdict] = judged[i];
@@ -104,12 +114,14 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
       add_rule03_values(points, graph, e, verdict.witness.front(), rule03, context.point_index(), d);
     d.witness_kind = verdict.witness_kind;
     d.witness = verdict.witness;
-    by_rule03.push_back(d.rule == rule03_name);
+    spike_end.push_back(spikes && d.rule == rule03_name
+                            ? spike_end_of(points, graph, e, verdict.witness.front(), rule03, context.point_index())
+                            : std::nullopt);
     trace.record(std::move(d));
     deleted.push_back(e);
   }
   std::vector<bool> kept(deleted.size(), false);
-  if (context.readings.is("step4_spike_objects", "on")) kept = spike_edges_kept(points, graph, deleted, by_rule03);
+  if (spikes) kept = spike_edges_kept(points, graph, deleted, spike_end);
   std::size_t deleted_count = 0;
   for (std::size_t i = 0; i < deleted.size(); ++i) {
     if (!kept[i]) {
@@ -122,8 +134,8 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
     d.rule = "step4_spike_objects";
     d.candidate = {deleted[i].first, deleted[i].second};
     d.accepted = true;
-    d.note = "kept (extension): the part Rule 3 would cut off lies within |ab| of its end point, a density spike, "
-             "not an object";
+    d.note = "kept (step4_spike_objects = on): the part Rule 3 would cut off lies within |ab| of its end point, a "
+             "density spike, not a different object";
     trace.record(std::move(d));
   }
   std::sort(clustering.separated_rings.begin(), clustering.separated_rings.end());

@@ -8,7 +8,8 @@
 namespace sdg {
 
 std::vector<bool> spike_edges_kept(const std::vector<Point3>& points, const Sdg& graph,
-                                   const std::vector<EdgeKey>& deleted, const std::vector<bool>& by_rule03) {
+                                   const std::vector<EdgeKey>& deleted,
+                                   const std::vector<std::optional<std::size_t>>& spike_end) {
   const std::set<EdgeKey> gone(deleted.begin(), deleted.end());
   Partition parts(points.size());
   for (const EdgeKey& e : graph.edges())
@@ -23,12 +24,11 @@ std::vector<bool> spike_edges_kept(const std::vector<Point3>& points, const Sdg&
   };
   std::vector<bool> kept(deleted.size(), false);
   for (std::size_t i = 0; i < deleted.size(); ++i) {
-    if (!by_rule03[i]) continue;
+    if (!spike_end[i]) continue;
     const auto [a, b] = deleted[i];
     const std::size_t ra = parts.find(a), rb = parts.find(b);
     if (ra == rb) continue;  // its parts are joined through another edge: deleting it separates nothing
-    const Rational reach2 = squared_distance(points[a], points[b]);
-    if (!within_reach(a, reach2) && !within_reach(b, reach2)) continue;
+    if (!within_reach(*spike_end[i], squared_distance(points[a], points[b]))) continue;
     kept[i] = true;
     parts.unite(a, b);
     const std::size_t root = parts.find(a), other = root == ra ? rb : ra;

@@ -16,7 +16,7 @@ void chain(std::vector<Point3>& pts, Sdg& g, long x0, int n) {
 
 }  // namespace
 
-TEST_CASE("Step 4 extension: a part within reach of the cutting edge is a spike and keeps its edge", "[step4][readings]") {
+TEST_CASE("Step 4, step4_spike_objects: a part within reach of the cutting edge is a spike and keeps its edge", "[step4][readings]") {
   std::vector<Point3> pts;
   Sdg g(9);
   chain(pts, g, 0, 6);  // 0..5
@@ -25,23 +25,25 @@ TEST_CASE("Step 4 extension: a part within reach of the cutting edge is a spike 
   pts.push_back({9, 0, Rational(1, 100)});                        // 8
   g.add_edge(5, 6, 1), g.add_edge(6, 7, 1), g.add_edge(6, 8, 1);
   const std::vector<EdgeKey> deleted = {{5, 6}};
-  CHECK(spike_edges_kept(pts, g, deleted, {true}) == std::vector<bool>{true});
-  // Only Rule 3's deletions are judged: Rule 4 separated rings on purpose.
-  CHECK(spike_edges_kept(pts, g, deleted, {false}) == std::vector<bool>{false});
+  CHECK(spike_edges_kept(pts, g, deleted, {6}) == std::vector<bool>{true});
+  // Only the spike end's part is judged: 0..5 reaches beyond |56| = 4 from 5.
+  CHECK(spike_edges_kept(pts, g, deleted, {5}) == std::vector<bool>{false});
+  // No spike end (a Rule 4 deletion, or Rule 3 failing at both ends): deleted.
+  CHECK(spike_edges_kept(pts, g, deleted, {std::nullopt}) == std::vector<bool>{false});
 }
 
-TEST_CASE("Step 4 extension: two objects that reach beyond the gap stay apart", "[step4][readings]") {
+TEST_CASE("Step 4, step4_spike_objects: two objects that reach beyond the gap stay apart", "[step4][readings]") {
   std::vector<Point3> pts;
   Sdg g(12);
   chain(pts, g, 0, 6);   // 0..5
   chain(pts, g, 9, 6);   // 6..11, at 4 from 5, reaching 9 beyond 6
   g.add_edge(5, 6, 1);
-  CHECK(spike_edges_kept(pts, g, {{5, 6}}, {true}) == std::vector<bool>{false});
+  CHECK(spike_edges_kept(pts, g, {{5, 6}}, {6}) == std::vector<bool>{false});
   // The reach is closed: a part whose farthest point lies exactly |ab| from b is within it.
   std::vector<Point3> q = {{0, 0, 0}, {4, 0, 0}, {8, 0, 0}, {4, 4, 0}, {-5, 0, 0}};
   Sdg h(5);
   h.add_edge(0, 1, 1), h.add_edge(1, 2, 1), h.add_edge(1, 3, 1), h.add_edge(0, 4, 1);
-  CHECK(spike_edges_kept(q, h, {{0, 1}}, {true}) == std::vector<bool>{true});
+  CHECK(spike_edges_kept(q, h, {{0, 1}}, {1}) == std::vector<bool>{true});
   q[2] = {Rational(8001, 1000), 0, 0};  // now 4.001 from 1
-  CHECK(spike_edges_kept(q, h, {{0, 1}}, {true}) == std::vector<bool>{false});
+  CHECK(spike_edges_kept(q, h, {{0, 1}}, {1}) == std::vector<bool>{false});
 }
