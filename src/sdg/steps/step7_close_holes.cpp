@@ -291,23 +291,29 @@ bool Filler::close_loop(const BoundaryLoop& loop) {
 }
 
 // A loop that did not close, widened by one ring: the faces at its points
-// are taken out and the wider hole filled by the same attempts (refill_band).
+// are taken out and the wider hole filled by the same attempts (refill_band),
+// first from the edges of SDG(6), then, when that does not close it, also
+// without the edges of Steps 2, 5 and 6 that lose all their faces (a Step 6
+// edge across a thin part that Rule 1 keeps every fill from crossing); the
+// EMST's edges always stay (Assumption 1).
 bool Filler::close_widened(const BoundaryLoop& loop) {
   std::set<std::size_t> rim;
   for (const EdgeKey& e : loop.edges) rim.insert({e.first, e.second});
-  return refill_band(rim, loop.edges, std::set<std::size_t>(loop.points.begin(), loop.points.end()),
-                     "its loop was widened by one ring");
+  const std::set<std::size_t> region(loop.points.begin(), loop.points.end());
+  return refill_band(rim, loop.edges, region, "its loop was widened by one ring", 7) ||
+         refill_band(rim, loop.edges, region, "its loop was widened by one ring, without its Step 2, 5 and 6 edges", 2);
 }
 
-// Takes out every face at a point of `rim` (the band) with the Step 7 edges
-// that lose all their faces, and fills the region (`region`, the band's
+// Takes out every face at a point of `rim` (the band) with the edges of
+// steps freed_from_step..7 that lose all their faces, and fills the region (`region`, the band's
 // points and the points in no face next to them) by the pass's attempts, from
 // pairs within it; kept when no edge of the band, of `watched` or of the fill
 // has one triangle left, no point has more fans than before, a point that had
 // no face has one fan and no point that had a face is left without one, and
 // the pieces are not more; otherwise the faces and edges are put back.
 bool Filler::refill_band(const std::set<std::size_t>& rim, const std::vector<EdgeKey>& watched_seed,
-                         std::set<std::size_t> region, const char* why, std::optional<std::size_t> first) {
+                         std::set<std::size_t> region, const char* why, std::size_t freed_from_step,
+                         std::optional<std::size_t> first) {
   const std::vector<Face> all = faces_.faces();
   const std::size_t pieces_before = pieces().size();
   std::vector<Face> kept, band;
@@ -321,13 +327,13 @@ bool Filler::refill_band(const std::set<std::size_t>& rim, const std::vector<Edg
   std::map<std::size_t, std::size_t> fans_before;
   for (std::size_t x : region) fans_before[x] = fan_count(x);
   rebuild_faces(kept);
-  // Step 7's edges of the band go with its faces: the wider hole is filled
-  // from the edges of SDG(6) (and Definition 5's search stays as small as in
-  // the main fill).
+  // The band's edges of steps freed_from_step..7 go with its faces: with 7
+  // the wider hole is filled from the edges of SDG(6) (and Definition 5's
+  // search stays as small as in the main fill).
   std::vector<std::pair<EdgeKey, EdgeInfo>> freed;
   for (const EdgeKey& e : watched)
     if (faces_.at_edge(e.first, e.second).empty() && graph_.has_edge(e.first, e.second) &&
-        graph_.info(e.first, e.second).step == 7)
+        graph_.info(e.first, e.second).step >= freed_from_step)
       freed.push_back({e, graph_.info(e.first, e.second)});
   for (const auto& edge : freed) graph_.remove_edge(edge.first.first, edge.first.second);
   for (std::size_t x : std::vector<std::size_t>(region.begin(), region.end())) {

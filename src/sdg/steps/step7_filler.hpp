@@ -91,7 +91,8 @@ class Filler {
   bool close_loop(const BoundaryLoop& loop);
   bool close_widened(const BoundaryLoop& loop);
   bool refill_band(const std::set<std::size_t>& rim, const std::vector<EdgeKey>& watched_seed,
-                   std::set<std::size_t> region, const char* why, std::optional<std::size_t> first = {});
+                   std::set<std::size_t> region, const char* why, std::size_t freed_from_step,
+                   std::optional<std::size_t> first = {});
   bool fill_by_attempts(const std::vector<std::size_t>& points,
                         const std::function<bool(const std::vector<EdgeKey>&)>& test, const FillScope& scope = {});
   bool has_open_edge(const std::vector<EdgeKey>& edges) const;

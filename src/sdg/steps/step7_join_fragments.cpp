@@ -92,7 +92,7 @@ void Filler::join_fragments() {
 bool Filler::join_widened(std::size_t x) {
   const std::vector<std::size_t> near = graph_.neighbours(x);
   return refill_band(std::set<std::size_t>(near.begin(), near.end()), {}, {x},
-                     "widened by one ring to take in a point in no face", x);
+                     "widened by one ring to take in a point in no face", 7, x);
 }
 
 // Takes out `fragment`, fills from the pairs at `own` and their graph
