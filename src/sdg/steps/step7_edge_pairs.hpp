@@ -86,10 +86,19 @@ class EdgePairQueue {
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
   const EdgePair& top() const { return at(0); }
+  // As std::pop_heap: the hole at the top goes down along the larger children
+  // to a leaf, then the last pair rises from there (fewer comparisons).
   void pop() {
-    at(0) = at(size_ - 1);
-    --size_;
-    if (size_ > 1) sift_down(0);
+    const EdgePair last = at(--size_);
+    if (size_ == 0) return;
+    std::size_t hole = 0;
+    for (std::size_t c = 1; c < size_; c = 2 * hole + 1) {
+      if (c + 1 < size_ && later_(at(c), at(c + 1))) ++c;
+      at(hole) = at(c);
+      hole = c;
+    }
+    at(hole) = last;
+    sift_up(hole);
   }
   void push(const EdgePair& e) {
     grow_to(size_ + 1);
@@ -109,23 +118,27 @@ class EdgePairQueue {
     // Left uninitialised (EdgePair is trivial): a small queue touches only what it uses.
     while (blocks_.size() * kBlock < n) blocks_.emplace_back(new EdgePair[kBlock]);
   }
+  // The pair at i moves up (sift_up) or down (sift_down) to its place; the
+  // pairs it passes move by one level, the pair itself is written once.
   void sift_up(std::size_t i) {
+    const EdgePair x = at(i);
     while (i > 0) {
       const std::size_t parent = (i - 1) / 2;
-      if (!later_(at(parent), at(i))) return;
-      std::swap(at(parent), at(i));
+      if (!later_(at(parent), x)) break;
+      at(i) = at(parent);
       i = parent;
     }
+    at(i) = x;
   }
   void sift_down(std::size_t i) {
-    for (;;) {
-      std::size_t c = 2 * i + 1;
-      if (c >= size_) return;
+    const EdgePair x = at(i);
+    for (std::size_t c = 2 * i + 1; c < size_; c = 2 * i + 1) {
       if (c + 1 < size_ && later_(at(c), at(c + 1))) ++c;
-      if (!later_(at(i), at(c))) return;
-      std::swap(at(i), at(c));
+      if (!later_(x, at(c))) break;
+      at(i) = at(c);
       i = c;
     }
+    at(i) = x;
   }
   LaterPair later_;
   std::vector<std::unique_ptr<EdgePair[]>> blocks_;
