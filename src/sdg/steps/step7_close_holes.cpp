@@ -184,24 +184,37 @@ std::vector<Face> Filler::faces_to_take_out() const {
 // Last, at a bow-tie vertex the pass could not repair: the faces of each
 // extra fan are taken out when every corner of every one of them keeps
 // another face (no point is left in no face; the flap's edges become border).
+// Then, at a bow-tie vertex still left, each extra fan is taken out all the
+// same, its corners without another face left in no face: the mesh is a
+// manifold, a point in no face is reported as unused. Repeated until no
+// point has two fans (taking a fan out can split a fan at one of its corners).
 void Filler::take_out_extra_fans() {
   for (std::size_t x = 0; x < points_.size(); ++x)
-    while (take_out_one_extra_fan(x)) {
+    while (take_out_one_extra_fan(x, false)) {
     }
+  for (bool again = true; again;) {
+    again = false;
+    for (std::size_t x = 0; x < points_.size(); ++x)
+      while (take_out_one_extra_fan(x, true)) again = true;
+  }
 }
 
-// The first extra fan at x whose corners all keep another face, taken out.
-bool Filler::take_out_one_extra_fan(std::size_t x) {
+// The first extra fan at x whose corners all keep another face (or, with
+// `even_if_unused`, the first extra fan at x), taken out.
+bool Filler::take_out_one_extra_fan(std::size_t x, bool even_if_unused) {
   for (const auto& fan : extra_fans(x)) {
     std::map<std::size_t, std::size_t> lost;  // corner -> faces of the fan at it
     for (std::size_t id : fan)
       for (std::size_t v : faces_.faces()[id]) ++lost[v];
-    if (!std::all_of(lost.begin(), lost.end(),
-                     [&](const auto& kv) { return faces_.at_vertex(kv.first).size() > kv.second; }))
-      continue;
+    const bool corners_keep_a_face = std::all_of(
+        lost.begin(), lost.end(), [&](const auto& kv) { return faces_.at_vertex(kv.first).size() > kv.second; });
+    if (!corners_keep_a_face && !even_if_unused) continue;
     std::vector<Face> out;
     for (std::size_t id : fan) out.push_back(faces_.faces()[id]);
-    take_out_faces(out, "an extra fan at a bow-tie vertex that the pass could not join");
+    take_out_faces(out, corners_keep_a_face
+                            ? "an extra fan at a bow-tie vertex that the pass could not join"
+                            : "an extra fan at a bow-tie vertex that the pass could not join; its corners without "
+                              "another face are left in no face");
     return true;
   }
   return false;

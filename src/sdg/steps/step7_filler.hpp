@@ -84,7 +84,7 @@ class Filler {
   std::vector<Face> faces_to_take_out() const;
   void take_out_faces(const std::vector<Face>& out, const char* why);
   void take_out_extra_fans();
-  bool take_out_one_extra_fan(std::size_t x);
+  bool take_out_one_extra_fan(std::size_t x, bool even_if_unused);
   std::vector<BoundaryLoop> boundary_loops() const;
   std::vector<std::size_t> open_neighbours(std::size_t x) const;
   std::size_t fan_count(std::size_t x) const;
