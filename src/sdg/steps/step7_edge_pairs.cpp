@@ -7,10 +7,23 @@
 
 namespace sdg::step7 {
 
+ExactKeys::ExactKeys(const std::vector<Point3>& points) : points_(points) {
+  if (points.size() > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("Step 7: more than 2^32 - 1 points");
+}
+
 std::uint32_t ExactKeys::add() {
   if (next_ == std::numeric_limits<std::uint32_t>::max())
     throw std::length_error("Step 7: more than 2^32 - 1 edge pairs");
   return next_++;
+}
+
+std::uint32_t ExactKeys::add(std::size_t count) {
+  if (count >= std::size_t(std::numeric_limits<std::uint32_t>::max() - next_))
+    throw std::length_error("Step 7: more than 2^32 - 1 edge pairs");
+  const std::uint32_t first = next_;
+  next_ += std::uint32_t(count);
+  return first;
 }
 
 const Rational& ExactKeys::key(const EdgePair& e) const {
@@ -21,32 +34,13 @@ const Rational& ExactKeys::key(const EdgePair& e) const {
 
 EdgePair make_pair_at(const EnclosedPoints& points, ExactKeys& keys, std::size_t p, std::size_t a,
                       std::size_t b) {
+  return make_pair_at(points, keys.add(), p, a, b);
+}
+
+EdgePair make_pair_at(const EnclosedPoints& points, std::uint32_t id, std::size_t p, std::size_t a, std::size_t b) {
   if (a > b) std::swap(a, b);
-  return {angle_key_bounds_at(points.box(p), points.box(a), points.box(b)), keys.add(), std::uint32_t(p), std::uint32_t(a),
+  return {angle_key_bounds_at(points.box(p), points.box(a), points.box(b)), id, std::uint32_t(p), std::uint32_t(a),
           std::uint32_t(b)};
-}
-
-PushedPairs::PushedPairs(std::size_t vertex_count) : at_(vertex_count) {
-  if (vertex_count > std::numeric_limits<std::uint32_t>::max())
-    throw std::length_error("Step 7: more than 2^32 - 1 points");
-}
-
-bool PushedPairs::insert(std::size_t p, std::size_t a, std::size_t b) {
-  auto& here = at_[p];
-  const std::pair<std::uint32_t, std::uint32_t> ab(a, b);
-  if (std::find(here.begin(), here.end(), ab) != here.end()) return false;
-  here.push_back(ab);
-  ++size_;
-  return true;
-}
-
-void PushedPairs::erase(std::size_t p, std::size_t a, std::size_t b) {
-  auto& here = at_[p];
-  const auto it = std::find(here.begin(), here.end(), std::pair<std::uint32_t, std::uint32_t>(a, b));
-  if (it == here.end()) return;
-  *it = here.back();
-  here.pop_back();
-  --size_;
 }
 
 }  // namespace sdg::step7

@@ -18,9 +18,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <tuple>
 #include <optional>
-#include <queue>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -28,7 +28,7 @@
 namespace sdg::step7 {
 
 // Point indices in 32 bits (Step 7 holds millions of pairs; a point set has
-// fewer than 2^32 points, checked by PushedPairs).
+// fewer than 2^32 points, checked by ExactKeys).
 struct EdgePair {
   AngleKeyBounds key;
   std::uint32_t id;  // the pair's number, the key of its exact key in ExactKeys
@@ -40,8 +40,10 @@ struct EdgePair {
 // comparison).
 class ExactKeys {
  public:
-  explicit ExactKeys(const std::vector<Point3>& points) : points_(points) {}
+  explicit ExactKeys(const std::vector<Point3>& points);
   std::uint32_t add();
+  // The numbers of `count` new pairs: the first of them, the others follow.
+  std::uint32_t add(std::size_t count);
   const Rational& key(const EdgePair& e) const;
 
  private:
@@ -61,24 +63,79 @@ struct LaterPair {
   }
 };
 
-using EdgePairQueue = std::priority_queue<EdgePair, std::vector<EdgePair>, LaterPair>;
+// The sorted list as a binary heap of pairs, stored in blocks of 2^15 pairs
+// (1 MiB): the queue grows to about twice its first size while Step 7 runs,
+// and a block array grows without a vector's reallocation (old and new array
+// alive at once) or its unused room. The queue's order is LaterPair's, a
+// strict total order on the pairs it holds (each pair is held once), so which
+// pair top() gives never depends on the heap's layout.
+class EdgePairQueue {
+ public:
+  explicit EdgePairQueue(LaterPair later) : later_(later) {}
+  // The queue of n pairs: fill(n), then write each slot (distinct slots may be
+  // written from several threads), then heapify().
+  void fill(std::size_t n) {
+    release();
+    grow_to(n);
+    size_ = n;
+  }
+  EdgePair& slot(std::size_t i) { return at(i); }
+  void heapify() {
+    for (std::size_t i = size_ / 2; i-- > 0;) sift_down(i);
+  }
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  const EdgePair& top() const { return at(0); }
+  void pop() {
+    at(0) = at(size_ - 1);
+    --size_;
+    if (size_ > 1) sift_down(0);
+  }
+  void push(const EdgePair& e) {
+    grow_to(size_ + 1);
+    at(size_) = e;
+    sift_up(size_++);
+  }
+  // Frees the blocks of an empty queue.
+  void release() {
+    if (size_ == 0) std::vector<std::unique_ptr<EdgePair[]>>().swap(blocks_);
+  }
+
+ private:
+  static constexpr std::size_t kBlockBits = 15, kBlock = std::size_t(1) << kBlockBits;
+  EdgePair& at(std::size_t i) { return blocks_[i >> kBlockBits][i & (kBlock - 1)]; }
+  const EdgePair& at(std::size_t i) const { return blocks_[i >> kBlockBits][i & (kBlock - 1)]; }
+  void grow_to(std::size_t n) {
+    // Left uninitialised (EdgePair is trivial): a small queue touches only what it uses.
+    while (blocks_.size() * kBlock < n) blocks_.emplace_back(new EdgePair[kBlock]);
+  }
+  void sift_up(std::size_t i) {
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 2;
+      if (!later_(at(parent), at(i))) return;
+      std::swap(at(parent), at(i));
+      i = parent;
+    }
+  }
+  void sift_down(std::size_t i) {
+    for (;;) {
+      std::size_t c = 2 * i + 1;
+      if (c >= size_) return;
+      if (c + 1 < size_ && later_(at(c), at(c + 1))) ++c;
+      if (!later_(at(i), at(c))) return;
+      std::swap(at(i), at(c));
+      i = c;
+    }
+  }
+  LaterPair later_;
+  std::vector<std::unique_ptr<EdgePair[]>> blocks_;
+  std::size_t size_ = 0;
+};
 
 // The pair (p; a, b) with its key's enclosure; a and b in either order.
 EdgePair make_pair_at(const EnclosedPoints& points, ExactKeys& keys, std::size_t p, std::size_t a,
                       std::size_t b);
-
-// The edge pairs (a, b), a < b, pushed at each point p: a flat list per point
-// (a point has a few dozen pairs), used as a set.
-class PushedPairs {
- public:
-  explicit PushedPairs(std::size_t vertex_count);
-  bool insert(std::size_t p, std::size_t a, std::size_t b);
-  void erase(std::size_t p, std::size_t a, std::size_t b);
-  std::size_t size() const { return size_; }
-
- private:
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> at_;
-  std::size_t size_ = 0;
-};
+// The same with the pair's number given (keys.add(count) reserved it).
+EdgePair make_pair_at(const EnclosedPoints& points, std::uint32_t id, std::size_t p, std::size_t a, std::size_t b);
 
 }  // namespace sdg::step7
