@@ -106,8 +106,9 @@ const std::vector<ReadingInfo>& reading_registry() {
        "disconnecting areas in the graph ... Operation: Disconnect different objects in the graph from each other",
        {{"off", "every edge that Rule 3 or Rule 4 refuses is deleted, whatever it cuts off"},
         {"on",
-         "an edge that Rule 3 refuses stays when the part of the graph it would cut off lies within its length of its "
-         "end point: a density spike inside Rule 3's own sphere, not a different object"}},
+         "an edge ab that Rule 3 refuses stays when condition 1 fails at one end a only and the part it would cut off "
+         "at a lies within |ab| of a (a density spike inside Rule 3's own sphere), or when a part it would cut off has "
+         "fewer than three points (no triangle, so no surface): not a different object"}},
        in_profiles("off", "on", "on"), false, "docs/spec/readings.md#step4_spike_objects"},
       {"close_holes", "after Step 7 (extension)",
        "the user should be able to apply some kind of re-engineering of the reconstructed object(s) ... The types of "

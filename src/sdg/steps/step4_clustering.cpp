@@ -86,7 +86,7 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
   const std::string rule04_name = trace_name("rule04", 4);
   const bool spikes = context.readings.is("step4_spike_objects", "on");
   std::vector<EdgeKey> deleted;
-  std::vector<std::optional<std::size_t>> spike_end;
+  std::vector<Step4Deletion> judged_deletions;
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const EdgeKey& e = edges[i];
     const auto& [failed, verdict] = judged[i];
@@ -114,14 +114,18 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
       add_rule03_values(points, graph, e, verdict.witness.front(), rule03, context.point_index(), d);
     d.witness_kind = verdict.witness_kind;
     d.witness = verdict.witness;
-    spike_end.push_back(spikes && d.rule == rule03_name
-                            ? spike_end_of(points, graph, e, verdict.witness.front(), rule03, context.point_index())
-                            : std::nullopt);
+    if (spikes) {
+      const bool by_rule03 = d.rule == rule03_name;
+      judged_deletions.push_back(
+          {e, by_rule03,
+           by_rule03 ? spike_end_of(points, graph, e, verdict.witness.front(), rule03, context.point_index())
+                     : std::nullopt});
+    }
     trace.record(std::move(d));
     deleted.push_back(e);
   }
   std::vector<bool> kept(deleted.size(), false);
-  if (spikes) kept = spike_edges_kept(points, graph, deleted, spike_end);
+  if (spikes) kept = spike_edges_kept(points, graph, judged_deletions);
   std::size_t deleted_count = 0;
   for (std::size_t i = 0; i < deleted.size(); ++i) {
     if (!kept[i]) {
@@ -134,8 +138,8 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
     d.rule = "step4_spike_objects";
     d.candidate = {deleted[i].first, deleted[i].second};
     d.accepted = true;
-    d.note = "kept (step4_spike_objects = on): the part Rule 3 would cut off lies within |ab| of its end point, a "
-             "density spike, not a different object";
+    d.note = "kept (step4_spike_objects = on): the part Rule 3 would cut off lies within |ab| of the only end where "
+             "Rule 3 fails, or has fewer than three points: a density spike, not a different object";
     trace.record(std::move(d));
   }
   std::sort(clustering.separated_rings.begin(), clustering.separated_rings.end());

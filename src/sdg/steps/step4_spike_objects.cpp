@@ -8,9 +8,9 @@
 namespace sdg {
 
 std::vector<bool> spike_edges_kept(const std::vector<Point3>& points, const Sdg& graph,
-                                   const std::vector<EdgeKey>& deleted,
-                                   const std::vector<std::optional<std::size_t>>& spike_end) {
-  const std::set<EdgeKey> gone(deleted.begin(), deleted.end());
+                                   const std::vector<Step4Deletion>& deleted) {
+  std::set<EdgeKey> gone;
+  for (const Step4Deletion& d : deleted) gone.insert(d.edge);
   Partition parts(points.size());
   for (const EdgeKey& e : graph.edges())
     if (!gone.count(e)) parts.unite(e.first, e.second);
@@ -22,13 +22,16 @@ std::vector<bool> spike_edges_kept(const std::vector<Point3>& points, const Sdg&
       if (squared_distance(points[v], points[a]) > reach2) return false;
     return true;
   };
+  auto spans_no_triangle = [&](std::size_t a) { return members[parts.find(a)].size() < 3; };
   std::vector<bool> kept(deleted.size(), false);
   for (std::size_t i = 0; i < deleted.size(); ++i) {
-    if (!spike_end[i]) continue;
-    const auto [a, b] = deleted[i];
+    if (!deleted[i].by_rule03) continue;
+    const auto [a, b] = deleted[i].edge;
     const std::size_t ra = parts.find(a), rb = parts.find(b);
     if (ra == rb) continue;  // its parts are joined through another edge: deleting it separates nothing
-    if (!within_reach(*spike_end[i], squared_distance(points[a], points[b]))) continue;
+    const std::optional<std::size_t>& end = deleted[i].spike_end;
+    const bool spike = end && within_reach(*end, squared_distance(points[a], points[b]));
+    if (!spike && !spans_no_triangle(a) && !spans_no_triangle(b)) continue;
     kept[i] = true;
     parts.unite(a, b);
     const std::size_t root = parts.find(a), other = root == ra ? rb : ra;

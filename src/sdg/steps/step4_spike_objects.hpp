@@ -8,7 +8,9 @@
 // very sphere Rule 3 looked at: every one of its points lies within |ab| of
 // a. It is a density spike, not an object, and the edge stays. Between two
 // objects the edge is long at both ends (two squares far apart, the tori of
-// Figure 6), or the part reaches beyond the gap. Internal to Step 4.
+// Figure 6), or the part reaches beyond the gap. A part of one or two points
+// holds no triangle: it is no surface, so no object either, and its edge
+// stays too. Internal to Step 4.
 #pragma once
 
 #include "sdg/core/edge_key.hpp"
@@ -20,14 +22,22 @@
 
 namespace sdg {
 
-// For each of `deleted` (the edges Step 4 deletes, in order): true when it is
-// kept because it has a spike end (`spike_end`: the end point where only
-// Rule 3's condition 1 failed, nullopt for a Rule 4 deletion or one that
-// failed at both ends) and the part of the graph without the deletions at
-// that end lies within its length of it. Decided exactly, in order: an edge
-// kept joins its two parts before the next is judged.
+// A deletion of Step 4 as the spike test sees it: whether Rule 3 made it,
+// and the end point where only Rule 3's condition 1 failed (nullopt when it
+// failed at both ends, or for a Rule 4 deletion).
+struct Step4Deletion {
+  EdgeKey edge;
+  bool by_rule03 = false;
+  std::optional<std::size_t> spike_end;
+};
+
+// For each of `deleted` (in order): true when it is kept. A Rule 3 deletion
+// is kept when the part of the graph (without the deletions) that it cuts
+// off at its spike end lies within its length of that end, or when one of
+// the two parts it separates has fewer than three points (no triangle, so no
+// surface and no object). Decided exactly, in order: an edge kept joins its
+// two parts before the next is judged.
 std::vector<bool> spike_edges_kept(const std::vector<Point3>& points, const Sdg& graph,
-                                   const std::vector<EdgeKey>& deleted,
-                                   const std::vector<std::optional<std::size_t>>& spike_end);
+                                   const std::vector<Step4Deletion>& deleted);
 
 }  // namespace sdg
