@@ -8,7 +8,8 @@
 // fill with one triangle left, no point with more fans than before), and
 // undone otherwise. A loop that does not close is tried again without its
 // chords (graph edges between two of its points that no triangle took), then
-// widened by one ring (the faces at its points taken out and filled again).
+// widened by one ring (the faces at its points taken out and filled again),
+// then widened again without the band's Step 2, 5 and 6 edges.
 //
 // Before filling, the pass takes out what keeps a loop from closing: at a
 // point with several fans, every fan but one (the largest closed fan, else
@@ -17,7 +18,8 @@
 // its points are put back where a corner would otherwise be left with no
 // face; the other ones (extra fans, flaps) stay out. Last, fragments and
 // unused points are joined to their object's surface
-// (step7_join_fragments.cpp). Every face taken out or put back is traced.
+// (step7_join_fragments.cpp), and the extra fans still left are taken out,
+// so the mesh is a manifold. Every face taken out or put back is traced.
 #include "sdg/steps/step7_filler.hpp"
 
 #include "sdg/graph/partition.hpp"
@@ -318,8 +320,9 @@ bool Filler::close_widened(const BoundaryLoop& loop) {
 }
 
 // Takes out every face at a point of `rim` (the band) with the edges of
-// steps freed_from_step..7 that lose all their faces, and fills the region (`region`, the band's
-// points and the points in no face next to them) by the pass's attempts, from
+// steps freed_from_step..7 that lose all their faces, and fills the region
+// (`region`, the band's points and the points in no face next to them) by
+// the pass's attempts, from
 // pairs within it; kept when no edge of the band, of `watched` or of the fill
 // has one triangle left, no point has more fans than before, a point that had
 // no face has one fan and no point that had a face is left without one, and
