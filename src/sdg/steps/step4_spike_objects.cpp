@@ -14,15 +14,24 @@ std::vector<bool> spike_edges_kept(const std::vector<Point3>& points, const Sdg&
   Partition parts(points.size());
   for (const EdgeKey& e : graph.edges())
     if (!gone.count(e)) parts.unite(e.first, e.second);
-  std::vector<std::vector<std::size_t>> members(points.size());
-  for (std::size_t v = 0; v < points.size(); ++v) members[parts.find(v)].push_back(v);
+  // Each part's points as a list threaded through `next`, from its root's
+  // `first` to its `last` (one array per run: no allocation per point).
+  constexpr std::size_t kEnd = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> next(points.size(), kEnd), first(points.size(), kEnd), last(points.size(), kEnd),
+      size(points.size(), 0);
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    const std::size_t r = parts.find(v);
+    (first[r] == kEnd ? first[r] : next[last[r]]) = v;
+    last[r] = v;
+    ++size[r];
+  }
 
   auto within_reach = [&](std::size_t a, const Rational& reach2) {
-    for (std::size_t v : members[parts.find(a)])
+    for (std::size_t v = first[parts.find(a)]; v != kEnd; v = next[v])
       if (squared_distance(points[v], points[a]) > reach2) return false;
     return true;
   };
-  auto spans_no_triangle = [&](std::size_t a) { return members[parts.find(a)].size() < 3; };
+  auto spans_no_triangle = [&](std::size_t a) { return size[parts.find(a)] < 3; };
   std::vector<bool> kept(deleted.size(), false);
   for (std::size_t i = 0; i < deleted.size(); ++i) {
     if (!deleted[i].by_rule03) continue;
@@ -35,9 +44,9 @@ std::vector<bool> spike_edges_kept(const std::vector<Point3>& points, const Sdg&
     kept[i] = true;
     parts.unite(a, b);
     const std::size_t root = parts.find(a), other = root == ra ? rb : ra;
-    if (members[root].size() < members[other].size()) members[root].swap(members[other]);
-    members[root].insert(members[root].end(), members[other].begin(), members[other].end());
-    members[other].clear();
+    next[last[root]] = first[other];  // the other part's list after the root's
+    last[root] = last[other];
+    size[root] += size[other];
   }
   return kept;
 }
