@@ -85,8 +85,7 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
   const std::string rule03_name = trace_name("rule03", 4);
   const std::string rule04_name = trace_name("rule04", 4);
   const bool spikes = context.readings.is("step4_spike_objects", "on");
-  std::vector<EdgeKey> deleted;
-  std::vector<Step4Deletion> judged_deletions;
+  std::vector<Step4Deletion> deleted;  // the spike end only judged under step4_spike_objects = on
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const EdgeKey& e = edges[i];
     const auto& [failed, verdict] = judged[i];
@@ -114,29 +113,26 @@ Sdg step4_clustering(const Context& context, Sdg graph, const Features& features
       add_rule03_values(points, graph, e, verdict.witness.front(), rule03, context.point_index(), d);
     d.witness_kind = verdict.witness_kind;
     d.witness = verdict.witness;
-    if (spikes) {
-      const bool by_rule03 = d.rule == rule03_name;
-      judged_deletions.push_back(
-          {e, by_rule03,
-           by_rule03 ? spike_end_of(points, graph, e, verdict.witness.front(), rule03, context.point_index())
-                     : std::nullopt});
-    }
+    const bool by_rule03 = d.rule == rule03_name;
+    deleted.push_back({e, by_rule03,
+                       spikes && by_rule03
+                           ? spike_end_of(points, graph, e, verdict.witness.front(), rule03, context.point_index())
+                           : std::nullopt});
     trace.record(std::move(d));
-    deleted.push_back(e);
   }
   std::vector<bool> kept(deleted.size(), false);
-  if (spikes) kept = spike_edges_kept(points, graph, judged_deletions);
+  if (spikes) kept = spike_edges_kept(points, graph, deleted);
   std::size_t deleted_count = 0;
   for (std::size_t i = 0; i < deleted.size(); ++i) {
     if (!kept[i]) {
-      graph.remove_edge(deleted[i].first, deleted[i].second);
+      graph.remove_edge(deleted[i].edge.first, deleted[i].edge.second);
       ++deleted_count;
       continue;
     }
     Decision d;
     d.step = 4;
     d.rule = "step4_spike_objects";
-    d.candidate = {deleted[i].first, deleted[i].second};
+    d.candidate = {deleted[i].edge.first, deleted[i].edge.second};
     d.accepted = true;
     d.note = "kept (step4_spike_objects = on): the part Rule 3 would cut off lies within |ab| of the only end where "
              "Rule 3 fails, or has fewer than three points: a density spike, not a different object";
